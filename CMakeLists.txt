@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(erl2d VERSION 0.1.0 LANGUAGES CXX)
+
+# erl2d promises bit-identical results on every x86-64 machine. The flags that guarantee it are
+# set and checked in cmake/Determinism.cmake; read it before changing any compile option.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/Determinism.cmake)
+
+find_package(box2d 2.4.1 EXACT REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+
+option(ERL2D_BUILD_TESTS "Build the test suite" ON)
+
+add_subdirectory(src/core)
+add_subdirectory(src/morph)
+add_subdirectory(src/sim)
+add_subdirectory(src/env)
+add_subdirectory(src/exp)
+add_subdirectory(src/cli)
+add_subdirectory(bench)
+
+if(ERL2D_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+# core: deterministic math, RNG streams, hashing, floating-point environment, errors.
+# Depends on nothing else of erl2d.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+string(JOIN " " ERL2D_FINGERPRINT_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} ${ERL2D_DETERMINISM_FLAGS})
+configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
+
+add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp)
+target_include_directories(erl2d_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(erl2d_core PUBLIC fmt::fmt PRIVATE PkgConfig::SLEEF)
+erl2d_deterministic(erl2d_core)
+
+# The interposer of Box2D's libm imports. An OBJECT library so its definitions always land in
+# the executable itself (an archive member would only be pulled in by a reference).
+add_library(erl2d_libm_interpose OBJECT libm_interpose.cpp)
+target_include_directories(erl2d_libm_interpose PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(erl2d_libm_interpose PUBLIC PkgConfig::SLEEF)
+target_compile_options(erl2d_libm_interpose PRIVATE -fno-builtin)
+erl2d_deterministic(erl2d_libm_interpose)

@@ -1,0 +1,4 @@
+# morph: the morphology tree, planar-MJCF read/write, validation. Depends on core only.
+add_library(erl2d_morph STATIC morphology.cpp)
+target_link_libraries(erl2d_morph PUBLIC erl2d_core PRIVATE pugixml::pugixml)
+erl2d_deterministic(erl2d_morph)
