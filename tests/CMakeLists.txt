@@ -1,16 +1,25 @@
 # One Catch2 test binary; sources mirror src/ (tests/core for src/core, ...).
 # Each test case becomes a ctest test through catch_discover_tests.
 include(Catch)
-file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+
+# Child process of the "other machine" test (tests/core/test_other_machine.cpp).
+add_executable(erl2d_math_probe core/math_probe.cpp)
+target_link_libraries(erl2d_math_probe PRIVATE erl2d_core)
+erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
-foreach(_lib erl2d_sim erl2d_env erl2d_exp)
+target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(_lib erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
 endforeach()
 target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ERL2D_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  ERL2D_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  ERL2D_MATH_PROBE="$<TARGET_FILE:erl2d_math_probe>"
+  ERL2D_CLI="$<TARGET_FILE:erl2d>")
+add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
 catch_discover_tests(erl2d_tests)

@@ -4,7 +4,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 string(JOIN " " ERL2D_FINGERPRINT_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} ${ERL2D_DETERMINISM_FLAGS})
 configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
 
-add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp)
+add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp)
 target_include_directories(erl2d_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(erl2d_core PUBLIC fmt::fmt PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_core)

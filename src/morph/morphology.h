@@ -30,6 +30,7 @@ struct Geom {
   double angle = 0;                 // box rotation about +y, in the file's angle unit
   double radius = 0.05;             // capsule or sphere radius, m; typical 0.03-0.3
   double half_x = 0, half_z = 0;    // box half extents along its own x and z, m
+  double half_y = 0;                // box half extent along y (depth, out of the plane), m; only mass depends on it
   double density = 1000;            // kg/m^3 (MuJoCo's unit; sim maps it to 2D, see sim/model.h)
   double friction = 1.0;            // Coulomb friction against the ground; typical 0.5-2
   int line = 0;                     // source line, 0 when not read from a file

@@ -1,0 +1,34 @@
+// erl2d check MORPH: validate a morphology file (and that it compiles into a Box2D model).
+#include <fmt/format.h>
+
+#include "cli/body_loading.h"
+#include "cli/commands.h"
+#include "morph/morphology.h"
+
+namespace erl2d::cli {
+namespace {
+
+struct CheckArgs {
+  std::string morph;
+  std::string config;
+};
+
+int run_check(const CheckArgs& a) {
+  auto body = load_body(a.morph, a.config);
+  for (const std::string& w : body->warnings) fmt::print(stderr, "{}: note: {}\n", a.morph, w);
+  fmt::print("{}: ok: model '{}', {} bodies, {} hinges, {} motors, {:.3f} kg\n", a.morph, body->morphology.model,
+             morph::count_segments(body->morphology.root), body->model.joints.size(), body->model.motors.size(),
+             body->model.total_mass);
+  return 0;
+}
+
+}  // namespace
+
+Run setup_check(CLI::App& sub) {
+  auto a = std::make_shared<CheckArgs>();
+  sub.add_option("morphology", a->morph, "Morphology file (planar MJCF)")->required();
+  add_config_option(sub, a->config);
+  return [a] { return run_check(*a); };
+}
+
+}  // namespace erl2d::cli

@@ -1,0 +1,53 @@
+// erl2d simulate MORPH --steps N --actions zero|random|sine --seed S [--json] [--config FILE]
+#include <fmt/format.h>
+
+#include "cli/body_loading.h"
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "env/walker_env.h"
+#include "exp/scripted_run.h"
+
+namespace erl2d::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string morph;
+  std::string config;
+  int steps = 0;  // 0 = env.episode_steps
+  std::string actions = "random";
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+int run_simulate(const SimulateArgs& a) {
+  auto body = load_body(a.morph, a.config);
+  env::WalkerEnv env(body->model, body->config.env);
+  const int steps = a.steps > 0 ? a.steps : body->config.env.episode_steps;
+  const exp::ScriptedResult r = exp::run_scripted(env, exp::parse_scripted_actions(a.actions), a.seed, steps);
+  if (a.json) {
+    // Numbers are the shortest decimal text that reads back to the same bits.
+    fmt::print("{{\"final_x\": {}, \"return\": {}, \"steps\": {}, \"hash\": \"{}\", \"actions\": \"{}\", \"seed\": {}}}\n",
+               r.final_x, r.total_return, r.steps, hex64(r.hash), a.actions, a.seed);
+  } else {
+    fmt::print("{}: {} steps of {} actions, seed {}\n", a.morph, r.steps, a.actions, a.seed);
+    fmt::print("  final x   {:.4f} m\n  return    {:.4f}\n  hash      {}\n", r.final_x, r.total_return, hex64(r.hash));
+  }
+  return 0;
+}
+
+}  // namespace
+
+Run setup_simulate(CLI::App& sub) {
+  auto a = std::make_shared<SimulateArgs>();
+  sub.add_option("morphology", a->morph, "Morphology file (planar MJCF), e.g. morphologies/antwalker.xml")->required();
+  sub.add_option("--steps", a->steps, "Physics steps (default: env.episode_steps, 3000)")->check(CLI::Range(1, 10000000));
+  sub.add_option("--actions", a->actions, "Scripted actions: zero, random (U(-1,1) each step) or sine (a gait)")
+      ->check(CLI::IsMember({"zero", "random", "sine"}));
+  sub.add_option("--seed", a->seed, "Seed of the reset noise and random actions");
+  sub.add_flag("--json", a->json, "Print one JSON object: final_x, return, steps, hash");
+  add_config_option(sub, a->config);
+  return [a] { return run_simulate(*a); };
+}
+
+}  // namespace erl2d::cli

@@ -1,0 +1,33 @@
+#pragma once
+// The subcommand table of `erl2d`. Each command adds its options to a CLI11 subcommand and
+// returns the function that runs it; errors travel as exceptions to main(), which alone exits.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace erl2d::cli {
+
+using Run = std::function<int()>;
+
+struct Command {
+  const char* name;                       // subcommand name
+  const char* summary;                    // one line for `erl2d --help`
+  Run (*setup)(CLI::App& sub);            // declares options, returns the runner
+};
+
+Run setup_simulate(CLI::App& sub);
+Run setup_render(CLI::App& sub);
+Run setup_check(CLI::App& sub);
+Run setup_bench(CLI::App& sub);
+
+inline const std::vector<Command>& command_table() {
+  static const std::vector<Command> table = {
+      {"simulate", "Run one episode of a body under scripted actions; print final x, return, hash", setup_simulate},
+      {"render", "Draw a body (segments, hinges, motors labelled) as an SVG picture", setup_render},
+      {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check},
+      {"bench", "Measure the environment step against raw Box2D stepping in the same run", setup_bench},
+  };
+  return table;
+}
+
+}  // namespace erl2d::cli

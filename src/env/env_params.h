@@ -1,0 +1,17 @@
+#pragma once
+// Task settings: config section [env]. Defaults follow the thesis (chapter 2.2.1).
+
+namespace erl2d::env {
+
+struct EnvParams {
+  int episode_steps = 3000;     // steps per episode, then truncation (env.episode_steps)
+  float torque_cost = 1e-6f;    // weight of |u|^2 in the reward, per (N m)^2 (env.torque_cost)
+  float velocity_weight = 1.0f; // weight of the torso x velocity in the reward (env.velocity_weight)
+  float height_weight = 1.0f;   // weight of the torso height in the reward (env.height_weight)
+  float reset_noise = 0.1f;     // initial link angular velocities ~ U(-n, n), rad/s (env.reset_noise)
+};
+
+// Throws InputError naming the config key of the first value out of range.
+void validate(const EnvParams& p);
+
+}  // namespace erl2d::env

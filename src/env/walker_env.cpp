@@ -1,0 +1,73 @@
+#include "env/walker_env.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace erl2d::env {
+namespace {
+
+// Clips to [-1, 1]; NaN becomes 0, so a broken policy cannot poison the physics.
+float clip_action(float a) {
+  if (a > 1.0f) return 1.0f;
+  if (a < -1.0f) return -1.0f;
+  return a == a ? a : 0.0f;
+}
+
+}  // namespace
+
+WalkerEnv::WalkerEnv(const sim::Model& model, const EnvParams& params)
+    : model_(model),
+      params_(params),
+      obs_dim_(2 * static_cast<int>(model.joints.size()) + static_cast<int>(model.motors.size())),
+      act_dim_(static_cast<int>(model.motors.size())) {
+  validate(params_);
+  if (act_dim_ == 0) throw InputError("the morphology has no motors: the walker task needs at least one");
+  obs_.assign(obs_dim_, 0.0f);
+  prev_action_.assign(act_dim_, 0.0f);
+}
+
+std::span<const float> WalkerEnv::Reset(Stream& rng) {
+  world_.reset();  // free the old Box2D world before building the new one
+  world_ = std::make_unique<sim::World>(model_);
+  const float n = params_.reset_noise;
+  for (int l = 0; l < static_cast<int>(model_.links.size()); ++l)
+    world_->set_link_angular_velocity(l, static_cast<float>(rng.uniform(-n, n)));
+  std::fill(prev_action_.begin(), prev_action_.end(), 0.0f);
+  steps_ = 0;
+  observe();
+  return obs_;
+}
+
+StepResult WalkerEnv::Step(std::span<const float> action) {
+  const float max_speed = model_.params.max_motor_speed;
+  for (int m = 0; m < act_dim_; ++m) {
+    const float a = clip_action(action[m]);
+    prev_action_[m] = a;
+    world_->set_motor_speed(m, a * max_speed);
+  }
+  world_->step();
+  ++steps_;
+  float torque2 = 0.0f;
+  for (int m = 0; m < act_dim_; ++m) {
+    const float u = world_->motor_torque(m);
+    torque2 += u * u;
+  }
+  StepResult r;
+  r.reward = params_.velocity_weight * world_->root_vx() - params_.torque_cost * torque2 +
+             params_.height_weight * world_->root_height();
+  r.truncated = steps_ >= params_.episode_steps;
+  observe();
+  return r;
+}
+
+void WalkerEnv::observe() {
+  const int nj = static_cast<int>(model_.joints.size());
+  for (int j = 0; j < nj; ++j) {
+    obs_[j] = world_->joint_angle(j);
+    obs_[nj + j] = world_->joint_speed(j);
+  }
+  std::copy(prev_action_.begin(), prev_action_.end(), obs_.begin() + 2 * nj);
+}
+
+}  // namespace erl2d::env

@@ -1,0 +1,157 @@
+#include "exp/config.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/error.h"
+
+namespace erl2d::exp {
+namespace {
+
+constexpr std::size_t kMaxConfigBytes = 1u << 20;  // a config is a few hundred bytes
+
+// Reads the keys of one TOML table into struct fields and refuses keys nobody read.
+class Section {
+ public:
+  Section(const toml::table& root, std::string name, const std::string& source)
+      : name_(std::move(name)), source_(source) {
+    const toml::node* n = root.get(name_);
+    if (!n) return;
+    table_ = n->as_table();
+    if (!table_) throw InputError(at(*n, fmt::format("'{}' must be a table ([{}])", name_, name_)));
+  }
+
+  void read(const char* key, float& out) {
+    double d = out;
+    read(key, d);
+    out = static_cast<float>(d);
+  }
+  void read(const char* key, double& out) {
+    if (const toml::node* n = find(key)) {
+      if (auto v = n->value<double>()) out = *v;  // integers convert too
+      else throw InputError(at(*n, fmt::format("config key {}.{} must be a number", name_, key)));
+    }
+  }
+  void read(const char* key, int& out) {
+    if (const toml::node* n = find(key)) {
+      const auto* v = n->as_integer();
+      if (!v || v->get() < INT32_MIN || v->get() > INT32_MAX)
+        throw InputError(at(*n, fmt::format("config key {}.{} must be an integer", name_, key)));
+      out = static_cast<int>(v->get());
+    }
+  }
+  void read(const char* key, std::size_t& out) {
+    int v = static_cast<int>(out);
+    read(key, v);
+    if (v < 0) throw InputError(at(*find(key), fmt::format("config key {}.{} must be >= 0", name_, key)));
+    out = static_cast<std::size_t>(v);
+  }
+  // Every key of the table must have been read.
+  void finish() const {
+    if (!table_) return;
+    for (const auto& [k, v] : *table_)
+      if (!read_.count(std::string(k.str())))
+        throw InputError(at(v, fmt::format("unknown config key {}.{}", name_, k.str())));
+  }
+
+ private:
+  const toml::node* find(const char* key) {
+    if (!table_) return nullptr;
+    read_.insert(key);
+    return table_->get(key);
+  }
+  std::string at(const toml::node& n, const std::string& msg) const {
+    return located(source_, static_cast<int>(n.source().begin.line), msg);
+  }
+  std::string name_;
+  const std::string& source_;
+  const toml::table* table_ = nullptr;
+  std::set<std::string> read_;
+};
+
+// Value-range errors from the modules name the key but not the line; add the file.
+template <class F>
+void with_source(const std::string& source, F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+Config parse_config(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(located(source, static_cast<int>(e.source().begin.line), std::string(e.description())));
+  }
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    if (key != "sim" && key != "env" && key != "morph")
+      throw InputError(located(source, static_cast<int>(v.source().begin.line),
+                               fmt::format("unknown config section or key '{}' (known: sim, env, morph)", key)));
+  }
+  Config c;
+  Section sim(root, "sim", source);
+  sim.read("dt", c.sim.dt);
+  sim.read("velocity_iterations", c.sim.velocity_iterations);
+  sim.read("position_iterations", c.sim.position_iterations);
+  sim.read("gravity", c.sim.gravity);
+  sim.read("planar_depth", c.sim.planar_depth);
+  sim.read("ground_friction", c.sim.ground_friction);
+  sim.read("ground_half_length", c.sim.ground_half_length);
+  sim.read("max_motor_speed", c.sim.max_motor_speed);
+  sim.finish();
+  Section env(root, "env", source);
+  env.read("episode_steps", c.env.episode_steps);
+  env.read("torque_cost", c.env.torque_cost);
+  env.read("velocity_weight", c.env.velocity_weight);
+  env.read("height_weight", c.env.height_weight);
+  env.read("reset_noise", c.env.reset_noise);
+  env.finish();
+  Section morph(root, "morph", source);
+  morph.read("max_segments", c.morph.max_segments);
+  morph.read("max_file_bytes", c.morph.max_file_bytes);
+  morph.finish();
+  with_source(source, [&] {
+    sim::validate(c.sim);
+    env::validate(c.env);
+    if (c.morph.max_segments < 1 || c.morph.max_segments > 4096)
+      throw InputError("config key morph.max_segments: must be in [1, 4096]; default 64");
+  });
+  return c;
+}
+
+Config load_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open config file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  if (text.size() > kMaxConfigBytes)
+    throw InputError(fmt::format("{}: config file is {} bytes, larger than the {} byte limit", path, text.size(),
+                                 kMaxConfigBytes));
+  return parse_config(text, path);
+}
+
+std::string to_toml(const Config& c) {
+  // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
+  return fmt::format(
+      "[sim]\ndt = {}\nvelocity_iterations = {}\nposition_iterations = {}\ngravity = {}\nplanar_depth = {}\n"
+      "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
+      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\n\n"
+      "[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
+      c.sim.dt, c.sim.velocity_iterations, c.sim.position_iterations, c.sim.gravity, c.sim.planar_depth,
+      c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
+      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.morph.max_segments,
+      c.morph.max_file_bytes);
+}
+
+}  // namespace erl2d::exp

@@ -1,0 +1,27 @@
+#pragma once
+// The run configuration: one TOML file, sections [sim], [env], [morph]. Every key has a
+// default (the struct initialisers), so an empty file is a valid config; an unknown key, a
+// wrong type or an out-of-range value is refused with FILE:LINE and the key's name.
+#include <string>
+#include <string_view>
+
+#include "env/env_params.h"
+#include "morph/morphology.h"
+#include "sim/sim_params.h"
+
+namespace erl2d::exp {
+
+struct Config {
+  sim::SimParams sim;        // [sim]
+  env::EnvParams env;        // [env]
+  morph::MorphLimits morph;  // [morph]
+};
+
+// Reads and validates a config file; throws InputError.
+Config load_config(const std::string& path);
+// Same, from text; `source` names it in messages.
+Config parse_config(std::string_view text, const std::string& source);
+// The resolved config as TOML text with every key, in a fixed order (for manifests).
+std::string to_toml(const Config& c);
+
+}  // namespace erl2d::exp

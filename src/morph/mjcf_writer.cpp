@@ -1,0 +1,130 @@
+#include "morph/mjcf_writer.h"
+
+#include <fmt/format.h>
+
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "morph/trim_space.h"
+
+namespace erl2d::morph {
+
+namespace {
+
+// fmt's "{}" is the shortest text that reads back to the same double.
+std::string num(double v) { return fmt::format("{}", v); }
+
+std::string point(Vec2 p) { return fmt::format("{} 0 {}", num(p.x), num(p.z)); }
+
+std::string escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+class Writer {
+ public:
+  explicit Writer(const Morphology& m) : m_(m) {}
+
+  std::string run() {
+    // Trimmed as the reader trims it, so that writing is byte-stable for any description.
+    if (const std::string_view d = trim_space(m_.description); !d.empty()) out_ += fmt::format("<!--\n{}\n-->\n", d);
+    out_ += fmt::format("<mujoco model=\"{}\">\n", escape(m_.model));
+    out_ += fmt::format("  <compiler angle=\"{}\"", m_.degrees ? "degree" : "radian");
+    if (m_.total_mass > 0) out_ += fmt::format(" settotalmass=\"{}\"", num(m_.total_mass));
+    out_ += "/>\n";
+    out_ += "  <worldbody>\n";
+    body(m_.root, 2, true);
+    out_ += "  </worldbody>\n";
+    if (!m_.motors.empty()) {
+      out_ += "  <actuator>\n";
+      for (const Motor& mo : m_.motors) {
+        out_ += "    <motor";
+        if (!mo.name.empty()) out_ += fmt::format(" name=\"{}\"", escape(mo.name));
+        out_ += fmt::format(" joint=\"{}\" gear=\"{}\" ctrlrange=\"{} {}\"/>\n", escape(mo.joint),
+                            num(mo.gear), num(-mo.ctrl_max), num(mo.ctrl_max));
+      }
+      out_ += "  </actuator>\n";
+    }
+    out_ += "</mujoco>\n";
+    return std::move(out_);
+  }
+
+ private:
+  void indent(int depth) { out_.append(static_cast<std::size_t>(2 * depth), ' '); }
+
+  void body(const Body& b, int depth, bool is_root) {
+    indent(depth);
+    out_ += fmt::format("<body name=\"{}\" pos=\"{}\">\n", escape(b.name), point(b.pos));
+    if (is_root) {
+      const RootJoints& r = m_.root_joints;
+      indent(depth + 1);
+      out_ += fmt::format("<joint name=\"{}\" type=\"slide\" axis=\"1 0 0\" limited=\"false\"/>\n", escape(r.slide_x));
+      indent(depth + 1);
+      out_ += fmt::format("<joint name=\"{}\" type=\"slide\" axis=\"0 0 1\" limited=\"false\"/>\n", escape(r.slide_z));
+      indent(depth + 1);
+      out_ += fmt::format("<joint name=\"{}\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\"/>\n", escape(r.hinge_y));
+    }
+    if (b.joint) {
+      const Joint& j = *b.joint;
+      indent(depth + 1);
+      out_ += fmt::format(
+          "<joint name=\"{}\" type=\"hinge\" axis=\"0 {} 0\" pos=\"{}\" limited=\"{}\" range=\"{} {}\"/>\n",
+          escape(j.name), j.axis_sign, point(j.pos), j.limited ? "true" : "false", num(j.range_lo),
+          num(j.range_hi));
+    }
+    for (const Geom& g : b.geoms) geom(g, depth + 1);
+    for (const Body& c : b.children) body(c, depth + 1, false);
+    indent(depth);
+    out_ += "</body>\n";
+  }
+
+  void geom(const Geom& g, int depth) {
+    indent(depth);
+    out_ += "<geom";
+    if (!g.name.empty()) out_ += fmt::format(" name=\"{}\"", escape(g.name));
+    switch (g.type) {
+      case GeomType::kCapsule:
+        out_ += fmt::format(" type=\"capsule\" size=\"{}\" fromto=\"{} {}\"", num(g.radius),
+                            point(g.from), point(g.to));
+        break;
+      case GeomType::kSphere:
+        out_ += fmt::format(" type=\"sphere\" size=\"{}\" pos=\"{}\"", num(g.radius), point(g.pos));
+        break;
+      case GeomType::kBox:
+        out_ += fmt::format(" type=\"box\" size=\"{} {} {}\" pos=\"{}\" axisangle=\"0 1 0 {}\"",
+                            num(g.half_x), num(g.half_y), num(g.half_z), point(g.pos), num(g.angle));
+        break;
+    }
+    out_ += fmt::format(" density=\"{}\" friction=\"{}\"/>\n", num(g.density), num(g.friction));
+  }
+
+  const Morphology& m_;
+  std::string out_;
+};
+
+}  // namespace
+
+std::string write_morphology(const Morphology& m) { return Writer(m).run(); }
+
+void save_morphology(const Morphology& m, const std::string& path) {
+  write_file_atomically(path, write_morphology(m));  // path + ".tmp", fsync, rename
+}
+
+std::uint64_t morphology_hash(const Morphology& m) {
+  Morphology bare = m;
+  bare.description.clear();
+  Hasher h;
+  h.str(write_morphology(bare));
+  return h.value();
+}
+
+}  // namespace erl2d::morph

@@ -1,0 +1,25 @@
+#pragma once
+// The canonical planar-MJCF text of a morphology: byte-stable, so that files, diffs and hashes
+// of equal trees are equal. Form: the description comment, <mujoco>, <compiler>, <worldbody>
+// with every physics value explicit (no <default>), <actuator>; 2-space indent; attributes in
+// a fixed order; numbers in fmt's shortest round-trip form. MuJoCo loads the result as well.
+#include <cstdint>
+#include <string>
+
+#include "morph/morphology.h"
+
+namespace erl2d::morph {
+
+// The canonical text; m should have passed validate(). Reading it back gives m again (up to
+// line numbers and source).
+std::string write_morphology(const Morphology& m);
+
+// Writes the canonical text to path + ".tmp", then renames it onto path, so that a reader never
+// sees half a file. Failures throw erl2d::RuntimeError naming the path.
+void save_morphology(const Morphology& m, const std::string& path);
+
+// erl2d::Hasher over the canonical text without the description: equal bodies hash equally
+// whatever their comments say.
+std::uint64_t morphology_hash(const Morphology& m);
+
+}  // namespace erl2d::morph

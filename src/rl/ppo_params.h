@@ -1,0 +1,31 @@
+#pragma once
+// PPO hyperparameters: config section [ppo]. Defaults are the CleanRL / Stable-Baselines3
+// consensus in DESIGN.md ("PPO reference"); any departure is a config key.
+#include <vector>
+
+namespace erl2d::rl {
+
+struct PpoParams {
+  std::vector<int> hidden = {64, 64};  // hidden layer widths of actor and critic (ppo.hidden)
+  double gamma = 0.99;                 // discount (ppo.gamma)
+  double gae_lambda = 0.95;            // GAE lambda (ppo.gae_lambda)
+  int epochs = 10;                     // passes over the episode per update (ppo.epochs)
+  int minibatch = 64;                  // samples per gradient step (ppo.minibatch)
+  float clip = 0.2f;                   // policy ratio clip (ppo.clip)
+  float value_coef = 0.5f;             // weight of the value loss (ppo.value_coef)
+  float entropy_coef = 0.0f;           // weight of the entropy bonus (ppo.entropy_coef)
+  float max_grad_norm = 0.5f;          // global gradient-norm clip (ppo.max_grad_norm)
+  float learning_rate = 3e-4f;         // Adam step size (ppo.learning_rate)
+  float adam_eps = 1e-5f;              // Adam epsilon (ppo.adam_eps)
+  bool normalize_advantage = true;     // per-minibatch advantage normalisation (ppo.normalize_advantage)
+  bool normalize_observation = true;   // running observation normalisation (ppo.normalize_observation)
+  bool normalize_reward = true;        // reward scaling by the running std of the return (ppo.normalize_reward)
+  float obs_clip = 10.0f;              // clip of normalised observations (ppo.obs_clip)
+  float reward_clip = 10.0f;           // clip of scaled rewards (ppo.reward_clip)
+  float init_log_std = 0.0f;           // initial log standard deviation of the policy (ppo.init_log_std)
+};
+
+// Throws InputError naming the config key of the first value out of range.
+void validate(const PpoParams& p);
+
+}  // namespace erl2d::rl
