@@ -26,7 +26,7 @@ struct Compiler {
   Model model;
   std::vector<MassSum> mass;
 
-  std::string where(int line) const { return located(morph.source.empty() ? "<morphology>" : morph.source, line, ""); }
+  std::string where(int line) const { return located(morph.source.empty() ? "morphology" : morph.source, line, ""); }
 
   // Adds one geom, given in a body whose origin is at `body` (world, MJCF x-z), to link `li`.
   void add_geom(int li, const morph::Geom& g, double bx, double bz) {
