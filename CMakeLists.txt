@@ -25,6 +25,7 @@ pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 option(ERL2D_BUILD_TESTS "Build the test suite" ON)
 
 add_subdirectory(src/core)
+add_subdirectory(src/nn)
 add_subdirectory(src/morph)
 add_subdirectory(src/sim)
 add_subdirectory(src/env)

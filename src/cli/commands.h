@@ -19,12 +19,14 @@ Run setup_simulate(CLI::App& sub);
 Run setup_render(CLI::App& sub);
 Run setup_check(CLI::App& sub);
 Run setup_bench(CLI::App& sub);
+Run setup_train(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
       {"simulate", "Run one episode of a body under scripted actions; print final x, return, hash", setup_simulate},
       {"render", "Draw a body (segments, hinges, motors labelled) as an SVG picture", setup_render},
       {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check},
+      {"train", "Train a controller with PPO on one body; per episode return, final x, learner hash", setup_train},
       {"bench", "Measure the environment step against raw Box2D stepping in the same run", setup_bench},
   };
   return table;

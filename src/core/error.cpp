@@ -7,4 +7,8 @@ std::string located(const std::string& file, int line, const std::string& messag
   return file + ": " + message;
 }
 
+void require_config(bool ok, const char* key, const std::string& what) {
+  if (!ok) throw InputError(std::string("config key ") + key + ": " + what);
+}
+
 }  // namespace erl2d

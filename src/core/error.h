@@ -21,4 +21,7 @@ class RuntimeError : public std::runtime_error {
 // "FILE:LINE: message" (or "FILE: message" when line is 0), the one format for located errors.
 std::string located(const std::string& file, int line, const std::string& message);
 
+// Throws InputError("config key KEY: WHAT") unless ok: the one check of every *Params validate().
+void require_config(bool ok, const char* key, const std::string& what);
+
 }  // namespace erl2d

@@ -6,20 +6,12 @@
 #include "core/error.h"
 
 namespace erl2d::env {
-namespace {
-
-void require(bool ok, const char* key, const std::string& what) {
-  if (!ok) throw InputError(std::string("config key ") + key + ": " + what);
-}
-
-}  // namespace
-
 void validate(const EnvParams& p) {
-  require(p.episode_steps >= 1 && p.episode_steps <= 1000000, "env.episode_steps", "must be in [1, 1000000]; thesis 3000");
-  require(std::isfinite(p.torque_cost) && p.torque_cost >= 0, "env.torque_cost", "must be finite and >= 0; thesis 1e-6");
-  require(std::isfinite(p.velocity_weight), "env.velocity_weight", "must be finite; thesis 1");
-  require(std::isfinite(p.height_weight), "env.height_weight", "must be finite; thesis 1");
-  require(std::isfinite(p.reset_noise) && p.reset_noise >= 0 && p.reset_noise <= 10, "env.reset_noise",
+  require_config(p.episode_steps >= 1 && p.episode_steps <= 1000000, "env.episode_steps", "must be in [1, 1000000]; thesis 3000");
+  require_config(std::isfinite(p.torque_cost) && p.torque_cost >= 0, "env.torque_cost", "must be finite and >= 0; thesis 1e-6");
+  require_config(std::isfinite(p.velocity_weight), "env.velocity_weight", "must be finite; thesis 1");
+  require_config(std::isfinite(p.height_weight), "env.height_weight", "must be finite; thesis 1");
+  require_config(std::isfinite(p.reset_noise) && p.reset_noise >= 0 && p.reset_noise <= 10, "env.reset_noise",
           "must be in [0, 10] rad/s; default 0.1");
 }
 

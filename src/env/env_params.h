@@ -9,6 +9,8 @@ struct EnvParams {
   float velocity_weight = 1.0f; // weight of the torso x velocity in the reward (env.velocity_weight)
   float height_weight = 1.0f;   // weight of the torso height in the reward (env.height_weight)
   float reset_noise = 0.1f;     // initial link angular velocities ~ U(-n, n), rad/s (env.reset_noise)
+  bool observe_torso = false;   // append torso [height, sin a, cos a, vx, vz, omega] to O_t (env.observe_torso);
+                                // off = the thesis observation exactly
 };
 
 // Throws InputError naming the config key of the first value out of range.

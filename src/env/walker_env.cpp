@@ -2,10 +2,13 @@
 
 #include <algorithm>
 
+#include "core/det_math.h"
 #include "core/error.h"
 
 namespace erl2d::env {
 namespace {
+
+constexpr int kTorsoObs = 6;  // height, sin angle, cos angle, vx, vz, omega
 
 // Clips to [-1, 1]; NaN becomes 0, so a broken policy cannot poison the physics.
 float clip_action(float a) {
@@ -19,8 +22,8 @@ float clip_action(float a) {
 WalkerEnv::WalkerEnv(const sim::Model& model, const EnvParams& params)
     : model_(model),
       params_(params),
-      obs_dim_(2 * static_cast<int>(model.joints.size()) + static_cast<int>(model.motors.size())),
-      act_dim_(static_cast<int>(model.motors.size())) {
+      act_dim_(static_cast<int>(model.motors.size())),
+      obs_dim_(2 * static_cast<int>(model.joints.size()) + act_dim_ + (params.observe_torso ? kTorsoObs : 0)) {
   validate(params_);
   if (act_dim_ == 0) throw InputError("the morphology has no motors: the walker task needs at least one");
   obs_.assign(obs_dim_, 0.0f);
@@ -68,6 +71,15 @@ void WalkerEnv::observe() {
     obs_[nj + j] = world_->joint_speed(j);
   }
   std::copy(prev_action_.begin(), prev_action_.end(), obs_.begin() + 2 * nj);
+  if (params_.observe_torso) {
+    const sim::LinkState torso = world_->link_state(0);
+    float* o = obs_.data() + 2 * nj + act_dim_;
+    o[0] = torso.y;
+    det::sincos(torso.angle, &o[1], &o[2]);
+    o[3] = torso.vx;
+    o[4] = torso.vy;
+    o[5] = torso.omega;
+  }
 }
 
 }  // namespace erl2d::env

@@ -3,6 +3,7 @@
 // Step; the RNG is passed in).
 //
 //   observation O_t = [q (joint angles, rad), dq/dt (rad/s), A_{t-1} (previous action)]
+//                     and, with env.observe_torso, [height, sin angle, cos angle, vx, vz, omega]
 //   action      a_i in [-1, 1] per motor (clipped), target speed a_i * sim.max_motor_speed
 //   reward      r_t = v_x - torque_cost * |u_t|^2 + p_z   (weights configurable)
 //   episode     env.episode_steps steps, never terminated early (time-limit truncation)
@@ -27,7 +28,7 @@ class WalkerEnv {
  public:
   WalkerEnv(const sim::Model& model, const EnvParams& params);
 
-  int obs_dim() const { return obs_dim_; }   // 2 * hinges + motors
+  int obs_dim() const { return obs_dim_; }   // 2 * hinges + motors (+ 6 with env.observe_torso)
   int act_dim() const { return act_dim_; }   // motors
 
   // Rebuilds the world at rest, applies reset noise from `rng`, returns the first observation.
@@ -46,7 +47,7 @@ class WalkerEnv {
   void observe();
   const sim::Model& model_;
   EnvParams params_;
-  int obs_dim_, act_dim_;
+  int act_dim_, obs_dim_;
   std::unique_ptr<sim::World> world_;
   std::vector<float> obs_;
   std::vector<float> prev_action_;

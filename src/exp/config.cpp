@@ -1,6 +1,7 @@
 #include "exp/config.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 #include <set>
@@ -42,6 +43,26 @@ class Section {
       if (!v || v->get() < INT32_MIN || v->get() > INT32_MAX)
         throw InputError(at(*n, fmt::format("config key {}.{} must be an integer", name_, key)));
       out = static_cast<int>(v->get());
+    }
+  }
+  void read(const char* key, bool& out) {
+    if (const toml::node* n = find(key)) {
+      if (auto v = n->value_exact<bool>()) out = *v;
+      else throw InputError(at(*n, fmt::format("config key {}.{} must be true or false", name_, key)));
+    }
+  }
+  void read(const char* key, std::vector<int>& out) {
+    if (const toml::node* n = find(key)) {
+      const toml::array* a = n->as_array();
+      if (!a) throw InputError(at(*n, fmt::format("config key {}.{} must be an array of integers", name_, key)));
+      std::vector<int> v;
+      for (const toml::node& e : *a) {
+        const auto* i = e.as_integer();
+        if (!i || i->get() < INT32_MIN || i->get() > INT32_MAX)
+          throw InputError(at(e, fmt::format("config key {}.{} must be an array of integers", name_, key)));
+        v.push_back(static_cast<int>(i->get()));
+      }
+      out = std::move(v);
     }
   }
   void read(const char* key, std::size_t& out) {
@@ -94,9 +115,9 @@ Config parse_config(std::string_view text, const std::string& source) {
   }
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "sim" && key != "env" && key != "morph")
+    if (key != "sim" && key != "env" && key != "ppo" && key != "morph")
       throw InputError(located(source, static_cast<int>(v.source().begin.line),
-                               fmt::format("unknown config section or key '{}' (known: sim, env, morph)", key)));
+                               fmt::format("unknown config section or key '{}' (known: sim, env, ppo, morph)", key)));
   }
   Config c;
   Section sim(root, "sim", source);
@@ -115,7 +136,27 @@ Config parse_config(std::string_view text, const std::string& source) {
   env.read("velocity_weight", c.env.velocity_weight);
   env.read("height_weight", c.env.height_weight);
   env.read("reset_noise", c.env.reset_noise);
+  env.read("observe_torso", c.env.observe_torso);
   env.finish();
+  Section ppo(root, "ppo", source);
+  ppo.read("hidden", c.ppo.hidden);
+  ppo.read("gamma", c.ppo.gamma);
+  ppo.read("gae_lambda", c.ppo.gae_lambda);
+  ppo.read("epochs", c.ppo.epochs);
+  ppo.read("minibatch", c.ppo.minibatch);
+  ppo.read("clip", c.ppo.clip);
+  ppo.read("value_coef", c.ppo.value_coef);
+  ppo.read("entropy_coef", c.ppo.entropy_coef);
+  ppo.read("max_grad_norm", c.ppo.max_grad_norm);
+  ppo.read("learning_rate", c.ppo.learning_rate);
+  ppo.read("adam_eps", c.ppo.adam_eps);
+  ppo.read("normalize_advantage", c.ppo.normalize_advantage);
+  ppo.read("normalize_observation", c.ppo.normalize_observation);
+  ppo.read("normalize_reward", c.ppo.normalize_reward);
+  ppo.read("obs_clip", c.ppo.obs_clip);
+  ppo.read("reward_clip", c.ppo.reward_clip);
+  ppo.read("init_log_std", c.ppo.init_log_std);
+  ppo.finish();
   Section morph(root, "morph", source);
   morph.read("max_segments", c.morph.max_segments);
   morph.read("max_file_bytes", c.morph.max_file_bytes);
@@ -123,6 +164,7 @@ Config parse_config(std::string_view text, const std::string& source) {
   with_source(source, [&] {
     sim::validate(c.sim);
     env::validate(c.env);
+    rl::validate(c.ppo);
     if (c.morph.max_segments < 1 || c.morph.max_segments > 4096)
       throw InputError("config key morph.max_segments: must be in [1, 4096]; default 64");
   });
@@ -143,14 +185,22 @@ Config load_config(const std::string& path) {
 
 std::string to_toml(const Config& c) {
   // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
+  const rl::PpoParams& p = c.ppo;
+  const std::string ppo = fmt::format(
+      "[ppo]\nhidden = [{}]\ngamma = {}\ngae_lambda = {}\nepochs = {}\nminibatch = {}\nclip = {}\nvalue_coef = {}\n"
+      "entropy_coef = {}\nmax_grad_norm = {}\nlearning_rate = {}\nadam_eps = {}\nnormalize_advantage = {}\n"
+      "normalize_observation = {}\nnormalize_reward = {}\nobs_clip = {}\nreward_clip = {}\ninit_log_std = {}\n\n",
+      fmt::join(p.hidden, ", "), p.gamma, p.gae_lambda, p.epochs, p.minibatch, p.clip, p.value_coef, p.entropy_coef,
+      p.max_grad_norm, p.learning_rate, p.adam_eps, p.normalize_advantage, p.normalize_observation, p.normalize_reward,
+      p.obs_clip, p.reward_clip, p.init_log_std);
   return fmt::format(
       "[sim]\ndt = {}\nvelocity_iterations = {}\nposition_iterations = {}\ngravity = {}\nplanar_depth = {}\n"
       "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
-      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\n\n"
-      "[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
+      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n\n"
+      "{}[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
       c.sim.dt, c.sim.velocity_iterations, c.sim.position_iterations, c.sim.gravity, c.sim.planar_depth,
       c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
-      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.morph.max_segments,
+      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, ppo, c.morph.max_segments,
       c.morph.max_file_bytes);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The run configuration: one TOML file, sections [sim], [env], [morph]. Every key has a
+// The run configuration: one TOML file, sections [sim], [env], [ppo], [morph]. Every key has a
 // default (the struct initialisers), so an empty file is a valid config; an unknown key, a
 // wrong type or an out-of-range value is refused with FILE:LINE and the key's name.
 #include <string>
@@ -7,6 +7,7 @@
 
 #include "env/env_params.h"
 #include "morph/morphology.h"
+#include "rl/ppo_params.h"
 #include "sim/sim_params.h"
 
 namespace erl2d::exp {
@@ -14,6 +15,7 @@ namespace erl2d::exp {
 struct Config {
   sim::SimParams sim;        // [sim]
   env::EnvParams env;        // [env]
+  rl::PpoParams ppo;         // [ppo]
   morph::MorphLimits morph;  // [morph]
 };
 

@@ -1,0 +1,25 @@
+#pragma once
+// One PPO episode of a learner on its body: roll out env.episode_steps steps, then update.
+// This is the unit of work of every experiment (ERL evaluations, RL-only, `erl2d train`).
+#include <cstdint>
+
+#include "env/walker_env.h"
+#include "rl/ppo_learner.h"
+
+namespace erl2d::exp {
+
+struct EpisodeRecord {
+  std::uint64_t episode = 0;       // index of this episode in the learner's life (0-based)
+  double episode_return = 0;       // sum of unscaled rewards, summed in double in step order
+  float final_x = 0;               // torso x after the last step, m (the fitness)
+  std::uint64_t learner_hash = 0;  // hash of the whole learner state after the update
+  rl::UpdateStats update;          // what the PPO update did
+};
+
+// Resets env with `reset_rng`, runs one episode with learner acting and learning.
+EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng);
+
+// The streams of a fresh learner for (seed, indices...): init, actions, minibatches.
+rl::LearnerSeeds learner_seeds(std::uint64_t seed, std::initializer_list<std::uint64_t> indices);
+
+}  // namespace erl2d::exp
