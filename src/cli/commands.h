@@ -27,7 +27,7 @@ inline const std::vector<Command>& command_table() {
       {"render", "Draw a body (segments, hinges, motors labelled) as an SVG picture", setup_render},
       {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check},
       {"train", "Train a controller with PPO on one body; per episode return, final x, learner hash", setup_train},
-      {"bench", "Measure the environment step against raw Box2D stepping in the same run", setup_bench},
+      {"bench", "Speed: env step vs raw Box2D, PPO update and inference vs the PyTorch anchor, in one run", setup_bench},
   };
   return table;
 }

@@ -41,8 +41,24 @@ TEST_CASE("simulate under qemu -cpu Nehalem prints the same hash", "[cli][determ
   CHECK(json_field(emulated.output, "hash") == json_field(native.output, "hash"));
 }
 
+TEST_CASE("train prints the same learner hashes twice, under the mask and under qemu", "[cli][determinism][train]") {
+  const std::string train = "train morphologies/antwalker.xml --episodes 3 --seed 1 --json";
+  const auto a = run_cli(train), b = run_cli(train), masked = run_cli(train, kMask);
+  INFO(a.output);
+  REQUIRE(a.code == 0);
+  const std::string hash = json_field(a.output, "final_learner_hash");
+  WARN("train antwalker 3 episodes seed 1: final learner hash " << hash);
+  CHECK(hash.size() == 16);
+  CHECK(b.output == a.output);
+  CHECK(masked.output == a.output);
+  if (std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0) {
+    const auto emulated = run_cli(train, "qemu-x86_64 -cpu Nehalem");
+    CHECK(emulated.output == a.output);
+  }
+}
+
 TEST_CASE("every subcommand answers --help", "[cli]") {
-  for (const char* sub : {"simulate", "render", "check", "bench"}) {
+  for (const char* sub : {"simulate", "render", "check", "bench", "train"}) {
     const auto r = run_cli(std::string(sub) + " --help");
     INFO(sub << ": " << r.output);
     CHECK(r.code == 0);

@@ -150,10 +150,10 @@ TEST_CASE("training updates are deterministic", "[nn][policy]") {
 
 TEST_CASE("policy hashes are pinned (goldens)", "[nn][policy][golden]") {
   // These pin the whole nn numerics: Philox + Box-Muller, Householder QR, the affine kernel,
-  // SLEEF tanh, Eigen's GEMM at fixed blocking, Adam, clipping. They must be the same on every
+  // the rational tanh, Eigen's GEMM at fixed blocking, Adam, clipping. They must be the same on every
   // x86-64 machine and may change only with a deliberate, documented change of numerics.
   GaussianPolicy p = make(2024, 1);
   CHECK(erl2d::hex64(p.hash()) == "86fd8c481348d85f");  // after init
   train(p, 3);
-  CHECK(erl2d::hex64(p.hash()) == "2699af19cff34dd4");  // after 3 updates
+  CHECK(erl2d::hex64(p.hash()) == "aa285de783a1bbb9");  // after 3 updates
 }
