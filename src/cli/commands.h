@@ -20,12 +20,16 @@ Run setup_render(CLI::App& sub);
 Run setup_check(CLI::App& sub);
 Run setup_bench(CLI::App& sub);
 Run setup_train(CLI::App& sub);
+Run setup_run(CLI::App& sub);
+Run setup_report(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
       {"simulate", "Run one episode of a body under scripted actions; print final x, return, hash", setup_simulate},
       {"render", "Draw a body (segments, hinges, motors labelled) as an SVG picture", setup_render},
       {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check},
+      {"run", "Run ERL or RL-only trials from a config; writes generations.csv, bodies, manifest per trial", setup_run},
+      {"report", "Aggregate trials into Table 2.1 (Markdown) and Figure 2.3 (SVG)", setup_report},
       {"train", "Train a controller with PPO on one body; per episode return, final x, learner hash", setup_train},
       {"bench", "Speed: env step vs raw Box2D, PPO update and inference vs the PyTorch anchor, in one run", setup_bench},
   };

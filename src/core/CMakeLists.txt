@@ -2,6 +2,12 @@
 # Depends on nothing else of erl2d.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 string(JOIN " " ERL2D_FINGERPRINT_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} ${ERL2D_DETERMINISM_FLAGS})
+# The commit at configure time (reconfigure to refresh it); "unknown" outside a git checkout.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE ERL2D_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR ERL2D_GIT_COMMIT STREQUAL "")
+  set(ERL2D_GIT_COMMIT "unknown")
+endif()
 configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
 
 add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp)

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/hash.h"
 
 namespace erl2d::exp {
 namespace {
@@ -43,6 +45,12 @@ class Section {
       if (!v || v->get() < INT32_MIN || v->get() > INT32_MAX)
         throw InputError(at(*n, fmt::format("config key {}.{} must be an integer", name_, key)));
       out = static_cast<int>(v->get());
+    }
+  }
+  void read(const char* key, std::string& out) {
+    if (const toml::node* n = find(key)) {
+      if (auto v = n->value_exact<std::string>()) out = *v;
+      else throw InputError(at(*n, fmt::format("config key {}.{} must be a string", name_, key)));
     }
   }
   void read(const char* key, bool& out) {
@@ -115,11 +123,23 @@ Config parse_config(std::string_view text, const std::string& source) {
   }
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "sim" && key != "env" && key != "ppo" && key != "morph")
-      throw InputError(located(source, static_cast<int>(v.source().begin.line),
-                               fmt::format("unknown config section or key '{}' (known: sim, env, ppo, morph)", key)));
+    if (key != "experiment" && key != "sim" && key != "env" && key != "ppo" && key != "morph")
+      throw InputError(located(
+          source, static_cast<int>(v.source().begin.line),
+          fmt::format("unknown config section or key '{}' (known: experiment, sim, env, ppo, morph)", key)));
   }
   Config c;
+  c.experiment.base_dir = std::filesystem::path(source).parent_path().string();
+  Section ex(root, "experiment", source);
+  ex.read("method", c.experiment.method);
+  ex.read("generations", c.experiment.generations);
+  ex.read("population", c.experiment.population);
+  ex.read("episodes_per_generation", c.experiment.episodes_per_generation);
+  ex.read("morphology", c.experiment.morphology);
+  ex.read("seeds", c.experiment.seeds);
+  ex.read("selection", c.experiment.selection);
+  ex.read("mutation", c.experiment.mutation);
+  ex.finish();
   Section sim(root, "sim", source);
   sim.read("dt", c.sim.dt);
   sim.read("velocity_iterations", c.sim.velocity_iterations);
@@ -162,6 +182,7 @@ Config parse_config(std::string_view text, const std::string& source) {
   morph.read("max_file_bytes", c.morph.max_file_bytes);
   morph.finish();
   with_source(source, [&] {
+    validate(c.experiment);
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);
@@ -183,6 +204,20 @@ Config load_config(const std::string& path) {
   return parse_config(text, path);
 }
 
+namespace {
+
+// A TOML basic string: quotes and backslashes escaped (paths and names are the only strings).
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 std::string to_toml(const Config& c) {
   // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
   const rl::PpoParams& p = c.ppo;
@@ -193,7 +228,13 @@ std::string to_toml(const Config& c) {
       fmt::join(p.hidden, ", "), p.gamma, p.gae_lambda, p.epochs, p.minibatch, p.clip, p.value_coef, p.entropy_coef,
       p.max_grad_norm, p.learning_rate, p.adam_eps, p.normalize_advantage, p.normalize_observation, p.normalize_reward,
       p.obs_clip, p.reward_clip, p.init_log_std);
-  return fmt::format(
+  const ExperimentParams& e = c.experiment;
+  const std::string experiment = fmt::format(
+      "[experiment]\nmethod = {}\ngenerations = {}\npopulation = {}\nepisodes_per_generation = {}\n"
+      "morphology = {}\nseeds = {}\nselection = {}\nmutation = {}\n\n",
+      quoted(e.method), e.generations, e.population, e.episodes_per_generation, quoted(e.morphology),
+      quoted(e.seeds), quoted(e.selection), quoted(e.mutation));
+  return experiment + fmt::format(
       "[sim]\ndt = {}\nvelocity_iterations = {}\nposition_iterations = {}\ngravity = {}\nplanar_depth = {}\n"
       "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
       "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n\n"
@@ -202,6 +243,12 @@ std::string to_toml(const Config& c) {
       c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
       c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, ppo, c.morph.max_segments,
       c.morph.max_file_bytes);
+}
+
+std::uint64_t config_hash(const Config& c) {
+  Hasher h;
+  h.str(to_toml(c));
+  return h.value();
 }
 
 }  // namespace erl2d::exp

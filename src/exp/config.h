@@ -1,11 +1,12 @@
 #pragma once
-// The run configuration: one TOML file, sections [sim], [env], [ppo], [morph]. Every key has a
+// The run configuration: one TOML file, sections [experiment], [sim], [env], [ppo], [morph]. Every key has a
 // default (the struct initialisers), so an empty file is a valid config; an unknown key, a
 // wrong type or an out-of-range value is refused with FILE:LINE and the key's name.
 #include <string>
 #include <string_view>
 
 #include "env/env_params.h"
+#include "exp/experiment_params.h"
 #include "morph/morphology.h"
 #include "rl/ppo_params.h"
 #include "sim/sim_params.h"
@@ -13,6 +14,7 @@
 namespace erl2d::exp {
 
 struct Config {
+  ExperimentParams experiment;  // [experiment]
   sim::SimParams sim;        // [sim]
   env::EnvParams env;        // [env]
   rl::PpoParams ppo;         // [ppo]
@@ -23,7 +25,11 @@ struct Config {
 Config load_config(const std::string& path);
 // Same, from text; `source` names it in messages.
 Config parse_config(std::string_view text, const std::string& source);
-// The resolved config as TOML text with every key, in a fixed order (for manifests).
+// The resolved config as TOML text with every key, in a fixed order (for run folders). Paths
+// are written as the file states them, so the text (and config_hash) is the same on every
+// machine and in every checkout folder.
 std::string to_toml(const Config& c);
+// Hash of to_toml(c): identifies a config in manifests, snapshots and goldens.
+std::uint64_t config_hash(const Config& c);
 
 }  // namespace erl2d::exp

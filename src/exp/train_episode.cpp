@@ -7,7 +7,7 @@ namespace erl2d::exp {
 EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng) {
   require_default_fp_env("PPO episode");
   EpisodeRecord rec;
-  rec.episode = learner.state().episodes;
+  rec.episode = learner.episodes();
   env.Reset(reset_rng);
   learner.begin_episode();
   bool done = false;

@@ -61,6 +61,7 @@ class PpoLearner {
   // no normaliser update.
   std::span<const float> act_deterministic(std::span<const float> obs);
 
+  std::uint64_t episodes() const { return episodes_; }  // completed episodes (updates)
   LearnerState state() const;
   std::uint64_t hash() const { return hash_learner_state(state()); }
   const nn::GaussianPolicy& policy() const { return policy_; }

@@ -53,7 +53,7 @@ std::string render_pose_svg(const sim::Model& model, std::span<const sim::LinkSt
   out += fmt::format("<line x1=\"0\" y1=\"{0:.1f}\" x2=\"{1:.1f}\" y2=\"{0:.1f}\" stroke=\"#555\" stroke-width=\"3\"/>\n", Y(0), w);
   for (float gx = std::ceil(x0); gx <= x1; gx += 1.0f)
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"#555\">x={:.0f} m</text>\n", X(gx),
-                       Y(0) + 16, gx);
+                       Y(0) + 16, gx + 0.0f);  // + 0.0f turns -0 into 0
 
   for (std::size_t l = 0; l < model.links.size(); ++l) {
     const char* colour = kLinkColours[l % std::size(kLinkColours)];

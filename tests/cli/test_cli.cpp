@@ -58,7 +58,7 @@ TEST_CASE("train prints the same learner hashes twice, under the mask and under 
 }
 
 TEST_CASE("every subcommand answers --help", "[cli]") {
-  for (const char* sub : {"simulate", "render", "check", "bench", "train"}) {
+  for (const char* sub : {"simulate", "render", "check", "bench", "train", "run", "report"}) {
     const auto r = run_cli(std::string(sub) + " --help");
     INFO(sub << ": " << r.output);
     CHECK(r.code == 0);

@@ -1,0 +1,14 @@
+# evo: population members, selection (AFPO) and mutation operators, the generation step.
+# Depends on morph and core only: fitness arrives from outside (exp evaluates).
+add_library(erl2d_evo STATIC
+  body_sites.cpp
+  segment_geometry.cpp
+  add_segment.cpp
+  remove_segment.cpp
+  add_remove_segment.cpp
+  afpo_selection.cpp
+  keep_best_half_selection.cpp
+  registry.cpp
+  generation.cpp)
+target_link_libraries(erl2d_evo PUBLIC erl2d_morph erl2d_core)
+erl2d_deterministic(erl2d_evo)

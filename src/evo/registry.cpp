@@ -1,0 +1,64 @@
+#include "evo/registry.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/error.h"
+#include "evo/add_remove_segment.h"
+#include "evo/afpo_selection.h"
+#include "evo/keep_best_half_selection.h"
+
+namespace erl2d::evo {
+
+namespace {
+
+struct SelectionEntry {
+  const char* name;                       // value of experiment.selection
+  std::unique_ptr<Selection> (*make)();   // factory, defined in the operator's own file
+};
+
+struct MutationEntry {
+  const char* name;                       // value of experiment.mutation
+  std::unique_ptr<Mutation> (*make)();    // factory, defined in the operator's own file
+};
+
+// One line per operator, in the order names are listed. Never rename one: configs name them.
+constexpr SelectionEntry kSelections[] = {
+    {"afpo", make_afpo_selection},
+    {"keep-best-half", make_keep_best_half_selection},
+};
+
+constexpr MutationEntry kMutations[] = {
+    {"add-remove-segment", make_add_remove_segment},
+};
+
+template <class Entry, std::size_t N>
+std::vector<std::string> names(const Entry (&table)[N]) {
+  std::vector<std::string> out;
+  for (const Entry& e : table) out.emplace_back(e.name);
+  return out;
+}
+
+template <class Entry, std::size_t N>
+auto make(const Entry (&table)[N], const std::string& name, const char* key, const char* kind) {
+  for (const Entry& e : table)
+    if (name == e.name) return e.make();
+  require_config(false, key, fmt::format("unknown {} '{}'; known {}s: {}", kind, name, kind,
+                                         fmt::join(names(table), ", ")));
+  return decltype(table[0].make()){};  // not reached: require_config(false, ...) throws
+}
+
+}  // namespace
+
+std::unique_ptr<Selection> make_selection(const std::string& name) {
+  return make(kSelections, name, "experiment.selection", "selection");
+}
+
+std::unique_ptr<Mutation> make_mutation(const std::string& name) {
+  return make(kMutations, name, "experiment.mutation", "mutation");
+}
+
+std::vector<std::string> selection_names() { return names(kSelections); }
+std::vector<std::string> mutation_names() { return names(kMutations); }
+
+}  // namespace erl2d::evo

@@ -1,0 +1,23 @@
+#pragma once
+// Selection and mutation operators by name. Each operator lives in its own .cpp file and has one
+// registration line in registry.cpp (docs/evolution.md, "Adding an operator").
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evo/mutation.h"
+#include "evo/selection.h"
+
+namespace erl2d::evo {
+
+// The selection registered as name; an unknown name throws erl2d::InputError naming the config
+// key experiment.selection and listing the known names.
+std::unique_ptr<Selection> make_selection(const std::string& name);
+// The mutation registered as name; unknown -> InputError naming experiment.mutation.
+std::unique_ptr<Mutation> make_mutation(const std::string& name);
+
+// The registered names, in registration order.
+std::vector<std::string> selection_names();
+std::vector<std::string> mutation_names();
+
+}  // namespace erl2d::evo

@@ -1,0 +1,63 @@
+#pragma once
+// Evaluating individuals: the unit of parallel work, and the one interface that dispatches it.
+//
+// A task is plain data (body, learner state or none, seeds, episode count) and its result is
+// plain data, so a dispatcher may run tasks on threads here or ship them to other processes
+// (MPI ranks) without touching evo or rl. Results are written to the task's index, never in
+// completion order, and every task uses only its own streams: results never depend on how many
+// workers run them or in which order they finish.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "exp/config.h"
+#include "exp/train_episode.h"
+#include "morph/morphology.h"
+#include "rl/learner_state.h"
+
+namespace erl2d::exp {
+
+struct EvaluationTask {
+  std::uint64_t trial_seed = 0;              // the trial's seed: every stream is keyed by it
+  std::uint64_t individual = 0;              // individual id: keys its learner and episode streams
+  morph::Morphology morphology;              // the body
+  std::optional<rl::LearnerState> learner;   // the controller so far; none = a fresh one
+  int episodes = 0;                          // PPO episodes to run
+};
+
+struct EvaluationResult {
+  rl::LearnerState learner;                  // the controller after the episodes
+  std::vector<EpisodeRecord> episodes;       // one record per episode, in order
+};
+
+// Called after every finished episode (from worker threads; implementations must be
+// thread-safe): task index and episode index within the task.
+using EpisodeProgress = std::function<void(std::size_t task, int episode)>;
+
+// Runs one task start to finish on the calling thread (what every dispatcher calls).
+EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std::size_t task_index,
+                          const EpisodeProgress& progress);
+
+class EvaluationDispatcher {
+ public:
+  virtual ~EvaluationDispatcher() = default;
+  // Result i belongs to task i.
+  virtual std::vector<EvaluationResult> evaluate_all(const std::vector<EvaluationTask>& tasks, const Config& config,
+                                                     const EpisodeProgress& progress) = 0;
+};
+
+// Threads on this machine. Workers take the next unstarted task from a shared counter, so all
+// cores stay busy when the task count is not a multiple of the thread count (a worker that
+// finishes early takes the next task; only the last tasks can leave a worker idle).
+class ThreadDispatcher : public EvaluationDispatcher {
+ public:
+  explicit ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {}
+  std::vector<EvaluationResult> evaluate_all(const std::vector<EvaluationTask>& tasks, const Config& config,
+                                             const EpisodeProgress& progress) override;
+
+ private:
+  int threads_;
+};
+
+}  // namespace erl2d::exp

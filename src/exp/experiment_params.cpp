@@ -1,0 +1,31 @@
+#include "exp/experiment_params.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace erl2d::exp {
+namespace {
+
+std::string resolve(const std::string& base, const std::string& p) {
+  const std::filesystem::path path(p);
+  if (path.is_absolute() || base.empty()) return path.lexically_normal().string();
+  return (std::filesystem::path(base) / path).lexically_normal().string();
+}
+
+}  // namespace
+
+std::string ExperimentParams::morphology_path() const { return resolve(base_dir, morphology); }
+std::string ExperimentParams::seeds_path() const { return resolve(base_dir, seeds); }
+
+void validate(const ExperimentParams& p) {
+  require_config(p.method == "erl" || p.method == "rl-only", "experiment.method", "must be \"erl\" or \"rl-only\"");
+  require_config(p.generations >= 1 && p.generations <= 100000, "experiment.generations", "must be in [1, 100000]; thesis 50");
+  require_config(p.population >= 1 && p.population <= 10000, "experiment.population", "must be in [1, 10000]; thesis 10");
+  require_config(p.episodes_per_generation >= 1 && p.episodes_per_generation <= 100000,
+                 "experiment.episodes_per_generation", "must be in [1, 100000]; thesis 10");
+  require_config(!p.morphology.empty(), "experiment.morphology", "must name a morphology file");
+  require_config(!p.seeds.empty(), "experiment.seeds", "must name a seed list file");
+}
+
+}  // namespace erl2d::exp

@@ -1,0 +1,25 @@
+#pragma once
+// What experiment a run performs: config section [experiment]. Defaults are the thesis' ERL.
+#include <string>
+
+namespace erl2d::exp {
+
+struct ExperimentParams {
+  std::string method = "erl";             // "erl" (evolution + PPO) or "rl-only" (PPO on the fixed body)
+  int generations = 50;                   // ERL generations; RL-only: blocks of episodes_per_generation episodes
+  int population = 10;                    // individuals evaluated per generation
+  int episodes_per_generation = 10;       // PPO episodes per evaluation (thesis: 10 of 3000 steps)
+  std::string morphology = "../morphologies/antwalker.xml";  // initial body, relative to the config file
+  std::string seeds = "../seeds/thesis.txt";                 // trial seeds, one per line, relative to the config file
+  std::string selection = "afpo";         // selection operator by name (evo registry)
+  std::string mutation = "add-remove-segment";  // mutation operator by name (evo registry)
+  std::string base_dir;                   // folder of the config file: where relative paths start (not a key)
+
+  std::string morphology_path() const;    // morphology resolved against base_dir
+  std::string seeds_path() const;         // seeds resolved against base_dir
+};
+
+// Throws InputError naming the config key of the first value out of range.
+void validate(const ExperimentParams& p);
+
+}  // namespace erl2d::exp

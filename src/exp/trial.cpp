@@ -1,0 +1,133 @@
+#include "exp/trial.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "core/build_info.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "evo/generation.h"
+#include "evo/registry.h"
+#include "morph/mjcf_reader.h"
+#include "morph/mjcf_writer.h"
+
+namespace erl2d::exp {
+namespace {
+
+std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies/ind_{:04}.xml", id); }
+
+std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
+  return fmt::format(
+      "{{\n  \"erl2d_version\": \"{}\",\n  \"git_commit\": \"{}\",\n  \"compiler\": \"{}\",\n  \"build_type\": \"{}\",\n"
+      "  \"flags\": \"{}\",\n  \"box2d\": \"{}\",\n  \"eigen\": \"{}\",\n  \"sleef\": \"{}\",\n  \"method\": \"{}\",\n"
+      "  \"trial\": {},\n  \"seed\": \"{:016x}\",\n  \"config_hash\": \"{}\",\n  \"generations\": {},\n"
+      "  \"population\": {},\n  \"generations_done\": {},\n  \"complete\": {}\n}}\n",
+      build::kVersion, build::kGitCommit, build::kCompiler, build::kBuildType, build::kFlags, build::kBox2d,
+      build::kEigen, build::kSleef, c.experiment.method, trial, seed, hex64(config_hash(c)), c.experiment.generations,
+      c.experiment.population, generations_done, complete);
+}
+
+// Best of a generation: highest fitness, NaN lowest, ties to the lower id.
+std::size_t best_index(const std::vector<evo::Individual>& pop) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < pop.size(); ++i) {
+    const double f = pop[i].fitness, b = pop[best].fitness;
+    if (std::isnan(b) ? !std::isnan(f) : (f > b || (f == b && pop[i].id < pop[best].id))) best = i;
+  }
+  return best;
+}
+
+}  // namespace
+
+TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, const std::string& dir,
+                       EvaluationDispatcher& dispatcher, const TrialProgressFn& progress) {
+  const ExperimentParams& ex = config.experiment;
+  const bool erl = ex.method == "erl";
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "morphologies", ec);
+  fs::create_directories(fs::path(dir) / "best", ec);
+  if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
+  auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
+
+  const auto selection = evo::make_selection(ex.selection);
+  const auto mutation = evo::make_mutation(ex.mutation);
+  morph::Morphology base = morph::read_morphology(ex.morphology_path(), config.morph);
+  base.source.clear();
+
+  write_file_atomically(path("config.toml"), to_toml(config));
+  write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, 0, false));
+
+  std::vector<evo::Individual> pop(static_cast<std::size_t>(ex.population));
+  std::uint64_t next_id = 0;
+  for (evo::Individual& ind : pop) {
+    ind.id = next_id++;
+    ind.morphology = base;
+    save_morphology(ind.morphology, path(morphology_file(ind.id)));
+  }
+  std::map<std::uint64_t, rl::LearnerState> learners;  // controllers of the living individuals, by id
+
+  std::string csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
+                    "morphology_hash,learner_hash\n";
+  std::atomic<std::size_t> episodes_done{0};
+  const std::size_t episodes_total =
+      static_cast<std::size_t>(ex.generations) * ex.population * ex.episodes_per_generation;
+  TrialSummary summary;
+  for (int g = 0; g < ex.generations; ++g) {
+    std::vector<EvaluationTask> tasks(pop.size());
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      tasks[i].trial_seed = seed;
+      tasks[i].individual = pop[i].id;
+      tasks[i].morphology = pop[i].morphology;
+      if (auto it = learners.find(pop[i].id); it != learners.end()) tasks[i].learner = it->second;
+      tasks[i].episodes = ex.episodes_per_generation;
+    }
+    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t, int) {
+      const std::size_t done = ++episodes_done;
+      if (progress) progress(TrialProgress{trial, g, ex.generations, done, episodes_total});
+    });
+
+    std::map<std::uint64_t, rl::LearnerState> next_learners;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      const EpisodeRecord& last = results[i].episodes.back();
+      pop[i].fitness = last.final_x;
+      next_learners[pop[i].id] = results[i].learner;
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", g, pop[i].id, pop[i].parent_id, pop[i].age,
+                         morph::count_segments(pop[i].morphology.root), pop[i].morphology.motors.size(),
+                         last.final_x, last.episode_return, morphology_file(pop[i].id),
+                         hex64(morph::morphology_hash(pop[i].morphology)), hex64(last.learner_hash));
+    }
+    learners = std::move(next_learners);
+    const std::size_t b = best_index(pop);
+    save_morphology(pop[b].morphology, path(fmt::format("best/gen_{:03}.xml", g)));
+    write_file_atomically(path("generations.csv"), csv);
+    summary.generations = g + 1;
+    summary.best_fitness = pop[b].fitness;
+    summary.best_return = results[b].episodes.back().episode_return;
+    summary.best_segments = morph::count_segments(pop[b].morphology.root);
+
+    if (g + 1 == ex.generations) break;
+    if (!erl) {  // RL-only: the same individuals train on; a block is a "generation"
+      for (evo::Individual& ind : pop) ++ind.age;
+      write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, g + 1, false));
+      continue;
+    }
+    Stream selection_rng(seed, Purpose::kSelection, {static_cast<std::uint64_t>(g)});
+    const Stream mutation_base(seed, Purpose::kMutation, {static_cast<std::uint64_t>(g)});
+    const evo::GenerationStep step = evo::next_generation(pop, pop.size(), *selection, *mutation, selection_rng,
+                                                          mutation_base, next_id, config.morph);
+    for (const evo::Offspring& o : step.offspring)
+      save_morphology(o.child.morphology, path(morphology_file(o.child.id)));
+    pop = evo::apply(pop, step);
+    write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, g + 1, false));
+  }
+  write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, summary.generations, true));
+  return summary;
+}
+
+}  // namespace erl2d::exp

@@ -1,0 +1,42 @@
+#pragma once
+// One trial of an experiment (ERL or RL-only) from its seed to its trial folder:
+//
+//   trial_KK/config.toml        the resolved config
+//   trial_KK/manifest.json      erl2d version, git commit, compiler, flags, libraries, seed, config hash
+//   trial_KK/generations.csv    one row per individual per generation (docs/experiments.md)
+//   trial_KK/morphologies/      every individual's body, ind_NNNN.xml, written when it is created
+//   trial_KK/best/gen_GGG.xml   the best body of each generation
+//
+// Files are rewritten atomically after every generation, so an interrupted trial leaves the
+// generations it finished.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "exp/config.h"
+#include "exp/evaluation.h"
+
+namespace erl2d::exp {
+
+// What a progress display needs (called from worker threads, serialised by the caller).
+struct TrialProgress {
+  int trial = 0;                 // trial index
+  int generation = 0;            // generation being evaluated
+  int generations = 0;           // planned generations
+  std::size_t episodes_done = 0; // episodes finished in this trial so far
+  std::size_t episodes_total = 0;// episodes the whole trial runs
+};
+using TrialProgressFn = std::function<void(const TrialProgress&)>;
+
+struct TrialSummary {
+  int generations = 0;           // generations completed
+  double best_fitness = 0;       // best fitness of the last generation, m
+  double best_return = 0;        // its last-episode return
+  int best_segments = 0;         // its body size
+};
+
+// Runs trial `trial` (seed = seeds[trial]) into folder `dir` (created).
+TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, const std::string& dir,
+                       EvaluationDispatcher& dispatcher, const TrialProgressFn& progress);
+
+}  // namespace erl2d::exp

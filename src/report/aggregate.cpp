@@ -1,0 +1,127 @@
+#include "report/aggregate.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+#include "report/method_order.h"
+
+namespace erl2d::report {
+namespace {
+
+// Does row r beat the current best b (the thesis' "highest fitness"; NaN lowest; lower id on ties)?
+bool beats(const TrialRow& r, const TrialRow& b) {
+  const bool rn = std::isnan(r.fitness), bn = std::isnan(b.fitness);
+  if (rn != bn) return bn;
+  if (!rn && r.fitness != b.fitness) return r.fitness > b.fitness;
+  return r.individual < b.individual;
+}
+
+std::string join_ints(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s;
+}
+
+}  // namespace
+
+std::vector<BestAgent> best_per_generation(const TrialTable& trial) {
+  std::vector<BestAgent> out;
+  const TrialRow* best = nullptr;
+  auto flush = [&] {
+    if (best) out.push_back({best->generation, best->individual, best->fitness, best->last_return});
+  };
+  for (const TrialRow& r : trial.rows) {
+    if (best && r.generation != best->generation) {
+      flush();
+      best = nullptr;
+    }
+    if (!best || beats(r, *best)) best = &r;
+  }
+  flush();
+  return out;
+}
+
+Summary aggregate(std::vector<TrialTable> trials) {
+  Summary s;
+  std::map<std::string, std::vector<TrialTable*>> by_method;
+  for (TrialTable& t : trials) {
+    for (std::string& n : t.notes) s.notes.push_back(std::move(n));
+    if (t.generations == 0) {
+      s.notes.push_back(fmt::format("{}: trial {} of {} has no finished generation yet; left out", t.folder,
+                                    t.manifest.trial, t.manifest.method));
+      continue;
+    }
+    by_method[t.manifest.method].push_back(&t);
+  }
+  if (by_method.empty()) throw InputError("no trial has a finished generation: nothing to report");
+
+  std::vector<std::string> order;
+  for (const auto& [m, _] : by_method) order.push_back(m);
+  std::sort(order.begin(), order.end(), method_before);
+
+  for (const std::string& method : order) {
+    std::vector<TrialTable*>& ts = by_method[method];
+    std::stable_sort(ts.begin(), ts.end(),
+                     [](const TrialTable* a, const TrialTable* b) { return a->manifest.trial < b->manifest.trial; });
+    MethodSummary ms;
+    ms.method = method;
+    ms.common_generations = ts.front()->generations;
+    std::vector<std::vector<BestAgent>> bests;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      const TrialTable& t = *ts[i];
+      if (i > 0 && ts[i - 1]->manifest.trial == t.manifest.trial)
+        throw InputError(fmt::format("trial {} of method {} appears twice: {} and {}", t.manifest.trial, method,
+                                     ts[i - 1]->folder, t.folder));
+      ms.trials.push_back(t.manifest.trial);
+      if (!t.manifest.complete) ms.incomplete.push_back(t.manifest.trial);
+      ms.common_generations = std::min(ms.common_generations, t.generations);
+      ms.longest_generations = std::max(ms.longest_generations, t.generations);
+      bests.push_back(best_per_generation(t));
+    }
+    for (int g = 0; g < ms.longest_generations; ++g) {
+      std::vector<double> fit, ret;  // in trial order: the fixed summation order
+      for (const auto& b : bests) {
+        if (g >= static_cast<int>(b.size())) continue;
+        fit.push_back(b[static_cast<std::size_t>(g)].fitness);
+        ret.push_back(b[static_cast<std::size_t>(g)].last_return);
+      }
+      GenerationStats gs;
+      gs.generation = g;
+      gs.trials = static_cast<int>(fit.size());
+      gs.fitness = mean_std(fit);
+      gs.last_return = mean_std(ret);
+      ms.curve.push_back(gs);
+    }
+    if (ms.common_generations != ms.longest_generations) {
+      std::vector<int> short_ones;
+      for (const TrialTable* t : ts)
+        if (t->generations == ms.common_generations) short_ones.push_back(t->manifest.trial);
+      s.notes.push_back(fmt::format(
+          "{}: trials differ in length ({} to {} generations); final values are at generation {}, the last every "
+          "trial reached (shortest: trial {}); later points of the curves average fewer trials",
+          method, ms.common_generations, ms.longest_generations, ms.common_generations - 1, join_ints(short_ones)));
+    }
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      std::vector<int> failed;  // generations where every individual of this trial failed
+      for (const BestAgent& b : bests[i])
+        if (std::isnan(b.fitness) || std::isnan(b.last_return)) failed.push_back(b.generation);
+      if (!failed.empty())
+        s.notes.push_back(
+            fmt::format("{}: in trial {} every individual failed (nan) in generation {}; the means "
+                        "there are nan and the curves break",
+                        method, ts[i]->manifest.trial, join_ints(failed)));
+    }
+    for (const TrialTable* t : ts)
+      if (!t->manifest.complete)
+        s.notes.push_back(fmt::format("{}: trial {} is still running or was stopped ({} of {} planned generations)",
+                                      method, t->manifest.trial, t->generations, t->manifest.planned_generations));
+    s.methods.push_back(std::move(ms));
+  }
+  return s;
+}
+
+}  // namespace erl2d::report

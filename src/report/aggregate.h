@@ -1,0 +1,50 @@
+#pragma once
+// From trials to the thesis' numbers: per trial and generation the best agent (highest
+// fitness), then per method and generation the mean and sample std over trials.
+#include <string>
+#include <vector>
+
+#include "report/sample_stats.h"
+#include "report/trial_table.h"
+
+namespace erl2d::report {
+
+// The best agent of one generation of one trial.
+struct BestAgent {
+  int generation = 0;      // generation index
+  int individual = 0;      // its id
+  double fitness = 0;      // its fitness, final torso x, m (NaN when every individual failed)
+  double last_return = 0;  // its last episode's cumulative reward
+};
+
+// Highest fitness wins; NaN ranks below every number; ties go to the lower individual id.
+std::vector<BestAgent> best_per_generation(const TrialTable& trial);
+
+// One point of a method's curve.
+struct GenerationStats {
+  int generation = 0;   // generation index
+  int trials = 0;       // trials that reached this generation (the n of both statistics)
+  MeanStd fitness;      // over those trials, of the best agent's fitness, m
+  MeanStd last_return;  // over those trials, of the best agent's last-episode return
+};
+
+struct MethodSummary {
+  std::string method;                  // method name from the manifests
+  std::vector<int> trials;             // trial indices that count, ascending (the summation order)
+  std::vector<int> incomplete;         // those of them whose manifest says complete false
+  std::vector<GenerationStats> curve;  // generation 0 .. longest - 1
+  int common_generations = 0;          // generations every trial reached: final values are at common - 1
+  int longest_generations = 0;         // generations the longest trial reached
+  const GenerationStats& final_stats() const { return curve[static_cast<std::size_t>(common_generations - 1)]; }
+};
+
+struct Summary {
+  std::vector<MethodSummary> methods;  // "erl", "rl-only", then others alphabetically
+  std::vector<std::string> notes;      // what a reader must know: uneven lengths, running trials, left-out rows
+};
+
+// Groups by method, orders trials by index, and aggregates. InputError when one (method,
+// trial) appears twice (naming both folders) or there is no trial with a finished generation.
+Summary aggregate(std::vector<TrialTable> trials);
+
+}  // namespace erl2d::report

@@ -1,0 +1,18 @@
+#pragma once
+// The thesis' Figure 2.3 as a self-contained SVG: per method the mean over trials of the best
+// agent's value per generation (solid), mean ± 1 sample std (dotted edges of a light band).
+#include <string>
+
+#include "report/aggregate.h"
+
+namespace erl2d::report {
+
+enum class Quantity {
+  kLastReturn,  // the best agent's last-episode cumulative reward (Figure 2.3 itself)
+  kFitness,     // the best agent's fitness, final torso x in metres (its companion figure)
+};
+
+// Pure drawing: the same summary gives the same bytes (fixed-precision fmt formatting).
+std::string curve_svg(const Summary& summary, Quantity quantity);
+
+}  // namespace erl2d::report

@@ -1,0 +1,20 @@
+#pragma once
+// The few fields of a trial's manifest.json that a report needs.
+#include <string>
+
+namespace erl2d::report {
+
+struct Manifest {
+  std::string method;           // "erl", "rl-only" or another method name ([A-Za-z0-9_.-]+)
+  int trial = 0;                // trial index within the method (>= 0)
+  std::string seed;             // the trial's seed, 16 lower- or upper-case hex digits as written
+  int planned_generations = 0;  // generations the run was asked for ("generations", >= 0)
+  int population = 0;           // individuals per generation (>= 1)
+  bool complete = false;        // the run wrote its last generation and closed the trial
+};
+
+// Reads and checks `path` (size-capped); InputError "FILE:LINE: ..." naming the missing or
+// wrong key. Keys not listed above (build info, ...) are accepted and ignored.
+Manifest read_manifest(const std::string& path);
+
+}  // namespace erl2d::report

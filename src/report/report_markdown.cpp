@@ -1,0 +1,40 @@
+#include "report/report_markdown.h"
+
+#include <fmt/format.h>
+
+#include "report/markdown_table.h"
+
+namespace erl2d::report {
+
+std::string report_markdown(const Summary& summary, const ReportSources& sources) {
+  std::string dirs;
+  for (std::size_t i = 0; i < sources.dirs.size(); ++i) dirs += fmt::format("{}`{}`", i ? ", " : "", sources.dirs[i]);
+  std::string out = "# ERL vs RL only: results (thesis Table 2.1 and Figure 2.3)\n\n";
+  out += fmt::format("Read from {} ({} trial folder{}).\n\n", dirs, sources.trial_folders,
+                     sources.trial_folders == 1 ? "" : "s");
+  out += "## Table 2.1: final results\n\n";
+  out += final_table_markdown(summary);
+  out +=
+      "\nEach value is the mean ± sample standard deviation (n − 1 denominator; 0 for one trial) over the "
+      "trials of a method, at the method's final generation (the last one every trial reached), of the best "
+      "agent's value. The best agent of a generation is the individual with the highest fitness (failed "
+      "individuals, nan, rank lowest; ties go to the lower individual id). Fitness is its final torso x in "
+      "metres; the last-episode return is the cumulative reward of its last PPO episode. For rl-only a "
+      "generation is a block of as many PPO episodes as an ERL generation has (10 in the thesis). Trials are summed in "
+      "order of their index.\n";
+  if (!summary.notes.empty()) {
+    out += "\nNotes:\n\n";
+    for (const std::string& n : summary.notes) out += fmt::format("- {}\n", n);
+  }
+  out += "\n## Figure 2.3: per generation, mean ± 1 std over trials\n\n";
+  out += fmt::format("![Best agent's last-episode return per generation]({})\n\n", sources.return_svg);
+  out += fmt::format("![Best agent's fitness per generation]({})\n", sources.fitness_svg);
+  out += "\n## Per generation\n";
+  for (const MethodSummary& m : summary.methods) {
+    out += fmt::format("\n### {} ({} trial{})\n\n", m.method, m.trials.size(), m.trials.size() == 1 ? "" : "s");
+    out += curve_table_markdown(m);
+  }
+  return out;
+}
+
+}  // namespace erl2d::report
