@@ -10,13 +10,15 @@
 namespace erl2d::exp {
 namespace {
 
-// Gait of the sine script, a_m(t) = sin(2 pi (f t + phase_m)). Motors are taken in pairs along
-// the actuator list (thigh, shin of one leg, as in the baseline): consecutive legs are half a
-// period apart, and a shin lags its thigh by a quarter period (phase 0.75). Found by a grid
-// search over frequency and phases on the baseline: it walks about 40 m forward in 50 s.
-constexpr double kSineHz = 2.0;
+// Gait of the sine script, a_m(t) = sin(2 pi (f t + phase_m)) at f = 1.5 Hz. Motors are taken in
+// pairs along the actuator list (thigh, shin of one leg, as in the baseline) and legs in pairs
+// (front upper and lower, back upper and lower): the legs of a pair are half a period apart, the
+// back pair half a period from the front pair, and a shin half a period from its thigh. Found
+// by a grid search over frequency and phases on the baseline: it walks about 22 m forward in
+// 50 s and keeps the torso above 0.7 m.
+constexpr double kSineHz = 1.5;
 
-double sine_phase(int motor) { return 0.5 * ((motor / 2) % 2) + 0.75 * (motor % 2); }
+double sine_phase(int motor) { return 0.5 * ((motor / 2) % 2) + 0.5 * ((motor / 4) % 2) + 0.5 * (motor % 2); }
 
 }  // namespace
 

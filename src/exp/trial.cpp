@@ -119,10 +119,15 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
     }
     Stream selection_rng(seed, Purpose::kSelection, {static_cast<std::uint64_t>(g)});
     const Stream mutation_base(seed, Purpose::kMutation, {static_cast<std::uint64_t>(g)});
-    const evo::GenerationStep step = evo::next_generation(pop, pop.size(), *selection, *mutation, selection_rng,
-                                                          mutation_base, next_id, config.morph);
-    for (const evo::Offspring& o : step.offspring)
+    evo::GenerationStep step = evo::next_generation(pop, pop.size(), *selection, *mutation, selection_rng,
+                                                    mutation_base, next_id, config.morph);
+    for (evo::Offspring& o : step.offspring) {
+      o.child.morphology.description =
+          fmt::format("erl2d mutant: individual {} of trial {} (seed {:016x}), made after generation {} from "
+                      "individual {} by {}: {}.",
+                      o.child.id, trial, seed, g, o.child.parent_id, ex.mutation, o.mutation);
       save_morphology(o.child.morphology, path(morphology_file(o.child.id)));
+    }
     pop = evo::apply(pop, step);
     write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, g + 1, false));
   }

@@ -104,17 +104,22 @@ TEST_CASE("add on the antwalker: a shin with room grows a foot", "[evo][mutation
   CHECK(r->description == "add back_lower_shin_ext1 to back_lower_shin");
   check_valid(r->child);
   CHECK(r->child.motors.back().gear == 150);
-  CHECK(find(r->child.root, "back_lower_shin_ext1")->geoms[0].to == erl2d::morph::Vec2{0, -0.31});
+  CHECK(find(r->child.root, "back_lower_shin_ext1")->geoms[0].to == erl2d::morph::Vec2{0, -0.241});
 }
 
-TEST_CASE("add on the baseline antwalker: every site overlaps another body", "[evo][mutation]") {
-  // Hips and thighs end where their own child begins; each shin overlaps the other shin of its
-  // pair (0.097 m apart, radius 0.08), so its extension would too. The baseline only removes.
-  for (const char* b : {"front_upper_hip", "front_upper_thigh", "front_upper_shin", "front_lower_shin",
-                        "back_upper_shin", "back_lower_shin", "back_lower_thigh", "back_lower_hip"})
+TEST_CASE("add on the baseline antwalker: the feet can grow, hips and thighs cannot", "[evo][mutation]") {
+  // Hips and thighs end where their own child begins, so an extension would overlap that
+  // child. The shins of a pair stand 0.19 m apart (radius 0.08), so each foot has room.
+  for (const char* b : {"front_upper_hip", "front_upper_thigh", "front_lower_thigh", "back_upper_thigh",
+                        "back_lower_thigh", "back_lower_hip"})
     CHECK_FALSE(add_segment_to(antwalker(), b, {}));
+  for (const char* b : {"front_upper_shin", "front_lower_shin", "back_upper_shin", "back_lower_shin"}) {
+    const auto r = add_segment_to(antwalker(), b, {});
+    REQUIRE(r);
+    check_valid(r->child);
+  }
   Stream rng(1, Purpose::kTest);
-  CHECK_FALSE(add_segment(antwalker(), rng, {}));
+  CHECK(add_segment(antwalker(), rng, {}));
 }
 
 TEST_CASE("new names skip every name already taken", "[evo][mutation]") {

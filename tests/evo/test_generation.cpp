@@ -100,8 +100,7 @@ TEST_CASE("generation zero: the fittest survives and nine mutants of it fill the
   for (const Offspring& o : r.step.offspring) {
     CHECK(o.parent_index == 5);
     CHECK(o.child.parent_id == 5);
-    // The baseline admits no add (see test_add_remove_segment.cpp): every mutant removes.
-    CHECK(o.mutation.rfind("remove ", 0) == 0);
+    CHECK((o.mutation.rfind("remove ", 0) == 0 || o.mutation.rfind("add ", 0) == 0));
   }
 }
 

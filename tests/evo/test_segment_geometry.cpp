@@ -59,11 +59,12 @@ TEST_CASE("geoms become capsules in the root frame", "[evo][geometry]") {
 
 TEST_CASE("lowest point of the antwalker and re-resting it", "[evo][geometry]") {
   erl2d::morph::Morphology m = evo_test::antwalker();
-  // The upper legs' feet: torso 0.76, hip and thigh 0.0958 down each, shin 0.48, radius 0.08.
-  CHECK(lowest_point(m) == Approx(0.76 - 0.0958 - 0.0958 - 0.48 - 0.08).margin(1e-12));
-  rest_on_ground(m, 0.01);
-  CHECK(lowest_point(m) == Approx(0.01).margin(1e-15));
-  CHECK(m.root.pos.z == Approx(0.76 + (0.01 - 0.0084)).margin(1e-12));
+  // The feet: torso 0.76; upper legs: hip and thigh 0.0486 down each, shin 0.5728, radius 0.08.
+  const double lowest = 0.76 - 0.0486 - 0.0486 - 0.5728 - 0.08;
+  CHECK(lowest_point(m) == Approx(lowest).margin(1e-12));
+  rest_on_ground(m, 0.02);
+  CHECK(lowest_point(m) == Approx(0.02).margin(1e-15));
+  CHECK(m.root.pos.z == Approx(0.76 + (0.02 - lowest)).margin(1e-12));
   rest_on_ground(m, 0.25);
   CHECK(lowest_point(m) == Approx(0.25).margin(1e-15));
 }

@@ -94,11 +94,11 @@ TEST_CASE("antwalker.xml loads as the 13-part baseline", "[morph][reader]") {
     }
   }
   const Body& thigh = body_named(m, "front_upper_thigh");
-  CHECK(thigh.pos == Vec2{0.2631, -0.0958});
+  CHECK(thigh.pos == Vec2{0.2758, -0.0486});
   CHECK(thigh.geoms[0].from == Vec2{0, 0});
-  CHECK(thigh.geoms[0].to == Vec2{0.2631, -0.0958});
-  CHECK(body_named(m, "front_upper_shin").geoms[0].to == Vec2{0, -0.48});
-  CHECK(body_named(m, "back_lower_shin").geoms[0].to == Vec2{0, -0.31});
+  CHECK(thigh.geoms[0].to == Vec2{0.2758, -0.0486});
+  CHECK(body_named(m, "front_upper_shin").geoms[0].to == Vec2{0, -0.5728});
+  CHECK(body_named(m, "back_lower_shin").geoms[0].to == Vec2{0, -0.241});
 
   // Actuator order is the file's order; gear comes from <default><motor gear="150">.
   CHECK(m.motors[0].name == "front_upper_thigh");

@@ -156,7 +156,7 @@ TEST_CASE("morphology_hash ignores the description and sees every value", "[morp
   const Morphology m = read_morphology(morph_test::antwalker_path());
   const std::uint64_t h = morphology_hash(m);
   // Pinned: a change here means every recorded morphology hash changes (update with care).
-  CHECK(erl2d::hex64(h) == "8c6a8e94903f96c8");
+  CHECK(erl2d::hex64(h) == "5ea71189a61a917c");
   Morphology other = m;
   other.description = "something else";
   other.source = "elsewhere.xml";

@@ -77,7 +77,7 @@ TEST_CASE("a learner rebuilt from its state continues bit-identically", "[rl][pp
 
 // The fast learning check: 40 short episodes (500 steps) with the velocity term only, so
 // improvement is visible within seconds. Measured margins of mean return, last 10 over first
-// 10 episodes: seed 1 +55.0, seed 2 +7.9, seed 3 +52.6, seed 4 +74.5 (mean +47.5).
+// 10 episodes: seed 1 +68.6, seed 2 +49.8, seed 3 +49.8, seed 4 +75.6 (mean +61.0).
 TEST_CASE("PPO learns to move forward on a short task", "[rl][ppo][learning]") {
   const ShortTask task(500, 0.0f);
   double margin = 0;
@@ -96,8 +96,8 @@ TEST_CASE("PPO learns to move forward on a short task", "[rl][ppo][learning]") {
 // the thesis reward. With the thesis observation the policy cannot see the torso, learns gaits
 // that tip it over and trades height reward for speed, so this check observes the torso
 // (env.observe_torso; see docs/ppo.md). Measured margins of mean return, last 10 over first
-// 10 episodes: seed 1 +1094, seed 2 -15, seed 3 +1051, seed 4 +1175 (mean +826); mean final x
-// of the last 10 episodes 28.0, 12.8, 22.7, 22.7 m against 2.1 m for random actions.
+// 10 episodes: seed 1 +648, seed 2 +194, seed 3 +650, seed 4 +847 (mean +585); mean final x
+// of the last 10 episodes 18.0, 16.5, 17.0, 18.6 m against about 2 m for random actions.
 TEST_CASE("PPO raises the return on the baseline AntWalker over 50 episodes", "[rl][ppo][learning][slow]") {
   ShortTask task(3000, 1.0f);
   task.env_params.observe_torso = true;
@@ -124,5 +124,5 @@ TEST_CASE("PPO raises the return on the baseline AntWalker over 50 episodes", "[
     margin += (last - first) / 4.0;
   }
   INFO("mean margin " << margin);
-  CHECK(margin > 500.0);
+  CHECK(margin > 300.0);
 }

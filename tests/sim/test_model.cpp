@@ -22,8 +22,8 @@ TEST_CASE("the baseline compiles to 9 links, 8 hinges and 8 motors", "[sim][mode
   for (const sim::MotorModel& mo : model.motors) CHECK(mo.max_torque == 150.0f);
   // Mass: density 1000 kg/m^3 * 0.05 m slab. Torso disc pi 0.25^2 * 50 = 9.817 kg.
   double capsules = 0;
-  for (double len : {0.28, 0.28, 0.48}) capsules += 2 * 50.0 * (2 * 0.08 * len + M_PI * 0.08 * 0.08);
-  for (double len : {0.28, 0.28, 0.31}) capsules += 2 * 50.0 * (2 * 0.08 * len + M_PI * 0.08 * 0.08);
+  for (double len : {0.28, 0.28, 0.5728}) capsules += 2 * 50.0 * (2 * 0.08 * len + M_PI * 0.08 * 0.08);
+  for (double len : {0.28, 0.28, 0.241}) capsules += 2 * 50.0 * (2 * 0.08 * len + M_PI * 0.08 * 0.08);
   CHECK(model.total_mass == Approx(M_PI * 0.0625 * 50 + capsules).epsilon(1e-3));
 }
 

@@ -47,7 +47,7 @@ TEST_CASE("a scripted sine gait moves the baseline forward", "[sim][world]") {
   const exp::ScriptedResult sine = exp::run_scripted(env, exp::ScriptedActions::kSine, 1, 3000);
   const exp::ScriptedResult zero = exp::run_scripted(env, exp::ScriptedActions::kZero, 1, 3000);
   INFO("sine final x " << sine.final_x << ", zero final x " << zero.final_x);
-  CHECK(sine.final_x > 2.0f);
+  CHECK(sine.final_x > 10.0f);  // measured 22.33 m (seed 1)
   CHECK(std::abs(zero.final_x) < 0.2f);
 }
 
