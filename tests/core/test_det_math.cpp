@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "support/ulp.h"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -8,23 +10,8 @@
 
 namespace {
 
-// Distance in units in the last place between two finite values of the same sign class.
-std::int64_t ulp_distance(double a, double b) {
-  auto key = [](double v) {
-    const std::int64_t i = std::bit_cast<std::int64_t>(v);
-    return i < 0 ? INT64_MIN - i : i;
-  };
-  const std::int64_t d = key(a) - key(b);
-  return d < 0 ? -d : d;
-}
-std::int64_t ulp_distance(float a, float b) {
-  auto key = [](float v) {
-    const std::int32_t i = std::bit_cast<std::int32_t>(v);
-    return std::int64_t{i < 0 ? INT32_MIN - i : i};
-  };
-  const std::int64_t d = key(a) - key(b);
-  return d < 0 ? -d : d;
-}
+using erl2d::test::ulp_distance;
+
 
 template <class T, class Det, class Ref>
 std::int64_t max_ulp(T lo, T hi, int n, Det det, Ref ref) {

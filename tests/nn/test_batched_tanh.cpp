@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "support/ulp.h"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -11,14 +13,8 @@
 
 namespace {
 
-std::int64_t ulp_distance(float a, float b) {
-  auto key = [](float v) {
-    const std::int32_t i = std::bit_cast<std::int32_t>(v);
-    return std::int64_t{i < 0 ? INT32_MIN - i : i};
-  };
-  const std::int64_t d = key(a) - key(b);
-  return d < 0 ? -d : d;
-}
+using erl2d::test::ulp_distance;
+
 
 // A stride through every exponent and sign, a dense run over the activations' range, specials.
 std::vector<float> samples() {
