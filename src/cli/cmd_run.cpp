@@ -35,8 +35,8 @@ class ProgressDisplay {
     const double eta = elapsed / static_cast<double>(p.episodes_done) * static_cast<double>(p.episodes_total - p.episodes_done);
     if (tty_) {
       const std::size_t in_gen = (p.episodes_done - 1) % per_gen_ + 1;
-      fmt::print("\r  trial {:2}  generation {:3}/{}  episodes {:4}/{} of this generation  ETA {:6.0f} s   ",
-                 p.trial, p.generation + 1, p.generations, in_gen, per_gen_, eta);
+      fmt::print("\r  trial {:2}  generation {:3}/{}  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s   ",
+                 p.trial, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen, per_gen_, eta);
       std::fflush(stdout);
     } else if (p.episodes_done % per_gen_ == 0) {
       fmt::print("  trial {} generation {}/{} done ({:.1f} s elapsed, ETA {:.0f} s)\n", p.trial, p.generation + 1,

@@ -87,9 +87,11 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
       if (auto it = learners.find(pop[i].id); it != learners.end()) tasks[i].learner = it->second;
       tasks[i].episodes = ex.episodes_per_generation;
     }
-    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t, int) {
+    std::atomic<int> individuals_done{0};
+    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t, int episode) {
+      const int inds = episode + 1 == ex.episodes_per_generation ? ++individuals_done : individuals_done.load();
       const std::size_t done = ++episodes_done;
-      if (progress) progress(TrialProgress{trial, g, ex.generations, done, episodes_total});
+      if (progress) progress(TrialProgress{trial, g, ex.generations, inds, ex.population, done, episodes_total});
     });
 
     std::map<std::uint64_t, rl::LearnerState> next_learners;

@@ -23,6 +23,8 @@ struct TrialProgress {
   int trial = 0;                 // trial index
   int generation = 0;            // generation being evaluated
   int generations = 0;           // planned generations
+  int individuals_done = 0;      // individuals of this generation whose evaluation finished
+  int population = 0;            // individuals per generation
   std::size_t episodes_done = 0; // episodes finished in this trial so far
   std::size_t episodes_total = 0;// episodes the whole trial runs
 };
