@@ -15,12 +15,14 @@ endforeach()
 # Anything but baseline: -march other than x86-64, any -mavx*/-mfma*/-msse3+, fast-math family.
 set(_erl2d_bad_patterns "-march=[^ ]*" "-mavx[^ ]*" "-mfma[^ ]*" "-msse3" "-mssse3" "-msse4[^ ]*"
     "-mf16c" "-ffast-math" "-Ofast" "-funsafe-math-optimizations" "-ffp-contract=fast" "-mfpmath=387")
-foreach(_pattern ${_erl2d_bad_patterns})
-  string(REGEX MATCH "(^| )${_pattern}" _bad "${_erl2d_all_flags}")
-  string(STRIP "${_bad}" _bad)
-  if(_bad STREQUAL "-march=x86-64")
-    set(_bad "")
-  endif()
+string(REPLACE " " ";" _erl2d_flag_list "${_erl2d_all_flags}")
+foreach(_flag ${_erl2d_flag_list})
+  set(_bad "")
+  foreach(_pattern ${_erl2d_bad_patterns})
+    if(_flag MATCHES "^${_pattern}$" AND NOT _flag STREQUAL "-march=x86-64")
+      set(_bad "${_flag}")
+    endif()
+  endforeach()
   if(_bad)
     message(FATAL_ERROR
       "erl2d: the compile flags contain '${_bad}' (CMAKE_CXX_FLAGS*: '${_erl2d_all_flags}').\n"

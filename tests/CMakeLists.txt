@@ -10,7 +10,7 @@ erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report)
+foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
@@ -23,3 +23,7 @@ target_compile_definitions(erl2d_tests PRIVATE
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
 catch_discover_tests(erl2d_tests)
+
+# The build refuses non-baseline ISA and fast-math flags (a configure per case, a few seconds).
+add_test(NAME configure_refuses_isa_and_fast_math_flags
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_refuses_flags.sh ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,9 @@
 
 #include "cli/body_loading.h"
 #include "cli/commands.h"
+#include "cli/decimal_option.h"
 #include "cli/torch_anchor.h"
+#include "core/json_text.h"
 #include "env/walker_env.h"
 #include "exp/env_benchmark.h"
 #include "exp/ppo_benchmark.h"
@@ -33,7 +35,7 @@ struct Report {
     text += fmt::format("  {:<26} {:>14.{}f} {}\n", key, v, decimals, unit);
   }
   void str(const char* key, const std::string& v) {
-    json += fmt::format("{}\"{}\": \"{}\"", json.empty() ? "" : ", ", key, v);
+    json += fmt::format("{}\"{}\": {}", json.empty() ? "" : ", ", key, json_string(v));
     text += fmt::format("  {:<26} {:>14}\n", key, v);
   }
 };
@@ -83,8 +85,8 @@ Run setup_bench(CLI::App& sub) {
   auto a = std::make_shared<BenchArgs>();
   sub.add_option("what", a->what, "all (default), env or ppo")->check(CLI::IsMember({"all", "env", "ppo"}));
   sub.add_option("--morphology", a->morph, "Body to measure (default: the baseline AntWalker)");
-  sub.add_option("--steps", a->steps, "Steps per timed repetition (an episode)")->check(CLI::Range(100, 1000000));
-  sub.add_option("--repetitions", a->repetitions, "Timed repetitions; the best is reported")->check(CLI::Range(1, 100));
+  add_decimal_option(sub, "--steps", a->steps, "Steps per timed repetition (an episode)", 100, 1000000);
+  add_decimal_option(sub, "--repetitions", a->repetitions, "Timed repetitions; the best is reported", 1, 100);
   sub.add_option("--anchor", a->anchor, "The PyTorch anchor script (default: ../shared/anchors/torch_ppo_anchor.py)");
   sub.add_flag("--no-torch", a->no_torch, "Do not run the PyTorch anchor");
   sub.add_flag("--json", a->json, "Print one JSON object");

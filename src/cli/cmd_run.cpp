@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "cli/commands.h"
+#include "cli/decimal_option.h"
 #include "core/error.h"
 #include "exp/config.h"
 #include "exp/evaluation.h"
@@ -63,10 +64,18 @@ int run_run(const RunArgs& a) {
   const std::string out = a.out.empty() ? (fs::path("runs") / fs::path(a.config).stem()).string() : a.out;
   for (int t : trials) {
     const fs::path dir = fs::path(out) / fmt::format("trial_{:02}", t);
-    if (fs::exists(dir / "generations.csv") && !a.force)
-      throw InputError(fmt::format("{}: already holds results; choose another --out, or pass --force to overwrite",
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec) && !a.force)
+      throw InputError(fmt::format("{}: already holds results; choose another --out, or pass --force to delete "
+                                   "them and run again",
                                    dir.string()));
   }
+  if (a.force)
+    for (int t : trials) {
+      std::error_code ec;
+      fs::remove_all(fs::path(out) / fmt::format("trial_{:02}", t), ec);
+      if (ec) throw RuntimeError(fmt::format("{}: cannot remove the old trial folder: {}", out, ec.message()));
+    }
   const exp::ExperimentParams& ex = config.experiment;
   fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {} thread(s), into {}\n",
              a.config, ex.method, ex.generations, ex.population, ex.episodes_per_generation,
@@ -95,10 +104,10 @@ Run setup_run(CLI::App& sub) {
   auto a = std::make_shared<RunArgs>();
   sub.add_option("config", a->config, "Experiment config (TOML), e.g. configs/smoke.toml")->required();
   sub.add_option("--trials", a->trials, "Trials to run: 3, 0-19, 0,2,5-7 (trial k uses line k of the seed list)");
-  sub.add_option("--threads", a->threads, "Worker threads evaluating individuals; never changes results")
-      ->check(CLI::Range(1, 1024));
+  add_decimal_option(sub, "--threads", a->threads, "Worker threads evaluating individuals; never changes results", 1,
+                     1024);
   sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");
-  sub.add_flag("--force", a->force, "Overwrite trial folders that already hold results");
+  sub.add_flag("--force", a->force, "Delete the chosen trials' folders if they hold results, then run");
   return [a] { return run_run(*a); };
 }
 

@@ -3,8 +3,10 @@
 
 #include "cli/body_loading.h"
 #include "cli/commands.h"
+#include "cli/decimal_option.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/json_text.h"
 #include "env/walker_env.h"
 #include "exp/scripted_run.h"
 
@@ -27,8 +29,8 @@ int run_simulate(const SimulateArgs& a) {
   const exp::ScriptedResult r = exp::run_scripted(env, exp::parse_scripted_actions(a.actions), a.seed, steps);
   if (a.json) {
     // Numbers are the shortest decimal text that reads back to the same bits.
-    fmt::print("{{\"final_x\": {}, \"return\": {}, \"steps\": {}, \"hash\": \"{}\", \"actions\": \"{}\", \"seed\": {}}}\n",
-               r.final_x, r.total_return, r.steps, hex64(r.hash), a.actions, a.seed);
+    fmt::print("{{\"final_x\": {}, \"return\": {}, \"steps\": {}, \"hash\": \"{}\", \"actions\": {}, \"seed\": {}}}\n",
+               r.final_x, r.total_return, r.steps, hex64(r.hash), json_string(a.actions), a.seed);
   } else {
     fmt::print("{}: {} steps of {} actions, seed {}\n", a.morph, r.steps, a.actions, a.seed);
     fmt::print("  final x   {:.4f} m\n  return    {:.4f}\n  hash      {}\n", r.final_x, r.total_return, hex64(r.hash));
@@ -41,10 +43,10 @@ int run_simulate(const SimulateArgs& a) {
 Run setup_simulate(CLI::App& sub) {
   auto a = std::make_shared<SimulateArgs>();
   sub.add_option("morphology", a->morph, "Morphology file (planar MJCF), e.g. morphologies/antwalker.xml")->required();
-  sub.add_option("--steps", a->steps, "Physics steps (default: env.episode_steps, 3000)")->check(CLI::Range(1, 10000000));
+  add_decimal_option(sub, "--steps", a->steps, "Physics steps (default: env.episode_steps, 3000)", 1, 10000000);
   sub.add_option("--actions", a->actions, "Scripted actions: zero, random (U(-1,1) each step) or sine (a gait)")
       ->check(CLI::IsMember({"zero", "random", "sine"}));
-  sub.add_option("--seed", a->seed, "Seed of the reset noise and random actions");
+  add_decimal_option(sub, "--seed", a->seed, "Seed of the reset noise and random actions (decimal)");
   sub.add_flag("--json", a->json, "Print one JSON object: final_x, return, steps, hash");
   add_config_option(sub, a->config);
   return [a] { return run_simulate(*a); };

@@ -6,9 +6,11 @@
 
 #include "cli/body_loading.h"
 #include "cli/commands.h"
+#include "cli/decimal_option.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/json_text.h"
 #include "env/walker_env.h"
 #include "exp/train_episode.h"
 
@@ -61,9 +63,9 @@ int run_train(const TrainArgs& a) {
     }
   }
   if (a.json)
-    fmt::print("{{\"morphology\": \"{}\", \"seed\": {}, \"obs_dim\": {}, \"act_dim\": {}, \"episodes\": [{}], "
+    fmt::print("{{\"morphology\": {}, \"seed\": {}, \"obs_dim\": {}, \"act_dim\": {}, \"episodes\": [{}], "
                "\"final_learner_hash\": \"{}\"}}\n",
-               a.morph, a.seed, env.obs_dim(), env.act_dim(), json_rows, hex64(learner.hash()));
+               json_string(a.morph), a.seed, env.obs_dim(), env.act_dim(), json_rows, hex64(learner.hash()));
   else if (!a.out.empty())
     fmt::print("wrote {}\n", csv_path);
   return 0;
@@ -74,8 +76,8 @@ int run_train(const TrainArgs& a) {
 Run setup_train(CLI::App& sub) {
   auto a = std::make_shared<TrainArgs>();
   sub.add_option("morphology", a->morph, "Morphology file (planar MJCF), e.g. morphologies/antwalker.xml")->required();
-  sub.add_option("--episodes", a->episodes, "PPO episodes (one update each)")->check(CLI::Range(1, 1000000));
-  sub.add_option("--seed", a->seed, "Seed of the controller's initialisation, sampling, minibatches and resets");
+  add_decimal_option(sub, "--episodes", a->episodes, "PPO episodes (one update each)", 1, 1000000);
+  add_decimal_option(sub, "--seed", a->seed, "Seed of the controller's initialisation, sampling, minibatches and resets (decimal)");
   sub.add_option("--out", a->out, "Folder for train.csv (rewritten after every episode)");
   sub.add_flag("--json", a->json, "Print one JSON object with every episode's return, final_x and learner_hash");
   add_config_option(sub, a->config);

@@ -10,7 +10,7 @@ if(NOT _git_rc EQUAL 0 OR ERL2D_GIT_COMMIT STREQUAL "")
 endif()
 configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
 
-add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp)
+add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json_text.cpp)
 target_include_directories(erl2d_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(erl2d_core PUBLIC fmt::fmt PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_core)

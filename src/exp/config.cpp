@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/hash.h"
 
 namespace erl2d::exp {
@@ -186,22 +187,15 @@ Config parse_config(std::string_view text, const std::string& source) {
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);
-    if (c.morph.max_segments < 1 || c.morph.max_segments > 4096)
-      throw InputError("config key morph.max_segments: must be in [1, 4096]; default 64");
+    // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.
+    require_config(c.morph.max_segments >= 1 && c.morph.max_segments <= 256, "morph.max_segments",
+                   "must be in [1, 256]; default 64");
   });
   return c;
 }
 
 Config load_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open config file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  if (text.size() > kMaxConfigBytes)
-    throw InputError(fmt::format("{}: config file is {} bytes, larger than the {} byte limit", path, text.size(),
-                                 kMaxConfigBytes));
-  return parse_config(text, path);
+  return parse_config(read_file(path, kMaxConfigBytes, "config file"), path);
 }
 
 namespace {

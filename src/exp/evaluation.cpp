@@ -8,6 +8,7 @@
 #include "env/walker_env.h"
 #include "rl/ppo_learner.h"
 #include "sim/model.h"
+#include "sim/world.h"
 
 namespace erl2d::exp {
 
@@ -48,6 +49,7 @@ std::vector<EvaluationResult> ThreadDispatcher::evaluate_all(const std::vector<E
     }
   };
   const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), tasks.size()));
+  sim::initialize_box2d_globals();  // before any worker touches Box2D
   if (n <= 1) {
     work();
   } else {

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/json_text.h"
 #include "evo/generation.h"
 #include "evo/registry.h"
 #include "morph/mjcf_reader.h"
@@ -23,13 +24,14 @@ std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies
 
 std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
   return fmt::format(
-      "{{\n  \"erl2d_version\": \"{}\",\n  \"git_commit\": \"{}\",\n  \"compiler\": \"{}\",\n  \"build_type\": \"{}\",\n"
-      "  \"flags\": \"{}\",\n  \"box2d\": \"{}\",\n  \"eigen\": \"{}\",\n  \"sleef\": \"{}\",\n  \"method\": \"{}\",\n"
+      "{{\n  \"erl2d_version\": {},\n  \"git_commit\": {},\n  \"compiler\": {},\n  \"build_type\": {},\n"
+      "  \"flags\": {},\n  \"box2d\": {},\n  \"eigen\": {},\n  \"sleef\": {},\n  \"method\": {},\n"
       "  \"trial\": {},\n  \"seed\": \"{:016x}\",\n  \"config_hash\": \"{}\",\n  \"generations\": {},\n"
       "  \"population\": {},\n  \"generations_done\": {},\n  \"complete\": {}\n}}\n",
-      build::kVersion, build::kGitCommit, build::kCompiler, build::kBuildType, build::kFlags, build::kBox2d,
-      build::kEigen, build::kSleef, c.experiment.method, trial, seed, hex64(config_hash(c)), c.experiment.generations,
-      c.experiment.population, generations_done, complete);
+      json_string(build::kVersion), json_string(build::kGitCommit), json_string(build::kCompiler),
+      json_string(build::kBuildType), json_string(build::kFlags), json_string(build::kBox2d),
+      json_string(build::kEigen), json_string(build::kSleef), json_string(c.experiment.method), trial, seed,
+      hex64(config_hash(c)), c.experiment.generations, c.experiment.population, generations_done, complete);
 }
 
 // Best of a generation: highest fitness, NaN lowest, ties to the lower id.
@@ -49,10 +51,11 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   const ExperimentParams& ex = config.experiment;
   const bool erl = ex.method == "erl";
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(fs::path(dir) / "morphologies", ec);
-  fs::create_directories(fs::path(dir) / "best", ec);
-  if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
+  for (const char* sub : {"morphologies", "best"}) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / sub, ec);
+    if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
+  }
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
 
   const auto selection = evo::make_selection(ex.selection);
@@ -74,6 +77,7 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
 
   std::string csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
                     "morphology_hash,learner_hash\n";
+  write_file_atomically(path("generations.csv"), csv);  // a header from the start: readers see 0 generations
   std::atomic<std::size_t> episodes_done{0};
   const std::size_t episodes_total =
       static_cast<std::size_t>(ex.generations) * ex.population * ex.episodes_per_generation;

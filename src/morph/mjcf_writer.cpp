@@ -36,7 +36,15 @@ class Writer {
 
   std::string run() {
     // Trimmed as the reader trims it, so that writing is byte-stable for any description.
-    if (const std::string_view d = trim_space(m_.description); !d.empty()) out_ += fmt::format("<!--\n{}\n-->\n", d);
+    if (const std::string_view d = trim_space(m_.description); !d.empty()) {
+      // "--" may not appear inside an XML comment: break every run of dashes apart.
+      std::string text;
+      for (const char ch : d) {
+        if (ch == '-' && !text.empty() && text.back() == '-') text += ' ';
+        text += ch;
+      }
+      out_ += fmt::format("<!--\n{}\n-->\n", text);
+    }
     out_ += fmt::format("<mujoco model=\"{}\">\n", escape(m_.model));
     out_ += fmt::format("  <compiler angle=\"{}\"", m_.degrees ? "degree" : "radian");
     if (m_.total_mass > 0) out_ += fmt::format(" settotalmass=\"{}\"", num(m_.total_mass));

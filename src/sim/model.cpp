@@ -146,6 +146,13 @@ Model compile(const morph::Morphology& m, const SimParams& params) {
     link.mass = static_cast<float>(s.mass * scale);
     link.com = {static_cast<float>(s.mx / s.mass), static_cast<float>(s.my / s.mass)};
     link.inertia = static_cast<float>(s.inertia * scale);
+    // Box2D aborts (a live assert) unless the inertia about the centre of mass is positive in float.
+    const float central = link.inertia - link.mass * (link.com.x * link.com.x + link.com.y * link.com.y);
+    if (!(central > 0.0f))
+      throw InputError(c.where(m.root.line) +
+                       fmt::format("link '{}': its rotational inertia about its centre of mass rounds to {} in float; "
+                                   "make its geoms larger or place them nearer its body's origin",
+                                   link.name, central));
   }
   c.model.total_mass = static_cast<float>(total * scale);
 

@@ -2,6 +2,8 @@
 
 #include <box2d/box2d.h>
 
+#include <mutex>
+
 #include "core/libm_interpose.h"
 
 namespace erl2d::sim {
@@ -10,6 +12,21 @@ namespace {
 constexpr int16 kRobotGroup = -1;  // negative group: fixtures of the robot never collide with each other
 
 }  // namespace
+
+void initialize_box2d_globals() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // Two overlapping circles make b2Contact::Create run, which registers the contact types.
+    b2World w(b2Vec2(0.0f, -10.0f));
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    b2CircleShape c;
+    c.m_radius = 1.0f;
+    w.CreateBody(&bd)->CreateFixture(&c, 1.0f);
+    w.CreateBody(&bd)->CreateFixture(&c, 1.0f);
+    w.Step(1.0f / 60.0f, 1, 1);
+  });
+}
 
 World::World(const Model& model) : model_(model), inv_dt_(1.0f / model.params.dt) {
   det::ensure_libm_interposed();

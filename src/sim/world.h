@@ -22,6 +22,10 @@ struct LinkState {
   float omega = 0;       // angular velocity, rad/s
 };
 
+// Box2D 2.4 fills its contact-function table lazily on the first contact, a global write that
+// two threads could race on; call this once before worker threads step worlds (idempotent).
+void initialize_box2d_globals();
+
 class World {
  public:
   explicit World(const Model& model);
