@@ -103,7 +103,7 @@ int run_run(const RunArgs& a) {
 Run setup_run(CLI::App& sub) {
   auto a = std::make_shared<RunArgs>();
   sub.add_option("config", a->config, "Experiment config (TOML), e.g. configs/smoke.toml")->required();
-  sub.add_option("--trials", a->trials, "Trials to run: 3, 0-19, 0,2,5-7 (trial k uses line k of the seed list)");
+  sub.add_option("--trials", a->trials, "Trials to run: 3, 0-19, 0,2,5-7 (trial k uses the k-th seed of the seed list, from 0)");
   add_decimal_option(sub, "--threads", a->threads, "Worker threads evaluating individuals; never changes results", 1,
                      1024);
   sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");

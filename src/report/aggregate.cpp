@@ -58,6 +58,17 @@ Summary aggregate(std::vector<TrialTable> trials) {
     by_method[t.manifest.method].push_back(&t);
   }
   if (by_method.empty()) throw InputError("no trial has a finished generation: nothing to report");
+  // Trials of one method from different configs or builds are averaged only with a warning.
+  for (const auto& [method, ts] : by_method)
+    for (const TrialTable* t : ts) {
+      const Manifest& a = ts.front()->manifest;
+      if (t->manifest.config_hash != a.config_hash)
+        s.notes.push_back(fmt::format("{}: method {} mixes configs: config hash {} here, {} in {}", t->folder, method,
+                                      t->manifest.config_hash, a.config_hash, ts.front()->folder));
+      if (t->manifest.build != a.build)
+        s.notes.push_back(fmt::format("{}: method {} mixes builds: \"{}\" here, \"{}\" in {}", t->folder, method,
+                                      t->manifest.build, a.build, ts.front()->folder));
+    }
 
   std::vector<std::string> order;
   for (const auto& [m, _] : by_method) order.push_back(m);

@@ -65,6 +65,9 @@ Manifest read_manifest(const std::string& path) {
   m.planned_generations = int_field(f, path, "generations", 0);
   m.population = int_field(f, path, "population", 1);
   m.complete = field(f, path, "complete", JsonValue::Kind::kBool, "true or false").text == "true";
+  if (auto it = f.find("config_hash"); it != f.end()) m.config_hash = it->second.text;
+  for (const char* key : {"compiler", "flags"})
+    if (auto it = f.find(key); it != f.end()) m.build += (m.build.empty() ? "" : " ") + it->second.text;
   return m;
 }
 

@@ -11,6 +11,8 @@ struct Manifest {
   int planned_generations = 0;  // generations the run was asked for ("generations", >= 0)
   int population = 0;           // individuals per generation (>= 1)
   bool complete = false;        // the run wrote its last generation and closed the trial
+  std::string config_hash;      // hash of the resolved config ("" when the manifest has none)
+  std::string build;            // compiler and flags ("" when absent): trials of one build compare
 };
 
 // Reads and checks `path` (size-capped); InputError "FILE:LINE: ..." naming the missing or
