@@ -21,6 +21,8 @@ Run setup_check(CLI::App& sub);
 Run setup_bench(CLI::App& sub);
 Run setup_train(CLI::App& sub);
 Run setup_run(CLI::App& sub);
+Run setup_resume(CLI::App& sub);
+Run setup_inspect(CLI::App& sub);
 Run setup_report(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
@@ -30,6 +32,8 @@ inline const std::vector<Command>& command_table() {
       {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check},
       {"run", "Run ERL or RL-only trials from a config; writes generations.csv, bodies, manifest per trial", setup_run},
       {"report", "Aggregate trials into Table 2.1 (Markdown) and Figure 2.3 (SVG)", setup_report},
+      {"resume", "Continue interrupted trials from their newest good snapshot, bit-identically", setup_resume},
+      {"inspect", "Print a snapshot as JSON (header, counters, individuals)", setup_inspect},
       {"train", "Train a controller with PPO on one body; per episode return, final x, learner hash", setup_train},
       {"bench", "Speed: env step vs raw Box2D, PPO update and inference vs the PyTorch anchor, in one run", setup_bench},
   };

@@ -6,9 +6,12 @@
 //   trial_KK/generations.csv    one row per individual per generation (docs/experiments.md)
 //   trial_KK/morphologies/      every individual's body, ind_NNNN.xml, written when it is created
 //   trial_KK/best/gen_GGG.xml   the best body of each generation
+//   trial_KK/snapshot.bin       everything the next generation reads (and snapshot.prev.bin)
 //
-// Files are rewritten atomically after every generation, so an interrupted trial leaves the
-// generations it finished.
+// Files are rewritten atomically and a snapshot is taken after every generation, so an
+// interrupted trial keeps the generations it finished and resumes from the next one with the
+// same bits as a run that was never stopped.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -31,14 +34,28 @@ struct TrialProgress {
 using TrialProgressFn = std::function<void(const TrialProgress&)>;
 
 struct TrialSummary {
-  int generations = 0;           // generations completed
+  int generations = 0;           // generations completed (in all invocations)
+  int ran = 0;                   // generations run by this call
+  bool complete = false;         // every planned generation is done
+  bool stopped = false;          // stopped early (a stop request or stop_after) after a snapshot
   double best_fitness = 0;       // best fitness of the last generation, m
   double best_return = 0;        // its last-episode return
   int best_segments = 0;         // its body size
 };
 
-// Runs trial `trial` (seed = seeds[trial]) into folder `dir` (created).
+// When to stop early: after a generation whose snapshot is on disk.
+struct StopRule {
+  const std::atomic<bool>* requested = nullptr;  // set by a signal handler (SIGINT, SIGTERM)
+  int after_generations = 0;                     // > 0: stop after this many generations of this call
+};
+
+// Runs trial `trial` (seed = seeds[trial]) into folder `dir` (created) from generation 0.
 TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, const std::string& dir,
-                       EvaluationDispatcher& dispatcher, const TrialProgressFn& progress);
+                       EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop = {});
+
+// Continues the trial in `dir` from its newest good snapshot (the config comes from the
+// snapshot). `warning` receives a note when the newest snapshot was bad and the previous used.
+TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatcher, const TrialProgressFn& progress,
+                          const StopRule& stop, std::string& warning);
 
 }  // namespace erl2d::exp

@@ -60,3 +60,51 @@ TEST_CASE("run refuses bad trial sets and configs", "[cli][run]") {
   CHECK(r.code == 2);
   CHECK(r.output.find("unknown_key.toml:3:") != std::string::npos);
 }
+
+TEST_CASE("a trial stopped after a snapshot and resumed on other threads equals one run straight through",
+          "[cli][run][resume][determinism]") {
+  const fs::path straight = fresh_dir("resume_straight"), stopped = fresh_dir("resume_stopped");
+  REQUIRE(run_cli("run configs/smoke.toml --trials 0-1 --threads 1 --out " + straight.string()).code == 0);
+  const auto first = run_cli("run configs/smoke.toml --trials 0-1 --threads 1 --stop-after 1 --out " + stopped.string());
+  INFO(first.output);
+  REQUIRE(first.code == 0);
+  CHECK(first.output.find("erl2d resume") != std::string::npos);
+  // run refuses a folder holding a snapshot unless told --resume or --force.
+  const auto refused = run_cli("run configs/smoke.toml --trials 0 --out " + stopped.string());
+  CHECK(refused.code == 2);
+  CHECK(refused.output.find("snapshot") != std::string::npos);
+  const auto resumed = run_cli("resume " + stopped.string() + " --threads 2");
+  INFO(resumed.output);
+  REQUIRE(resumed.code == 0);
+  for (const char* t : {"trial_00", "trial_01"}) {
+    for (const auto& e : fs::recursive_directory_iterator(straight / t)) {
+      if (!e.is_regular_file()) continue;
+      const fs::path rel = fs::relative(e.path(), straight / t);
+      INFO(t << "/" << rel.string());
+      CHECK(slurp(e.path()) == slurp(stopped / t / rel));
+    }
+    // save -> load -> save: the inspect text of a snapshot is stable, and resuming a complete
+    // trial changes nothing.
+    CHECK(run_cli("inspect " + (stopped / t / "snapshot.bin").string()).code == 0);
+  }
+  const std::string before = slurp(stopped / "trial_00" / "snapshot.bin");
+  CHECK(run_cli("resume " + (stopped / "trial_00").string()).code == 0);
+  CHECK(slurp(stopped / "trial_00" / "snapshot.bin") == before);
+  fs::remove_all(straight);
+  fs::remove_all(stopped);
+}
+
+TEST_CASE("SIGINT finishes the generation, writes the snapshot, says how to resume and exits 0", "[cli][run][signal]") {
+  const fs::path dir = fresh_dir("sigint");
+  const std::string cmd = "sh -c '" ERL2D_CLI " run configs/course.toml --out " + dir.string() +
+                          " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo exit=$?'";
+  const auto r = run_cli("", cmd + " #");
+  INFO(r.output);
+  CHECK(r.output.find("exit=0") != std::string::npos);
+  CHECK(r.output.find("stopped after generation") != std::string::npos);
+  CHECK(fs::exists(dir / "trial_00" / "snapshot.bin"));
+  const auto more = run_cli("resume " + (dir / "trial_00").string() + " --stop-after 1");
+  INFO(more.output);
+  CHECK(more.code == 0);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,76 @@
+// erl2d resume DIR [--threads N] [--stop-after G]: continue trials from their newest good snapshot.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "cli/commands.h"
+#include "cli/decimal_option.h"
+#include "cli/stop_signal.h"
+#include "cli/trial_runner.h"
+#include "core/error.h"
+#include "exp/evaluation.h"
+#include "exp/trial.h"
+#include "io/snapshot_file.h"
+
+namespace erl2d::cli {
+namespace {
+
+struct ResumeArgs {
+  std::string dir;
+  int threads = 1;
+  int stop_after = 0;
+};
+
+int run_resume(const ResumeArgs& a) {
+  namespace fs = std::filesystem;
+  // DIR is a trial folder, or a run folder whose trial_* folders are resumed in name order.
+  std::vector<std::string> dirs;
+  if (io::has_snapshot(a.dir)) {
+    dirs.push_back(a.dir);
+  } else {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(a.dir, ec))
+      if (e.is_directory() && e.path().filename().string().rfind("trial_", 0) == 0 && io::has_snapshot(e.path().string()))
+        dirs.push_back(e.path().string());
+    if (ec) throw InputError(fmt::format("{}: cannot read the folder: {}", a.dir, ec.message()));
+    std::sort(dirs.begin(), dirs.end());
+  }
+  if (dirs.empty())
+    throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or trial_* folders with one)",
+                                 a.dir, io::kSnapshotFile));
+  const exp::StopRule stop{&install_stop_signal_handlers(), a.stop_after};
+  exp::ThreadDispatcher dispatcher(a.threads);
+  for (const std::string& dir : dirs) {
+    if (stop.requested->load()) break;
+    ProgressDisplay display;
+    display.start_trial();
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string warning;
+    const exp::TrialSummary s =
+        exp::resume_trial(dir, dispatcher, [&](const exp::TrialProgress& p) { display.update(p); }, stop, warning);
+    if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
+    display.end_line();
+    const std::string name = fs::path(dir).filename().string();
+    const int trial = name.rfind("trial_", 0) == 0 ? std::atoi(name.c_str() + 6) : 0;
+    print_trial_summary(trial, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                        a.threads);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Run setup_resume(CLI::App& sub) {
+  auto a = std::make_shared<ResumeArgs>();
+  sub.add_option("dir", a->dir, "A trial folder with snapshot.bin, or a run folder of trial_* folders")->required();
+  add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
+  add_decimal_option(sub, "--stop-after", a->stop_after,
+                     "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
+                     0, 1000000);
+  return [a] { return run_resume(*a); };
+}
+
+}  // namespace erl2d::cli

@@ -1,0 +1,59 @@
+#include "cli/trial_runner.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+
+namespace erl2d::cli {
+
+ProgressDisplay::ProgressDisplay() : tty_(isatty(STDOUT_FILENO) == 1) {}
+
+void ProgressDisplay::start_trial() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  start_ = std::chrono::steady_clock::now();
+  first_ = true;
+}
+
+void ProgressDisplay::update(const exp::TrialProgress& p) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (first_) {  // a resumed trial starts with earlier generations done: the ETA uses this run's rate
+    first_done_ = p.episodes_done - 1;
+    first_ = false;
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = static_cast<double>(p.episodes_done - first_done_) / std::max(elapsed, 1e-9);
+  const double eta = static_cast<double>(p.episodes_total - p.episodes_done) / rate;
+  const std::size_t per_gen = p.episodes_total / static_cast<std::size_t>(std::max(p.generations, 1));
+  if (tty_) {
+    const std::size_t in_gen = (p.episodes_done - 1) % per_gen + 1;
+    fmt::print("\r  trial {:2}  generation {:3}/{}  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s   ",
+               p.trial, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen, per_gen, eta);
+    std::fflush(stdout);
+  } else if (p.episodes_done % per_gen == 0) {
+    fmt::print("  trial {} generation {}/{} done ({:.1f} s elapsed, ETA {:.0f} s)\n", p.trial, p.generation + 1,
+               p.generations, elapsed, eta);
+    std::fflush(stdout);
+  }
+}
+
+void ProgressDisplay::end_line() {
+  if (tty_) fmt::print("\n");
+}
+
+void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds,
+                         int threads) {
+  if (s.ran > 0)
+    fmt::print("trial {:2}: {} generation(s) in {:.1f} s; generation {} best fitness {:.3f} m, its last-episode "
+               "return {:.1f}, {} segments -> {}\n",
+               trial, s.ran, seconds, s.generations, s.best_fitness, s.best_return, s.best_segments, dir);
+  if (s.complete)
+    fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
+  else if (s.stopped)
+    fmt::print("trial {:2}: stopped after generation {} with its snapshot written; resume with:\n"
+               "  erl2d resume {} --threads {}\n",
+               trial, s.generations, dir, threads);
+  std::fflush(stdout);
+}
+
+}  // namespace erl2d::cli

@@ -1,0 +1,17 @@
+#pragma once
+// Caps on every length a snapshot file states. Each is checked before anything is allocated,
+// so a corrupt or hostile file is refused with a message instead of exhausting memory.
+#include <cstddef>
+#include <cstdint>
+
+namespace erl2d::io {
+
+inline constexpr std::uint64_t kMaxSnapshotFileBytes = 256ull << 20;  // largest snapshot file read
+inline constexpr std::uint64_t kMaxStringBytes = 64ull << 20;         // any string (config, CSV, names)
+inline constexpr std::uint64_t kMaxVectorCount = 1ull << 24;          // elements of any vector
+inline constexpr std::uint64_t kMaxMatrixDim = 1ull << 16;            // rows or columns of a weight matrix
+inline constexpr int kMaxTreeDepth = 4096;                            // nesting of a body tree
+inline constexpr std::uint64_t kMaxBodies = 1ull << 16;               // bodies in one morphology
+inline constexpr std::uint32_t kMaxHeaderStringBytes = 4096;          // erl2d version, fingerprint
+
+}  // namespace erl2d::io

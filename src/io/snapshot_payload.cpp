@@ -1,0 +1,517 @@
+#include "io/snapshot_payload.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <streambuf>
+
+#include <cereal/archives/portable_binary.hpp>
+#include <cereal/cereal.hpp>
+
+#include "core/error.h"
+#include "io/snapshot_limits.h"
+
+// Every serialised type is versioned from the first format on, so a later erl2d can read old
+// snapshots (by branching on the version) and an old erl2d refuses new ones clearly.
+CEREAL_CLASS_VERSION(erl2d::morph::Vec2, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::Geom, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::Joint, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::Motor, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::Body, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::RootJoints, 1)
+CEREAL_CLASS_VERSION(erl2d::morph::Morphology, 1)
+CEREAL_CLASS_VERSION(erl2d::evo::Individual, 1)
+CEREAL_CLASS_VERSION(erl2d::StreamState, 1)
+CEREAL_CLASS_VERSION(erl2d::rl::RunningStats, 1)
+CEREAL_CLASS_VERSION(erl2d::nn::Linear<float>, 1)
+CEREAL_CLASS_VERSION(erl2d::nn::MlpParams<float>, 1)
+CEREAL_CLASS_VERSION(erl2d::nn::PolicyParams, 1)
+CEREAL_CLASS_VERSION(erl2d::nn::AdamState<erl2d::nn::PolicyParams>, 1)
+CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, 1)
+CEREAL_CLASS_VERSION(erl2d::io::TrialSnapshot, 1)
+
+namespace erl2d::io {
+namespace {
+
+using OutArchive = cereal::PortableBinaryOutputArchive;
+using InArchive = cereal::PortableBinaryInputArchive;
+
+// An input stream buffer over bytes already in memory, which knows how many bytes remain (the
+// bound every length read is checked against).
+class ByteView : public std::streambuf {
+ public:
+  explicit ByteView(std::string_view bytes) {
+    char* p = const_cast<char*>(bytes.data());  // read only: no put area is set
+    setg(p, p, p + bytes.size());
+  }
+  std::uint64_t remaining() const { return static_cast<std::uint64_t>(egptr() - gptr()); }
+};
+
+// What the loaders need beyond the archive: where messages point, and the running tree counts.
+struct LoadContext {
+  const std::string* source = nullptr;  // names the file in messages
+  const ByteView* bytes = nullptr;      // the payload being read
+  int depth = 0;                        // nesting of the body being read
+  std::uint64_t bodies = 0;             // bodies of the current morphology so far
+};
+
+thread_local LoadContext* t_load = nullptr;  // set by decode_payload for the duration of one load
+
+[[noreturn]] void corrupt(const std::string& what) {
+  throw InputError(fmt::format("{}: corrupt snapshot: {}", *t_load->source, what));
+}
+
+std::uint64_t remaining() { return t_load->bytes->remaining(); }
+
+void check_version(std::uint32_t version, const char* type) {
+  if (version > kPayloadClassVersion)
+    throw InputError(fmt::format(
+        "{}: this snapshot was written by a newer erl2d ({} is at version {}, this build reads up to version {}); "
+        "use that erl2d or a newer one to resume it",
+        *t_load->source, type, version, kPayloadClassVersion));
+  if (version == 0) corrupt(fmt::format("{} has class version 0, which no erl2d writes", type));
+}
+
+template <class T>
+T get(InArchive& ar) {
+  T v;
+  ar(v);
+  return v;
+}
+
+void put_int(OutArchive& ar, int v) { ar(static_cast<std::int32_t>(v)); }
+int get_int(InArchive& ar) { return get<std::int32_t>(ar); }
+
+void put_bool(OutArchive& ar, bool v) { ar(static_cast<std::uint8_t>(v ? 1 : 0)); }
+bool get_bool(InArchive& ar, const char* what) {
+  const auto v = get<std::uint8_t>(ar);
+  if (v > 1) corrupt(fmt::format("{} is {}, not 0 or 1", what, v));
+  return v == 1;
+}
+
+// A count of elements that each take at least min_bytes of payload: checked against the cap
+// and against what remains, so the caller may allocate it.
+std::uint64_t get_count(InArchive& ar, const char* what, std::uint64_t max_count, std::uint64_t min_bytes) {
+  const auto n = get<std::uint64_t>(ar);
+  if (n > max_count) corrupt(fmt::format("{} says {} elements, over the limit of {}", what, n, max_count));
+  if (n > remaining() / min_bytes)
+    corrupt(fmt::format("{} says {} elements of at least {} bytes each, but only {} payload bytes remain", what, n,
+                        min_bytes, remaining()));
+  return n;
+}
+
+// A string's length: the same checks, in bytes.
+std::uint64_t get_length(InArchive& ar, const char* what) {
+  const auto n = get<std::uint64_t>(ar);
+  if (n > kMaxStringBytes) corrupt(fmt::format("{} says {} bytes, over the limit of {}", what, n, kMaxStringBytes));
+  if (n > remaining()) corrupt(fmt::format("{} says {} bytes, but only {} payload bytes remain", what, n, remaining()));
+  return n;
+}
+
+void put_string(OutArchive& ar, const std::string& s) {
+  ar(static_cast<std::uint64_t>(s.size()));
+  ar(cereal::binary_data(s.data(), s.size()));
+}
+std::string get_string(InArchive& ar, const char* what) {
+  std::string s(get_length(ar, what), '\0');
+  ar(cereal::binary_data(s.data(), s.size()));
+  return s;
+}
+
+void put_doubles(OutArchive& ar, const std::vector<double>& v) {
+  ar(static_cast<std::uint64_t>(v.size()));
+  ar(cereal::binary_data(v.data(), v.size() * sizeof(double)));
+}
+std::vector<double> get_doubles(InArchive& ar, const char* what) {
+  std::vector<double> v(get_count(ar, what, kMaxVectorCount, sizeof(double)));
+  ar(cereal::binary_data(v.data(), v.size() * sizeof(double)));
+  return v;
+}
+
+// Vectors of classes: a count, then each element through cereal (versioned).
+template <class T>
+void put_vector(OutArchive& ar, const std::vector<T>& v) {
+  ar(static_cast<std::uint64_t>(v.size()));
+  for (const T& e : v) ar(e);
+}
+// Grows element by element as they are read, so memory follows the bytes actually consumed.
+template <class T>
+void get_vector(InArchive& ar, std::vector<T>& v, const char* what, std::uint64_t max_count, std::uint64_t min_bytes) {
+  const std::uint64_t n = get_count(ar, what, max_count, min_bytes);
+  v.clear();
+  v.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 64)));
+  for (std::uint64_t i = 0; i < n; ++i) {
+    v.emplace_back();
+    ar(v.back());
+  }
+}
+
+// Eigen matrices and vectors: rows, cols (u64 each), then the coefficients' raw bits in
+// column-major order.
+template <class M>
+void put_matrix(OutArchive& ar, const M& m) {
+  using Scalar = typename M::Scalar;
+  ar(static_cast<std::uint64_t>(m.rows()), static_cast<std::uint64_t>(m.cols()));
+  ar(cereal::binary_data(m.data(), static_cast<std::size_t>(m.size()) * sizeof(Scalar)));
+}
+template <class M>
+void get_matrix(InArchive& ar, M& m, const char* what) {
+  using Scalar = typename M::Scalar;
+  const auto rows = get<std::uint64_t>(ar), cols = get<std::uint64_t>(ar);
+  if (rows > kMaxMatrixDim || cols > kMaxMatrixDim)
+    corrupt(fmt::format("{} is {} x {}, over the limit of {} per dimension", what, rows, cols, kMaxMatrixDim));
+  if (M::ColsAtCompileTime == 1 && cols != 1) corrupt(fmt::format("{} is {} x {}, not a column vector", what, rows, cols));
+  if (rows * cols > remaining() / sizeof(Scalar))
+    corrupt(fmt::format("{} is {} x {}, but only {} payload bytes remain", what, rows, cols, remaining()));
+  m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  ar(cereal::binary_data(m.data(), static_cast<std::size_t>(m.size()) * sizeof(Scalar)));
+}
+
+// Minimum payload bytes of one element, for the count checks (smaller than the true sizes).
+constexpr std::uint64_t kMinGeomBytes = 64, kMinMotorBytes = 24, kMinBodyBytes = 32, kMinIndividualBytes = 64,
+                        kMinLayerBytes = 32, kMinLearnerBytes = 64;
+
+// A learner whose parts disagree in shape would fail deep inside nn later; refuse it here.
+void check_mlp(const nn::MlpParams<float>& p, int in, int out, const char* what) {
+  if (p.layers.empty()) corrupt(fmt::format("{} has no layers", what));
+  Eigen::Index width = in;
+  for (std::size_t l = 0; l < p.layers.size(); ++l) {
+    const auto& layer = p.layers[l];
+    if (layer.weight.cols() != width || layer.bias.size() != layer.weight.rows())
+      corrupt(fmt::format("{} layer {} has shape {} x {} with {} biases after width {}", what, l, layer.weight.rows(),
+                          layer.weight.cols(), layer.bias.size(), width));
+    width = layer.weight.rows();
+  }
+  if (width != out) corrupt(fmt::format("{} ends in width {}, not {}", what, width, out));
+}
+
+void check_learner(const rl::LearnerState& s) {
+  if (s.obs_dim < 1 || s.act_dim < 1)
+    corrupt(fmt::format("a learner has observation width {} and action width {}", s.obs_dim, s.act_dim));
+  check_mlp(s.policy.actor, s.obs_dim, s.act_dim, "a learner's actor");
+  check_mlp(s.policy.critic, s.obs_dim, 1, "a learner's critic");
+  if (s.policy.log_std.size() != s.act_dim) corrupt("a learner's log_std does not match its action width");
+  try {
+    nn::for_each_tensor([](auto...) {}, s.policy, s.adam.m, s.adam.v);
+  } catch (const std::invalid_argument&) {
+    corrupt("a learner's Adam moments differ in shape from its parameters");
+  }
+  if (s.obs_stats.mean.size() != static_cast<std::size_t>(s.obs_dim))
+    corrupt("a learner's observation statistics do not match its observation width");
+  if (s.return_stats.mean.size() != 1) corrupt("a learner's return statistics are not one-dimensional");
+}
+
+// Restores the enclosing body depth when a body's load ends (normally or by exception).
+struct DepthGuard {
+  DepthGuard() {
+    if (++t_load->depth > kMaxTreeDepth)
+      corrupt(fmt::format("a body tree nests deeper than the limit of {} levels", kMaxTreeDepth));
+  }
+  ~DepthGuard() { --t_load->depth; }
+  DepthGuard(const DepthGuard&) = delete;
+  DepthGuard& operator=(const DepthGuard&) = delete;
+};
+
+}  // namespace
+}  // namespace erl2d::io
+
+// cereal finds these by argument-dependent lookup on its archive types (namespace cereal).
+// Fields are written in declaration order; never reorder them within a class version.
+namespace cereal {
+
+using erl2d::io::get;
+using erl2d::io::InArchive;
+using erl2d::io::OutArchive;
+namespace em = erl2d::morph;
+namespace io = erl2d::io;
+
+void save(OutArchive& ar, const em::Vec2& v, std::uint32_t) { ar(v.x, v.z); }
+void load(InArchive& ar, em::Vec2& v, std::uint32_t version) {
+  io::check_version(version, "Vec2");
+  ar(v.x, v.z);
+}
+
+void save(OutArchive& ar, const em::Geom& g, std::uint32_t) {
+  io::put_string(ar, g.name);
+  ar(static_cast<std::uint32_t>(g.type));
+  ar(g.from, g.to, g.pos);
+  ar(g.angle, g.radius, g.half_x, g.half_z, g.half_y, g.density, g.friction);
+  io::put_int(ar, g.line);
+}
+void load(InArchive& ar, em::Geom& g, std::uint32_t version) {
+  io::check_version(version, "Geom");
+  g.name = io::get_string(ar, "a geom name");
+  const auto type = get<std::uint32_t>(ar);
+  if (type > static_cast<std::uint32_t>(em::GeomType::kBox)) io::corrupt(fmt::format("geom type {} is unknown", type));
+  g.type = static_cast<em::GeomType>(type);
+  ar(g.from, g.to, g.pos);
+  ar(g.angle, g.radius, g.half_x, g.half_z, g.half_y, g.density, g.friction);
+  g.line = io::get_int(ar);
+}
+
+void save(OutArchive& ar, const em::Joint& j, std::uint32_t) {
+  io::put_string(ar, j.name);
+  io::put_int(ar, j.axis_sign);
+  ar(j.pos);
+  io::put_bool(ar, j.limited);
+  ar(j.range_lo, j.range_hi);
+  io::put_int(ar, j.line);
+}
+void load(InArchive& ar, em::Joint& j, std::uint32_t version) {
+  io::check_version(version, "Joint");
+  j.name = io::get_string(ar, "a joint name");
+  j.axis_sign = io::get_int(ar);
+  ar(j.pos);
+  j.limited = io::get_bool(ar, "a joint's limited flag");
+  ar(j.range_lo, j.range_hi);
+  j.line = io::get_int(ar);
+}
+
+void save(OutArchive& ar, const em::Motor& m, std::uint32_t) {
+  io::put_string(ar, m.name);
+  io::put_string(ar, m.joint);
+  ar(m.gear, m.ctrl_max);
+  io::put_int(ar, m.line);
+}
+void load(InArchive& ar, em::Motor& m, std::uint32_t version) {
+  io::check_version(version, "Motor");
+  m.name = io::get_string(ar, "a motor name");
+  m.joint = io::get_string(ar, "a motor's joint");
+  ar(m.gear, m.ctrl_max);
+  m.line = io::get_int(ar);
+}
+
+void save(OutArchive& ar, const em::Body& b, std::uint32_t) {
+  io::put_string(ar, b.name);
+  ar(b.pos);
+  io::put_vector(ar, b.geoms);
+  io::put_bool(ar, b.joint.has_value());
+  if (b.joint) ar(*b.joint);
+  io::put_vector(ar, b.children);
+  io::put_int(ar, b.line);
+}
+void load(InArchive& ar, em::Body& b, std::uint32_t version) {
+  io::check_version(version, "Body");
+  const io::DepthGuard depth;
+  b.name = io::get_string(ar, "a body name");
+  ar(b.pos);
+  io::get_vector(ar, b.geoms, "a body's geom list", io::kMaxVectorCount, io::kMinGeomBytes);
+  b.joint.reset();
+  if (io::get_bool(ar, "a body's has-joint flag")) ar(b.joint.emplace());
+  // Count the children before reading them, so the body cap bounds what the tree allocates.
+  const auto children = get<std::uint64_t>(ar);
+  io::t_load->bodies += std::min<std::uint64_t>(children, io::kMaxBodies + 1);
+  if (io::t_load->bodies > io::kMaxBodies)
+    io::corrupt(fmt::format("a morphology has more than the limit of {} bodies", io::kMaxBodies));
+  if (children > io::remaining() / io::kMinBodyBytes)
+    io::corrupt(fmt::format("a body says {} children, but only {} payload bytes remain", children, io::remaining()));
+  b.children.clear();
+  b.children.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(children, 64)));
+  for (std::uint64_t i = 0; i < children; ++i) {
+    b.children.emplace_back();
+    ar(b.children.back());
+  }
+  b.line = io::get_int(ar);
+}
+
+void save(OutArchive& ar, const em::RootJoints& r, std::uint32_t) {
+  io::put_string(ar, r.slide_x);
+  io::put_string(ar, r.slide_z);
+  io::put_string(ar, r.hinge_y);
+}
+void load(InArchive& ar, em::RootJoints& r, std::uint32_t version) {
+  io::check_version(version, "RootJoints");
+  r.slide_x = io::get_string(ar, "a root slide-x joint name");
+  r.slide_z = io::get_string(ar, "a root slide-z joint name");
+  r.hinge_y = io::get_string(ar, "a root hinge joint name");
+}
+
+void save(OutArchive& ar, const em::Morphology& m, std::uint32_t) {
+  io::put_string(ar, m.model);
+  io::put_string(ar, m.description);
+  io::put_bool(ar, m.degrees);
+  ar(m.total_mass);
+  ar(m.root_joints);
+  ar(m.root);
+  io::put_vector(ar, m.motors);
+  io::put_string(ar, m.source);
+}
+void load(InArchive& ar, em::Morphology& m, std::uint32_t version) {
+  io::check_version(version, "Morphology");
+  m.model = io::get_string(ar, "a model name");
+  m.description = io::get_string(ar, "a morphology description");
+  m.degrees = io::get_bool(ar, "a morphology's degrees flag");
+  ar(m.total_mass);
+  ar(m.root_joints);
+  io::t_load->bodies = 1;  // the root
+  ar(m.root);
+  io::get_vector(ar, m.motors, "a motor list", io::kMaxVectorCount, io::kMinMotorBytes);
+  m.source = io::get_string(ar, "a morphology source");
+}
+
+void save(OutArchive& ar, const erl2d::evo::Individual& i, std::uint32_t) {
+  ar(i.id, i.parent_id);
+  io::put_int(ar, i.age);
+  ar(i.morphology);
+  ar(i.fitness);
+}
+void load(InArchive& ar, erl2d::evo::Individual& i, std::uint32_t version) {
+  io::check_version(version, "Individual");
+  ar(i.id, i.parent_id);
+  i.age = io::get_int(ar);
+  ar(i.morphology);
+  ar(i.fitness);
+}
+
+void save(OutArchive& ar, const erl2d::StreamState& s, std::uint32_t) {
+  ar(s.key[0], s.key[1], s.counter, s.used);
+  for (std::uint32_t w : s.block) ar(w);
+}
+void load(InArchive& ar, erl2d::StreamState& s, std::uint32_t version) {
+  io::check_version(version, "StreamState");
+  ar(s.key[0], s.key[1], s.counter, s.used);
+  if (s.used > 4) io::corrupt(fmt::format("a random stream has used {} of its 4 block words", s.used));
+  for (std::uint32_t& w : s.block) ar(w);
+}
+
+void save(OutArchive& ar, const erl2d::rl::RunningStats& s, std::uint32_t) {
+  io::put_doubles(ar, s.mean);
+  io::put_doubles(ar, s.var);
+  ar(s.count);
+}
+void load(InArchive& ar, erl2d::rl::RunningStats& s, std::uint32_t version) {
+  io::check_version(version, "RunningStats");
+  s.mean = io::get_doubles(ar, "running statistics' means");
+  s.var = io::get_doubles(ar, "running statistics' variances");
+  if (s.mean.size() != s.var.size())
+    io::corrupt(fmt::format("running statistics have {} means but {} variances", s.mean.size(), s.var.size()));
+  ar(s.count);
+}
+
+void save(OutArchive& ar, const erl2d::nn::Linear<float>& l, std::uint32_t) {
+  io::put_matrix(ar, l.weight);
+  io::put_matrix(ar, l.bias);
+}
+void load(InArchive& ar, erl2d::nn::Linear<float>& l, std::uint32_t version) {
+  io::check_version(version, "Linear");
+  io::get_matrix(ar, l.weight, "a weight matrix");
+  io::get_matrix(ar, l.bias, "a bias vector");
+}
+
+void save(OutArchive& ar, const erl2d::nn::MlpParams<float>& p, std::uint32_t) { io::put_vector(ar, p.layers); }
+void load(InArchive& ar, erl2d::nn::MlpParams<float>& p, std::uint32_t version) {
+  io::check_version(version, "MlpParams");
+  io::get_vector(ar, p.layers, "an MLP's layer list", io::kMaxVectorCount, io::kMinLayerBytes);
+}
+
+void save(OutArchive& ar, const erl2d::nn::PolicyParams& p, std::uint32_t) {
+  ar(p.actor);
+  io::put_matrix(ar, p.log_std);
+  ar(p.critic);
+}
+void load(InArchive& ar, erl2d::nn::PolicyParams& p, std::uint32_t version) {
+  io::check_version(version, "PolicyParams");
+  ar(p.actor);
+  io::get_matrix(ar, p.log_std, "a log_std vector");
+  ar(p.critic);
+}
+
+void save(OutArchive& ar, const erl2d::nn::AdamState<erl2d::nn::PolicyParams>& a, std::uint32_t) {
+  ar(a.m, a.v, a.step, a.beta1_power, a.beta2_power);
+}
+void load(InArchive& ar, erl2d::nn::AdamState<erl2d::nn::PolicyParams>& a, std::uint32_t version) {
+  io::check_version(version, "AdamState");
+  ar(a.m, a.v, a.step, a.beta1_power, a.beta2_power);
+}
+
+void save(OutArchive& ar, const erl2d::rl::LearnerState& s, std::uint32_t) {
+  io::put_int(ar, s.obs_dim);
+  io::put_int(ar, s.act_dim);
+  ar(s.policy, s.adam, s.obs_stats, s.return_stats, s.discounted_return, s.action_stream, s.minibatch_stream,
+     s.episodes);
+}
+void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
+  io::check_version(version, "LearnerState");
+  s.obs_dim = io::get_int(ar);
+  s.act_dim = io::get_int(ar);
+  ar(s.policy, s.adam, s.obs_stats, s.return_stats, s.discounted_return, s.action_stream, s.minibatch_stream,
+     s.episodes);
+  io::check_learner(s);
+}
+
+void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
+  io::put_string(ar, s.config_toml);
+  ar(s.config_hash);
+  io::put_int(ar, s.trial);
+  ar(s.seed);
+  io::put_int(ar, s.next_generation);
+  ar(s.next_id);
+  io::put_vector(ar, s.population);
+  ar(static_cast<std::uint64_t>(s.learners.size()));
+  for (const auto& [id, learner] : s.learners) ar(id, learner);
+  io::put_string(ar, s.generations_csv);
+}
+void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
+  io::check_version(version, "TrialSnapshot");
+  s.config_toml = io::get_string(ar, "the config text");
+  ar(s.config_hash);
+  s.trial = io::get_int(ar);
+  ar(s.seed);
+  s.next_generation = io::get_int(ar);
+  ar(s.next_id);
+  io::get_vector(ar, s.population, "the population", io::kMaxVectorCount, io::kMinIndividualBytes);
+  const std::uint64_t n = io::get_count(ar, "the learner list", io::kMaxVectorCount, io::kMinLearnerBytes);
+  s.learners.clear();
+  s.learners.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 64)));
+  for (std::uint64_t i = 0; i < n; ++i) {
+    auto& [id, learner] = s.learners.emplace_back();
+    ar(id, learner);
+    if (i > 0 && id <= s.learners[i - 1].first)
+      io::corrupt(fmt::format("learner ids are not ascending ({} after {})", id, s.learners[i - 1].first));
+  }
+  s.generations_csv = io::get_string(ar, "the generations CSV");
+}
+
+}  // namespace cereal
+
+namespace erl2d::io {
+
+std::string encode_payload(const TrialSnapshot& s) {
+  for (std::size_t i = 1; i < s.learners.size(); ++i)
+    if (s.learners[i].first <= s.learners[i - 1].first)
+      throw std::invalid_argument("io: snapshot learners must be in strictly ascending id order");
+  std::ostringstream out(std::ios::binary);
+  {
+    OutArchive ar(out, OutArchive::Options::LittleEndian());
+    ar(s);
+  }
+  return std::move(out).str();
+}
+
+TrialSnapshot decode_payload(std::string_view payload, const std::string& source) {
+  ByteView bytes(payload);
+  LoadContext context{&source, &bytes};
+  struct Scope {  // t_load points at this call's context only while it runs
+    LoadContext* previous;
+    ~Scope() { t_load = previous; }
+  } scope{t_load};
+  t_load = &context;
+  // The first byte is cereal's endianness flag; erl2d writes little-endian (1) only.
+  if (payload.empty() || payload[0] != 1)
+    corrupt("the payload does not start with the little-endian portable-binary flag");
+  std::istream in(&bytes);
+  TrialSnapshot s;
+  try {
+    InArchive ar(in);
+    ar(s);
+  } catch (const cereal::Exception& e) {
+    corrupt(fmt::format("the payload ends early ({})", e.what()));
+  }
+  if (bytes.remaining() != 0) corrupt(fmt::format("the payload goes on for {} bytes after the snapshot's end", bytes.remaining()));
+  return s;
+}
+
+}  // namespace erl2d::io

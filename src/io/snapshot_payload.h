@@ -1,0 +1,25 @@
+#pragma once
+// The payload of a snapshot file: a TrialSnapshot in cereal's portable binary archive
+// (little-endian on every host), every class versioned. The header around it is in
+// snapshot_format.h; docs/snapshots.md gives the byte layout.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "io/trial_snapshot.h"
+
+namespace erl2d::io {
+
+// Version written for every serialised class; a file stating a larger one is refused.
+inline constexpr std::uint32_t kPayloadClassVersion = 1;
+
+// The payload bytes; the same snapshot always gives the same bytes. std::invalid_argument when
+// the learners are not in strictly ascending id order (a snapshot must have one order only).
+std::string encode_payload(const TrialSnapshot& s);
+
+// Reads a payload. Every length is checked against io/snapshot_limits.h and against the bytes
+// that remain before anything is allocated. InputError "SOURCE: ..." on any problem: corrupt
+// data, a class version newer than this build knows, bytes left over.
+TrialSnapshot decode_payload(std::string_view payload, const std::string& source);
+
+}  // namespace erl2d::io

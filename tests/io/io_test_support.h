@@ -1,0 +1,80 @@
+#pragma once
+// A TrialSnapshot made of real parts (the AntWalker body, PPO learners, one of them trained for
+// an episode) and scratch folders for the io tests.
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "io/trial_snapshot.h"
+#include "morph/mjcf_reader.h"
+#include "rl/ppo_learner.h"
+
+namespace erl2d::io_test {
+
+inline const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+
+inline rl::LearnerState fresh_learner(std::uint64_t seed) {
+  rl::PpoLearner learner(24, 8, 100, rl::PpoParams{},
+                         {Stream(seed, Purpose::kPolicyInit), Stream(seed, Purpose::kPolicySample),
+                          Stream(seed, Purpose::kMinibatch)});
+  return learner.state();
+}
+
+// A learner after one 100-step episode on synthetic observations: Adam moments, normalisers
+// and streams all moved away from their initial values.
+inline rl::LearnerState trained_learner(std::uint64_t seed) {
+  rl::PpoLearner learner(24, 8, 100, rl::PpoParams{},
+                         {Stream(seed, Purpose::kPolicyInit), Stream(seed, Purpose::kPolicySample),
+                          Stream(seed, Purpose::kMinibatch)});
+  Stream data(seed, Purpose::kTest);
+  std::vector<float> obs(24);
+  learner.begin_episode();
+  for (int t = 0; t < 100; ++t) {
+    for (float& o : obs) o = static_cast<float>(data.normal());
+    learner.act(obs);
+    learner.record(static_cast<float>(data.uniform(-1, 1)));
+  }
+  learner.end_episode(obs);
+  return learner.state();
+}
+
+inline io::TrialSnapshot make_snapshot() {
+  io::TrialSnapshot s;
+  s.config_toml = "[experiment]\nmethod = \"erl\"\npopulation = 3\n";
+  s.config_hash = 0x0123456789abcdefull;
+  s.trial = 2;
+  s.seed = 0xfeedfacecafebeefull;
+  s.next_generation = 4;
+  s.next_id = 7;
+  const morph::Morphology ant = morph::read_morphology(kAnt);
+  for (int i = 0; i < 3; ++i) {
+    evo::Individual ind;
+    ind.id = static_cast<std::uint64_t>(4 + i);
+    ind.parent_id = i == 0 ? -1 : 1;
+    ind.age = 3 - i;
+    ind.morphology = ant;
+    ind.fitness = i == 0 ? 1.25 : i == 1 ? -0.0 : std::numeric_limits<double>::quiet_NaN();
+    s.population.push_back(ind);
+  }
+  s.population[1].morphology.description = "a mutant \"with\" quotes\nand a newline";
+  s.population[2].morphology.root.children.pop_back();  // a different body
+  s.learners.emplace_back(4, trained_learner(11));
+  s.learners.emplace_back(5, fresh_learner(12));
+  s.learners.emplace_back(6, fresh_learner(13));
+  s.generations_csv = "generation,individual\n0,0\n0,1\n";
+  return s;
+}
+
+// An empty scratch folder for one test (recreated on each call).
+inline std::string scratch_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("erl2d_test_io_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+}  // namespace erl2d::io_test
