@@ -144,6 +144,9 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
     ++summary.ran;
   }
   summary.complete = state.next_generation == ex.generations;
+  // Again here: a kill between the last snapshot and its manifest leaves an old manifest.
+  write_file_atomically(path("manifest.json"),
+                        manifest_json(config, trial, seed, state.next_generation, summary.complete));
   return summary;
 }
 
