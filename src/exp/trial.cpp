@@ -15,6 +15,7 @@
 #include "evo/generation.h"
 #include "evo/registry.h"
 #include "io/snapshot_file.h"
+#include "io/snapshot_format.h"
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
 #include "morph/without_locations.h"
@@ -190,6 +191,11 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
                           const StopRule& stop, std::string& warning) {
   io::LoadedSnapshot loaded = io::load_latest_snapshot(dir);
   warning = loaded.warning;
+  if (loaded.info.fingerprint != io::build_fingerprint())  // allowed, but the user must know
+    warning += fmt::format("{}{} was written by another build ({}; this one is {}): the results continue "
+                           "exactly only if both builds compute the same bits (tools/cross-check)",
+                           warning.empty() ? "" : "; ", loaded.path, loaded.info.fingerprint,
+                           io::build_fingerprint());
   io::TrialSnapshot& state = loaded.snapshot;
   const Config config = parse_config(state.config_toml, (fs::path(dir) / "config.toml").string());
   if (config_hash(config) != state.config_hash)

@@ -97,6 +97,8 @@ LoadedSnapshot load_latest_snapshot(const std::string& dir) {
   return std::move(*older.loaded);
 }
 
-bool has_snapshot(const std::string& dir) { return is_file(snapshot_path(dir)) || is_file(previous_snapshot_path(dir)); }
+bool has_snapshot(const std::string& dir) {
+  return is_file(snapshot_path(dir)) || is_file(previous_snapshot_path(dir));
+}
 
 }  // namespace erl2d::io

@@ -39,7 +39,8 @@ class HeaderReader {
   T le(const char* what) {
     need(sizeof(T), what);
     T v = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i) v |= static_cast<T>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+      v |= static_cast<T>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
     pos_ += sizeof(T);
     return v;
   }

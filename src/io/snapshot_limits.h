@@ -10,7 +10,10 @@ inline constexpr std::uint64_t kMaxSnapshotFileBytes = 256ull << 20;  // largest
 inline constexpr std::uint64_t kMaxStringBytes = 64ull << 20;         // any string (config, CSV, names)
 inline constexpr std::uint64_t kMaxVectorCount = 1ull << 24;          // elements of any vector
 inline constexpr std::uint64_t kMaxMatrixDim = 1ull << 16;            // rows or columns of a weight matrix
-inline constexpr int kMaxTreeDepth = 4096;                            // nesting of a body tree
+// Nesting of a body tree. A tree is never deeper than its body count, and morph.max_segments is at
+// most 256; 1024 keeps the recursive readers (here and in morph) inside an 8 MiB stack even under
+// AddressSanitizer, which 4096 levels overflow.
+inline constexpr int kMaxTreeDepth = 1024;
 inline constexpr std::uint64_t kMaxBodies = 1ull << 16;               // bodies in one morphology
 inline constexpr std::uint32_t kMaxHeaderStringBytes = 4096;          // erl2d version, fingerprint
 

@@ -163,7 +163,8 @@ void get_matrix(InArchive& ar, M& m, const char* what) {
   const auto rows = get<std::uint64_t>(ar), cols = get<std::uint64_t>(ar);
   if (rows > kMaxMatrixDim || cols > kMaxMatrixDim)
     corrupt(fmt::format("{} is {} x {}, over the limit of {} per dimension", what, rows, cols, kMaxMatrixDim));
-  if (M::ColsAtCompileTime == 1 && cols != 1) corrupt(fmt::format("{} is {} x {}, not a column vector", what, rows, cols));
+  if (M::ColsAtCompileTime == 1 && cols != 1)
+    corrupt(fmt::format("{} is {} x {}, not a column vector", what, rows, cols));
   if (rows * cols > remaining() / sizeof(Scalar))
     corrupt(fmt::format("{} is {} x {}, but only {} payload bytes remain", what, rows, cols, remaining()));
   m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
@@ -510,7 +511,8 @@ TrialSnapshot decode_payload(std::string_view payload, const std::string& source
   } catch (const cereal::Exception& e) {
     corrupt(fmt::format("the payload ends early ({})", e.what()));
   }
-  if (bytes.remaining() != 0) corrupt(fmt::format("the payload goes on for {} bytes after the snapshot's end", bytes.remaining()));
+  if (bytes.remaining() != 0)
+    corrupt(fmt::format("the payload goes on for {} bytes after the snapshot's end", bytes.remaining()));
   return s;
 }
 

@@ -189,7 +189,7 @@ TEST_CASE("too deep or too large body trees are refused", "[io][snapshot][corrup
   for (int level = 1; level < io::kMaxTreeDepth; ++level) b = &b->children.emplace_back();
   CHECK(io::decode_snapshot(io::encode_snapshot(s), kSource) == s);  // exactly at the depth limit
   b->children.emplace_back();
-  CHECK_THAT(decode_error(io::encode_snapshot(s)), Contains("a body tree nests deeper than the limit of 4096 levels"));
+  CHECK_THAT(decode_error(io::encode_snapshot(s)), Contains("a body tree nests deeper than the limit of 1024 levels"));
 
   io::TrialSnapshot wide;
   wide.population.emplace_back().morphology.root.children.resize(io::kMaxBodies);  // root + 65536 children
@@ -201,7 +201,8 @@ TEST_CASE("inconsistent snapshots are refused", "[io][snapshot][corrupt]") {
   std::string payload = io::encode_payload(s);
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash + 1)),
              Contains("the header's config hash") && Contains("differs from the payload's"));
-  CHECK_THAT(decode_error(io::frame_payload(payload + "x", s.config_hash)), Contains("the payload goes on for 1 bytes after the snapshot's end"));
+  CHECK_THAT(decode_error(io::frame_payload(payload + "x", s.config_hash)),
+             Contains("the payload goes on for 1 bytes after the snapshot's end"));
 
   io::TrialSnapshot shapes = s;
   shapes.learners[1].second.adam.m.critic.layers[0].bias.resize(3);
