@@ -7,28 +7,13 @@
 #include <cmath>
 
 #include "core/hash.h"
+#include "core/json_text.h"
 #include "morph/mjcf_writer.h"
 
 namespace erl2d::io {
 namespace {
 
-// A JSON string literal: quotes, backslashes and control characters escaped.
-std::string quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
-        else out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string quoted(std::string_view s) { return json_string(s); }
 
 // A double exactly (shortest form that reads back to the same bits); null where JSON has no
 // number (NaN, infinities), the bits being written beside it.
