@@ -2,7 +2,13 @@
 // run (these machines are noisy; absolute times are for context only):
 //   env  WalkerEnv::Step against raw b2World::Step on the same world
 //   ppo  the PPO learner's rollout inference and update against the PyTorch anchor
+//   e2e  a shortened thesis-erl trial on 1 and 2 threads, and the size of a thesis snapshot
 #include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
 
 #include "cli/body_loading.h"
 #include "cli/commands.h"
@@ -12,6 +18,12 @@
 #include "env/walker_env.h"
 #include "exp/env_benchmark.h"
 #include "exp/ppo_benchmark.h"
+#include "exp/seed_list.h"
+#include "exp/train_episode.h"
+#include "exp/trial.h"
+#include "io/snapshot_format.h"
+#include "io/trial_snapshot.h"
+#include "rl/ppo_learner.h"
 
 namespace erl2d::cli {
 namespace {
@@ -23,6 +35,7 @@ struct BenchArgs {
   std::string anchor = default_anchor_path();
   int steps = 3000;
   int repetitions = 5;
+  int e2e_generations = 1;
   bool no_torch = false;
   bool json = false;
 };
@@ -74,8 +87,49 @@ int run_bench(const BenchArgs& a) {
       }
     }
   }
+  if (a.what == "all" || a.what == "e2e") {
+    // A shortened thesis-erl trial (the thesis sizes, fewer generations) on 1 and 2 threads.
+    namespace fs = std::filesystem;
+    exp::Config c = body->config;
+    c.experiment.morphology = fs::absolute(a.morph).string();
+    c.experiment.base_dir.clear();
+    c.experiment.generations = a.e2e_generations;
+    const fs::path tmp = fs::temp_directory_path() / fmt::format("erl2d_bench_{}", ::getpid());
+    double seconds[2] = {0, 0};
+    for (int threads : {1, 2}) {
+      fs::remove_all(tmp);
+      exp::ThreadDispatcher d(threads);
+      const auto t0 = std::chrono::steady_clock::now();
+      exp::run_trial(c, 0, 1, (tmp / "trial_00").string(), d, nullptr);
+      seconds[threads - 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    fs::remove_all(tmp);
+    const double steps = static_cast<double>(c.experiment.generations) * c.experiment.population *
+                         c.experiment.episodes_per_generation * c.env.episode_steps;
+    r.num("end_to_end_steps_per_s", steps / seconds[0], "simulated steps/s incl. learning, 1 thread", 0);
+    r.num("end_to_end_steps_per_s_2", steps / seconds[1], "the same on 2 threads", 0);
+    r.num("thread_scaling_2", seconds[0] / seconds[1], "    target >= 1.8", 3);
+    // The largest snapshot of a thesis population: every individual with a trained-size learner.
+    const env::WalkerEnv env(body->model, c.env);
+    io::TrialSnapshot snap;
+    snap.config_toml = exp::to_toml(c);
+    snap.config_hash = exp::config_hash(c);
+    for (int i = 0; i < c.experiment.population; ++i) {
+      evo::Individual ind;
+      ind.id = static_cast<std::uint64_t>(i);
+      ind.morphology = body->morphology;
+      snap.population.push_back(ind);
+      rl::PpoLearner l(env.obs_dim(), env.act_dim(), 1, c.ppo, exp::learner_seeds(1, {ind.id}));
+      snap.learners.emplace_back(ind.id, l.state());
+    }
+    r.num("snapshot_bytes", static_cast<double>(io::encode_snapshot(snap).size()),
+          "bytes: population with every learner (target <= 2 MiB)", 0);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  r.num("peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0, "MiB, this whole bench process", 1);
   if (a.json) fmt::print("{{{}}}\n", r.json);
-  else fmt::print("erl2d bench {} (one thread; best of {} repetitions)\n{}", a.what, a.repetitions, r.text);
+  else fmt::print("erl2d bench {} (env, ppo: one thread, best of {} repetitions; e2e: one trial per thread count)\n{}", a.what, a.repetitions, r.text);
   return 0;
 }
 
@@ -83,7 +137,9 @@ int run_bench(const BenchArgs& a) {
 
 Run setup_bench(CLI::App& sub) {
   auto a = std::make_shared<BenchArgs>();
-  sub.add_option("what", a->what, "all (default), env or ppo")->check(CLI::IsMember({"all", "env", "ppo"}));
+  sub.add_option("what", a->what, "all (default), env, ppo or e2e")->check(CLI::IsMember({"all", "env", "ppo", "e2e"}));
+  add_decimal_option(sub, "--e2e-generations", a->e2e_generations,
+                     "Generations of the shortened thesis-erl trial timed by e2e (thesis sizes otherwise)", 1, 50);
   sub.add_option("--morphology", a->morph, "Body to measure (default: the baseline AntWalker)");
   add_decimal_option(sub, "--steps", a->steps, "Steps per timed repetition (an episode)", 100, 1000000);
   add_decimal_option(sub, "--repetitions", a->repetitions, "Timed repetitions; the best is reported", 1, 100);
