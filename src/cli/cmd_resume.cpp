@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 
@@ -45,18 +44,9 @@ int run_resume(const ResumeArgs& a) {
   exp::ThreadDispatcher dispatcher(a.threads);
   for (const std::string& dir : dirs) {
     if (stop.requested->load()) break;
-    ProgressDisplay display;
-    display.start_trial();
-    const auto t0 = std::chrono::steady_clock::now();
-    std::string warning;
-    const exp::TrialSummary s =
-        exp::resume_trial(dir, dispatcher, [&](const exp::TrialProgress& p) { display.update(p); }, stop, warning);
-    if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
-    display.end_line();
     const std::string name = fs::path(dir).filename().string();
     const int trial = name.rfind("trial_", 0) == 0 ? std::atoi(name.c_str() + 6) : 0;
-    print_trial_summary(trial, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                        a.threads);
+    resume_displayed(trial, dir, dispatcher, stop, a.threads);
   }
   return 0;
 }
@@ -67,9 +57,7 @@ Run setup_resume(CLI::App& sub) {
   auto a = std::make_shared<ResumeArgs>();
   sub.add_option("dir", a->dir, "A trial folder with snapshot.bin, or a run folder of trial_* folders")->required();
   add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
-  add_decimal_option(sub, "--stop-after", a->stop_after,
-                     "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
-                     0, 1000000);
+  add_stop_after_option(sub, a->stop_after);
   return [a] { return run_resume(*a); };
 }
 

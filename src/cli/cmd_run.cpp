@@ -1,7 +1,6 @@
 // erl2d run CONFIG [--trials 0-19] [--threads N] [--out DIR] [--resume | --force] [--stop-after G]
 #include <fmt/format.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "cli/commands.h"
@@ -63,24 +62,15 @@ int run_run(const RunArgs& a) {
              config.env.episode_steps, a.threads, out);
   const exp::StopRule stop{&install_stop_signal_handlers(), a.stop_after};
   exp::ThreadDispatcher dispatcher(a.threads);
-  ProgressDisplay display;
   for (int t : trials) {
     if (stop.requested->load()) break;
     const std::string dir = trial_dir(t);
-    display.start_trial();
-    const auto t0 = std::chrono::steady_clock::now();
-    auto show = [&](const exp::TrialProgress& p) { display.update(p); };
-    exp::TrialSummary s;
-    if (a.resume && io::has_snapshot(dir)) {
-      std::string warning;
-      s = exp::resume_trial(dir, dispatcher, show, stop, warning);
-      if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
-    } else {
-      s = exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
-    }
-    display.end_line();
-    print_trial_summary(t, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                        a.threads);
+    if (a.resume && io::has_snapshot(dir))
+      resume_displayed(t, dir, dispatcher, stop, a.threads);
+    else
+      run_displayed(t, dir, a.threads, [&](const exp::TrialProgressFn& show) {
+        return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
+      });
   }
   return 0;
 }
@@ -97,9 +87,7 @@ Run setup_run(CLI::App& sub) {
   sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");
   sub.add_flag("--force", a->force, "Delete the chosen trials' folders if they hold results, then run");
   sub.add_flag("--resume", a->resume, "Continue trials whose folders hold a snapshot; start the others");
-  add_decimal_option(sub, "--stop-after", a->stop_after,
-                     "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
-                     0, 1000000);
+  add_stop_after_option(sub, a->stop_after);
   return [a] { return run_run(*a); };
 }
 

@@ -1,5 +1,7 @@
 #include "cli/trial_runner.h"
 
+#include "cli/decimal_option.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -54,6 +56,34 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
                "  erl2d resume {} --threads {}\n",
                trial, s.generations, dir, threads);
   std::fflush(stdout);
+}
+
+exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
+                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body) {
+  ProgressDisplay display;
+  display.start_trial();
+  const auto t0 = std::chrono::steady_clock::now();
+  const exp::TrialSummary s = body([&](const exp::TrialProgress& p) { display.update(p); });
+  display.end_line();
+  print_trial_summary(trial, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                      threads);
+  return s;
+}
+
+exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
+                                   const exp::StopRule& stop, int threads) {
+  return run_displayed(trial, dir, threads, [&](const exp::TrialProgressFn& show) {
+    std::string warning;
+    const exp::TrialSummary s = exp::resume_trial(dir, dispatcher, show, stop, warning);
+    if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
+    return s;
+  });
+}
+
+void add_stop_after_option(CLI::App& sub, int& stop_after) {
+  add_decimal_option(sub, "--stop-after", stop_after,
+                     "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
+                     0, 1000000);
 }
 
 }  // namespace erl2d::cli

@@ -1,6 +1,9 @@
 #pragma once
 // What `run` and `resume` share: a progress line and the report printed after each trial.
+#include <CLI/CLI.hpp>
+
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -27,5 +30,17 @@ class ProgressDisplay {
 // Prints what a trial did, and how to resume it when it stopped early.
 void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds,
                          int threads);
+
+// Runs one trial through `body` (a run_trial or resume_trial call given the progress callback)
+// with a progress line, then prints its summary.
+exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
+                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body);
+
+// resume_trial on `dir` through run_displayed, printing the snapshot warning if there is one.
+exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
+                                   const exp::StopRule& stop, int threads);
+
+// The --stop-after option that run and resume share.
+void add_stop_after_option(CLI::App& sub, int& stop_after);
 
 }  // namespace erl2d::cli
