@@ -21,6 +21,7 @@
 #include "exp/seed_list.h"
 #include "exp/train_episode.h"
 #include "exp/trial.h"
+#include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
 #include "io/trial_snapshot.h"
 #include "rl/ppo_learner.h"
@@ -93,6 +94,7 @@ int run_bench(const BenchArgs& a) {
     exp::Config c = body->config;
     c.experiment.morphology = fs::absolute(a.morph).string();
     c.experiment.base_dir.clear();
+    const int full_generations = c.experiment.generations;  // the snapshot below is of a finished trial
     c.experiment.generations = a.e2e_generations;
     const fs::path tmp = fs::temp_directory_path() / fmt::format("erl2d_bench_{}", ::getpid());
     double seconds[2] = {0, 0};
@@ -122,8 +124,32 @@ int run_bench(const BenchArgs& a) {
       rl::PpoLearner l(env.obs_dim(), env.act_dim(), 1, c.ppo, exp::learner_seeds(1, {ind.id}));
       snap.learners.emplace_back(ind.id, l.state());
     }
+    // The results text of a finished trial, rows as long as real ones: 500 in generations.csv,
+    // 5000 in episodes.csv.
+    snap.generations_csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
+                           "morphology_hash,learner_hash\n";
+    snap.episodes_csv = "generation,individual,episode,final_x,episode_return,learner_hash\n";
+    for (int g = 0; g < full_generations; ++g)
+      for (int i = 0; i < c.experiment.population; ++i) {
+        snap.generations_csv += fmt::format("{},{},{},{},13,8,{},{},morphologies/ind_{:04}.xml,5ea71189a61a917c,"
+                                            "6cf07233544b4f1b\n", g, 100 + i, 50 + i, g % 7, 169.21234f + g,
+                                            10800.123456789012 + g, 100 + i);
+        for (int e = 0; e < c.experiment.episodes_per_generation; ++e)
+          snap.episodes_csv += fmt::format("{},{},{},{},{},6cf07233544b4f1b\n", g, 100 + i, 10 * g + e,
+                                           169.21234f + e, 10800.123456789012 + e);
+      }
     r.num("snapshot_bytes", static_cast<double>(io::encode_snapshot(snap).size()),
-          "bytes: population with every learner (target <= 2 MiB)", 0);
+          "bytes: population with every learner and a finished trial's CSVs (target <= 2 MiB)", 0);
+    // Writing it as a trial does: encode, temporary file, fsync, renames, folder fsyncs.
+    fs::create_directories(tmp);
+    double write_s = 1e9;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      io::save_snapshot(tmp.string(), snap);
+      write_s = std::min(write_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    fs::remove_all(tmp);
+    r.num("snapshot_write_ms", write_s * 1e3, "ms to save it crash-safely (best of 3)", 2);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

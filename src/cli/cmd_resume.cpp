@@ -1,4 +1,4 @@
-// erl2d resume DIR [--threads N] [--stop-after G]: continue trials from their newest good snapshot.
+// erl2d resume DIR [--threads N] [--stop-after G] [--stop-after-episodes E]: continue trials from their newest good snapshot.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,7 +7,6 @@
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/stop_signal.h"
 #include "cli/trial_runner.h"
 #include "core/error.h"
 #include "exp/evaluation.h"
@@ -20,7 +19,7 @@ namespace {
 struct ResumeArgs {
   std::string dir;
   int threads = 1;
-  int stop_after = 0;
+  StopOptions stop;
 };
 
 int run_resume(const ResumeArgs& a) {
@@ -40,7 +39,7 @@ int run_resume(const ResumeArgs& a) {
   if (dirs.empty())
     throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or trial_* folders with one)",
                                  a.dir, io::kSnapshotFile));
-  const exp::StopRule stop{&install_stop_signal_handlers(), a.stop_after};
+  const exp::StopRule stop = stop_rule(a.stop);
   exp::ThreadDispatcher dispatcher(a.threads);
   for (const std::string& dir : dirs) {
     if (stop.requested->load()) break;
@@ -57,7 +56,7 @@ Run setup_resume(CLI::App& sub) {
   auto a = std::make_shared<ResumeArgs>();
   sub.add_option("dir", a->dir, "A trial folder with snapshot.bin, or a run folder of trial_* folders")->required();
   add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
-  add_stop_after_option(sub, a->stop_after);
+  add_stop_options(sub, a->stop);
   return [a] { return run_resume(*a); };
 }
 

@@ -1,11 +1,10 @@
-// erl2d run CONFIG [--trials 0-19] [--threads N] [--out DIR] [--resume | --force] [--stop-after G]
+// erl2d run CONFIG [--trials 0-19] [--threads N] [--out DIR] [--resume | --force] [--stop-after G] [--stop-after-episodes E]
 #include <fmt/format.h>
 
 #include <filesystem>
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/stop_signal.h"
 #include "cli/trial_runner.h"
 #include "core/error.h"
 #include "exp/config.h"
@@ -22,7 +21,7 @@ struct RunArgs {
   std::string trials = "0";
   std::string out;
   int threads = 1;
-  int stop_after = 0;
+  StopOptions stop;
   bool force = false;
   bool resume = false;
 };
@@ -60,7 +59,7 @@ int run_run(const RunArgs& a) {
   fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {} thread(s), into {}\n",
              a.config, ex.method, ex.generations, ex.population, ex.episodes_per_generation,
              config.env.episode_steps, a.threads, out);
-  const exp::StopRule stop{&install_stop_signal_handlers(), a.stop_after};
+  const exp::StopRule stop = stop_rule(a.stop);
   exp::ThreadDispatcher dispatcher(a.threads);
   for (int t : trials) {
     if (stop.requested->load()) break;
@@ -87,7 +86,7 @@ Run setup_run(CLI::App& sub) {
   sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");
   sub.add_flag("--force", a->force, "Delete the chosen trials' folders if they hold results, then run");
   sub.add_flag("--resume", a->resume, "Continue trials whose folders hold a snapshot; start the others");
-  add_stop_after_option(sub, a->stop_after);
+  add_stop_options(sub, a->stop);
   return [a] { return run_run(*a); };
 }
 

@@ -14,7 +14,7 @@ extern "C" void on_stop_signal(int sig) {
     std::raise(sig);
     return;
   }
-  static const char msg[] = "\nerl2d: stop requested: finishing the current generation, then snapshot and exit\n";
+  static const char msg[] = "\nerl2d: stop requested: finishing the current episodes, then snapshot and exit\n";
   (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
 }
 

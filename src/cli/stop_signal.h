@@ -1,6 +1,6 @@
 #pragma once
-// SIGINT and SIGTERM ask a run to stop: the current generation finishes, its snapshot is
-// written, the command says how to resume and exits 0. A second signal ends the process at once.
+// SIGINT and SIGTERM ask a run to stop: every individual being evaluated finishes its current
+// episode, the snapshot is written, the command says how to resume and exits 0. A second signal ends the process at once.
 #include <atomic>
 
 namespace erl2d::cli {

@@ -1,6 +1,7 @@
 #include "cli/trial_runner.h"
 
 #include "cli/decimal_option.h"
+#include "cli/stop_signal.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -51,6 +52,10 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
                trial, s.ran, seconds, s.generations, s.best_fitness, s.best_return, s.best_segments, dir);
   if (s.complete)
     fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
+  else if (s.stopped && s.episodes_in_generation > 0)
+    fmt::print("trial {:2}: stopped inside generation {} ({} of its episodes done) with its snapshot written; "
+               "resume with:\n  erl2d resume {} --threads {}\n",
+               trial, s.generations + 1, s.episodes_in_generation, dir, threads);
   else if (s.stopped)
     fmt::print("trial {:2}: stopped after generation {} with its snapshot written; resume with:\n"
                "  erl2d resume {} --threads {}\n",
@@ -80,10 +85,18 @@ exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::Evalu
   });
 }
 
-void add_stop_after_option(CLI::App& sub, int& stop_after) {
-  add_decimal_option(sub, "--stop-after", stop_after,
+void add_stop_options(CLI::App& sub, StopOptions& stop) {
+  add_decimal_option(sub, "--stop-after", stop.generations,
                      "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
                      0, 1000000);
+  add_decimal_option(sub, "--stop-after-episodes", stop.episodes,
+                     "Stop once this many episodes of this invocation are done, inside a generation if need be, "
+                     "snapshot written (0 = run on)",
+                     0, 1000000000);
+}
+
+exp::StopRule stop_rule(const StopOptions& stop) {
+  return exp::StopRule{&install_stop_signal_handlers(), stop.generations, static_cast<std::size_t>(stop.episodes)};
 }
 
 }  // namespace erl2d::cli

@@ -40,7 +40,13 @@ exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
                                    const exp::StopRule& stop, int threads);
 
-// The --stop-after option that run and resume share.
-void add_stop_after_option(CLI::App& sub, int& stop_after);
+// The --stop-after and --stop-after-episodes options that run and resume share.
+struct StopOptions {
+  int generations = 0;  // --stop-after G: stop each trial after G generations of this invocation
+  int episodes = 0;     // --stop-after-episodes E: stop inside a generation once E episodes are done
+};
+void add_stop_options(CLI::App& sub, StopOptions& stop);
+// The StopRule for those options and the SIGINT/SIGTERM handlers (installed here).
+exp::StopRule stop_rule(const StopOptions& stop);
 
 }  // namespace erl2d::cli

@@ -124,10 +124,11 @@ Config parse_config(std::string_view text, const std::string& source) {
   }
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "experiment" && key != "sim" && key != "env" && key != "ppo" && key != "morph")
+    if (key != "experiment" && key != "sim" && key != "env" && key != "ppo" && key != "morph" &&
+        key != "snapshots")
       throw InputError(located(
           source, static_cast<int>(v.source().begin.line),
-          fmt::format("unknown config section or key '{}' (known: experiment, sim, env, ppo, morph)", key)));
+          fmt::format("unknown config section or key '{}' (known: experiment, sim, env, ppo, morph, snapshots)", key)));
   }
   Config c;
   c.experiment.base_dir = std::filesystem::path(source).parent_path().string();
@@ -182,11 +183,16 @@ Config parse_config(std::string_view text, const std::string& source) {
   morph.read("max_segments", c.morph.max_segments);
   morph.read("max_file_bytes", c.morph.max_file_bytes);
   morph.finish();
+  Section snapshots(root, "snapshots", source);
+  snapshots.read("every_episodes", c.snapshots.every_episodes);
+  snapshots.read("keep", c.snapshots.keep);
+  snapshots.finish();
   with_source(source, [&] {
     validate(c.experiment);
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);
+    validate(c.snapshots);
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.
     require_config(c.morph.max_segments >= 1 && c.morph.max_segments <= 256, "morph.max_segments",
                    "must be in [1, 256]; default 64");
@@ -212,7 +218,10 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-std::string to_toml(const Config& c) {
+namespace {
+
+// Everything but [snapshots]: what config_hash covers.
+std::string result_sections_toml(const Config& c) {
   // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
   const rl::PpoParams& p = c.ppo;
   const std::string ppo = fmt::format(
@@ -239,9 +248,16 @@ std::string to_toml(const Config& c) {
       c.morph.max_file_bytes);
 }
 
+}  // namespace
+
+std::string to_toml(const Config& c) {
+  return result_sections_toml(c) + fmt::format("\n[snapshots]\nevery_episodes = {}\nkeep = {}\n",
+                                               c.snapshots.every_episodes, quoted(c.snapshots.keep));
+}
+
 std::uint64_t config_hash(const Config& c) {
   Hasher h;
-  h.str(to_toml(c));
+  h.str(result_sections_toml(c));
   return h.value();
 }
 

@@ -13,7 +13,9 @@
 namespace erl2d::exp {
 
 EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std::size_t task_index,
-                          const EpisodeProgress& progress) {
+                          const EpisodeProgress& progress, const PauseFlag* pause) {
+  EvaluationResult r;
+  if (task.episodes < 1 || (pause && pause->load())) return r;
   const sim::Model model = sim::compile(task.morphology, config.sim);
   env::WalkerEnv env(model, config.env);
   const int steps = config.env.episode_steps;
@@ -21,9 +23,9 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
                                ? rl::PpoLearner(*task.learner, steps, config.ppo)
                                : rl::PpoLearner(env.obs_dim(), env.act_dim(), steps, config.ppo,
                                                 learner_seeds(task.trial_seed, {task.individual}));
-  EvaluationResult r;
   r.episodes.reserve(task.episodes);
   for (int e = 0; e < task.episodes; ++e) {
+    if (e > 0 && pause && pause->load()) break;
     // Keyed by the learner's own episode count, so an episode's reset noise is the same
     // whether the individual's life ran in one process or across a resume.
     Stream reset(task.trial_seed, Purpose::kEnvReset, {task.individual, learner.episodes()});
@@ -35,14 +37,15 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
 }
 
 std::vector<EvaluationResult> ThreadDispatcher::evaluate_all(const std::vector<EvaluationTask>& tasks,
-                                                             const Config& config, const EpisodeProgress& progress) {
+                                                             const Config& config, const EpisodeProgress& progress,
+                                                             const PauseFlag* pause) {
   std::vector<EvaluationResult> results(tasks.size());
   std::vector<std::exception_ptr> errors(tasks.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i = next.fetch_add(1); i < tasks.size(); i = next.fetch_add(1)) {
       try {
-        results[i] = evaluate(tasks[i], config, i, progress);
+        results[i] = evaluate(tasks[i], config, i, progress, pause);
       } catch (...) {
         errors[i] = std::current_exception();
       }

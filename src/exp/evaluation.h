@@ -6,6 +6,7 @@
 // (MPI ranks) without touching evo or rl. Results are written to the task's index, never in
 // completion order, and every task uses only its own streams: results never depend on how many
 // workers run them or in which order they finish.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -23,28 +24,34 @@ struct EvaluationTask {
   std::uint64_t individual = 0;              // individual id: keys its learner and episode streams
   morph::Morphology morphology;              // the body
   std::optional<rl::LearnerState> learner;   // the controller so far; none = a fresh one
-  int episodes = 0;                          // PPO episodes to run
+  int episodes = 0;                          // PPO episodes to run (at most: see `pause`)
 };
 
 struct EvaluationResult {
-  rl::LearnerState learner;                  // the controller after the episodes
-  std::vector<EpisodeRecord> episodes;       // one record per episode, in order
+  rl::LearnerState learner;                  // the controller after the episodes (unset when none ran)
+  std::vector<EpisodeRecord> episodes;       // one record per episode run, in order
 };
+
+// Set (by any thread) to ask every task to stop at its next episode boundary: each returns the
+// episodes it finished, fewer than asked for, and the tasks not yet begun return none. The
+// caller continues them later from their learners; results are the same as without the pause.
+using PauseFlag = std::atomic<bool>;
 
 // Called after every finished episode (from worker threads; implementations must be
 // thread-safe): task index and episode index within the task.
 using EpisodeProgress = std::function<void(std::size_t task, int episode)>;
 
-// Runs one task start to finish on the calling thread (what every dispatcher calls).
+// Runs one task on the calling thread (what every dispatcher calls): all its episodes, or those
+// before *pause was seen set (pause may be null).
 EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std::size_t task_index,
-                          const EpisodeProgress& progress);
+                          const EpisodeProgress& progress, const PauseFlag* pause = nullptr);
 
 class EvaluationDispatcher {
  public:
   virtual ~EvaluationDispatcher() = default;
-  // Result i belongs to task i.
+  // Result i belongs to task i. `pause` (may be null): see PauseFlag.
   virtual std::vector<EvaluationResult> evaluate_all(const std::vector<EvaluationTask>& tasks, const Config& config,
-                                                     const EpisodeProgress& progress) = 0;
+                                                     const EpisodeProgress& progress, const PauseFlag* pause) = 0;
 };
 
 // Threads on this machine. Workers take the next unstarted task from a shared counter, so all
@@ -54,7 +61,7 @@ class ThreadDispatcher : public EvaluationDispatcher {
  public:
   explicit ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {}
   std::vector<EvaluationResult> evaluate_all(const std::vector<EvaluationTask>& tasks, const Config& config,
-                                             const EpisodeProgress& progress) override;
+                                             const EpisodeProgress& progress, const PauseFlag* pause) override;
 
  private:
   int threads_;

@@ -25,6 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr const char* kEpisodesCsvHeader = "generation,individual,episode,final_x,episode_return,learner_hash\n";
+
 std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies/ind_{:04}.xml", id); }
 
 std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
@@ -49,7 +51,24 @@ std::size_t best_index(const std::vector<evo::Individual>& pop) {
   return best;
 }
 
-// The generation loop from state.next_generation on; state is what the snapshot holds.
+// Results first, then the snapshot that says they are done, then the manifest: after a crash
+// between writes, resume rewrites the results from the snapshot.
+void save_state(const Config& config, const io::TrialSnapshot& state, const std::string& dir) {
+  auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
+  write_file_atomically(path("generations.csv"), state.generations_csv);
+  write_file_atomically(path("episodes.csv"), state.episodes_csv);
+  io::save_snapshot(dir, state);
+  if (state.generation_episodes.empty()) {  // between generations
+    if (config.snapshots.keep == "all")
+      io::write_snapshot_file(path(fmt::format("snapshots/gen_{:03}.bin", state.next_generation)), state);
+    write_file_atomically(path("manifest.json"),
+                          manifest_json(config, state.trial, state.seed, state.next_generation,
+                                        state.next_generation == config.experiment.generations));
+  }
+}
+
+// The generation loop from where `state` stands (between generations or inside one) to the end,
+// or to a stop; state is what the snapshot holds.
 TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, const std::string& dir,
                              EvaluationDispatcher& dispatcher, const TrialProgressFn& progress,
                              const StopRule& stop) {
@@ -57,58 +76,99 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
   const bool erl = ex.method == "erl";
   const int trial = state.trial;
   const std::uint64_t seed = state.seed;
+  const int per_individual = ex.episodes_per_generation;
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
   const auto selection = evo::make_selection(ex.selection);
   const auto mutation = evo::make_mutation(ex.mutation);
   std::map<std::uint64_t, rl::LearnerState> learners(state.learners.begin(), state.learners.end());
 
-  const std::size_t per_generation = static_cast<std::size_t>(ex.population) * ex.episodes_per_generation;
-  std::atomic<std::size_t> episodes_done{static_cast<std::size_t>(state.next_generation) * per_generation};
+  const std::size_t per_generation = static_cast<std::size_t>(ex.population) * per_individual;
+  std::atomic<std::size_t> episodes_done{static_cast<std::size_t>(state.next_generation) * per_generation +
+                                         io::episodes_in_progress(state)};
+  std::atomic<std::size_t> episodes_this_call{0};
   const std::size_t episodes_total = static_cast<std::size_t>(ex.generations) * per_generation;
   TrialSummary summary;
   summary.generations = state.next_generation;
+  auto stop_requested = [&] {
+    return (stop.requested && stop.requested->load()) ||
+           (stop.after_generations > 0 && summary.ran >= stop.after_generations) ||
+           (stop.after_episodes > 0 && episodes_this_call.load() >= stop.after_episodes);
+  };
   std::vector<evo::Individual>& pop = state.population;
   while (state.next_generation < ex.generations) {
-    if (stop.requested && stop.requested->load()) {
-      summary.stopped = true;
-      break;
-    }
-    if (stop.after_generations > 0 && summary.ran >= stop.after_generations) {
+    if (stop_requested()) {
       summary.stopped = true;
       break;
     }
     const int g = state.next_generation;
-    std::vector<EvaluationTask> tasks(pop.size());
+    if (state.generation_episodes.empty()) state.generation_episodes.assign(pop.size(), {});
+    std::vector<EvaluationTask> tasks;
+    std::vector<std::size_t> member;  // population index of each task
+    int individuals_before = 0;       // individuals of this generation done before this dispatch
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      tasks[i].trial_seed = seed;
-      tasks[i].individual = pop[i].id;
-      tasks[i].morphology = pop[i].morphology;
-      if (auto it = learners.find(pop[i].id); it != learners.end()) tasks[i].learner = it->second;
-      tasks[i].episodes = ex.episodes_per_generation;
+      const int left = per_individual - static_cast<int>(state.generation_episodes[i].size());
+      if (left == 0) {
+        ++individuals_before;
+        continue;
+      }
+      EvaluationTask& task = tasks.emplace_back();
+      task.trial_seed = seed;
+      task.individual = pop[i].id;
+      task.morphology = pop[i].morphology;
+      if (auto it = learners.find(pop[i].id); it != learners.end()) task.learner = it->second;
+      task.episodes = left;
+      member.push_back(i);
     }
-    std::atomic<int> individuals_done{0};
-    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t, int episode) {
-      const int inds = episode + 1 == ex.episodes_per_generation ? ++individuals_done : individuals_done.load();
+    PauseFlag pause{false};
+    std::atomic<int> individuals_done{individuals_before};
+    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t t, int episode) {
+      const int inds = episode + 1 == tasks[t].episodes ? ++individuals_done : individuals_done.load();
       const std::size_t done = ++episodes_done;
+      ++episodes_this_call;
+      if (stop_requested() ||
+          (config.snapshots.every_episodes > 0 && done % static_cast<std::size_t>(config.snapshots.every_episodes) == 0))
+        pause = true;
       if (progress) progress(TrialProgress{trial, g, ex.generations, inds, ex.population, done, episodes_total});
-    });
+    }, &pause);
 
-    learners.clear();  // only the evaluated (living) individuals keep controllers
+    bool generation_done = true;
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      const std::size_t i = member[t];
+      if (!results[t].episodes.empty()) learners[pop[i].id] = results[t].learner;
+      for (const EpisodeRecord& r : results[t].episodes)
+        state.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash});
+      if (state.generation_episodes[i].size() < static_cast<std::size_t>(per_individual)) generation_done = false;
+    }
+    if (!generation_done) {  // paused inside the generation: snapshot where every individual stands
+      state.learners.assign(learners.begin(), learners.end());
+      save_state(config, state, dir);
+      if (stop_requested()) {
+        summary.stopped = true;
+        summary.episodes_in_generation = io::episodes_in_progress(state);
+        break;
+      }
+      continue;
+    }
+
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      const EpisodeRecord& last = results[i].episodes.back();
+      const std::vector<io::EpisodeDone>& episodes = state.generation_episodes[i];
+      const io::EpisodeDone& last = episodes.back();
       pop[i].fitness = last.final_x;
-      learners[pop[i].id] = results[i].learner;
       state.generations_csv += fmt::format(
           "{},{},{},{},{},{},{},{},{},{},{}\n", g, pop[i].id, pop[i].parent_id, pop[i].age,
           morph::count_segments(pop[i].morphology.root), pop[i].morphology.motors.size(), last.final_x,
           last.episode_return, morphology_file(pop[i].id), hex64(morph::morphology_hash(pop[i].morphology)),
           hex64(last.learner_hash));
+      for (const io::EpisodeDone& e : episodes)
+        state.episodes_csv += fmt::format("{},{},{},{},{},{}\n", g, pop[i].id, e.episode, e.final_x, e.episode_return,
+                                          hex64(e.learner_hash));
     }
     const std::size_t b = best_index(pop);
     save_morphology(pop[b].morphology, path(fmt::format("best/gen_{:03}.xml", g)));
     summary.best_fitness = pop[b].fitness;
-    summary.best_return = results[b].episodes.back().episode_return;
+    summary.best_return = state.generation_episodes[b].back().episode_return;
     summary.best_segments = morph::count_segments(pop[b].morphology.root);
+    state.generation_episodes.clear();
 
     if (g + 1 < ex.generations) {
       if (erl) {
@@ -135,12 +195,7 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
     }
     state.next_generation = g + 1;
     state.learners.assign(learners.begin(), learners.end());
-    const bool complete = state.next_generation == ex.generations;
-    // Order matters for a crash between writes: results first, then the snapshot that says
-    // they are done, then the manifest (a resume rewrites all three from the snapshot).
-    write_file_atomically(path("generations.csv"), state.generations_csv);
-    io::save_snapshot(dir, state);
-    write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, state.next_generation, complete));
+    save_state(config, state, dir);
     summary.generations = state.next_generation;
     ++summary.ran;
   }
@@ -156,7 +211,8 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
 TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, const std::string& dir,
                        EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop) {
   const ExperimentParams& ex = config.experiment;
-  for (const char* sub : {"morphologies", "best"}) {
+  for (const char* sub : {"morphologies", "best", "snapshots"}) {
+    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != "all") continue;
     std::error_code ec;
     fs::create_directories(fs::path(dir) / sub, ec);
     if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
@@ -180,10 +236,9 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   }
   state.generations_csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
                           "morphology_hash,learner_hash\n";
+  state.episodes_csv = kEpisodesCsvHeader;
   write_file_atomically(path("config.toml"), state.config_toml);
-  write_file_atomically(path("generations.csv"), state.generations_csv);  // readers see 0 generations
-  io::save_snapshot(dir, state);
-  write_file_atomically(path("manifest.json"), manifest_json(config, trial, seed, 0, false));
+  save_state(config, state, dir);  // readers see 0 generations
   return run_generations(config, state, dir, dispatcher, progress, stop);
 }
 
@@ -204,7 +259,14 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
                                  loaded.path));
   // The files after the snapshot's generation may be ahead (a crash between writes): rewrite
   // them from the snapshot so the folder matches it before going on.
+  if (state.episodes_csv.empty()) state.episodes_csv = kEpisodesCsvHeader;  // a version-1 snapshot
   write_file_atomically((fs::path(dir) / "generations.csv").string(), state.generations_csv);
+  write_file_atomically((fs::path(dir) / "episodes.csv").string(), state.episodes_csv);
+  if (config.snapshots.keep == "all") {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / "snapshots", ec);
+    if (ec) throw RuntimeError(fmt::format("{}/snapshots: cannot create the folder: {}", dir, ec.message()));
+  }
   return run_generations(config, state, dir, dispatcher, progress, stop);
 }
 

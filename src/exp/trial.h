@@ -4,13 +4,16 @@
 //   trial_KK/config.toml        the resolved config
 //   trial_KK/manifest.json      erl2d version, git commit, compiler, flags, libraries, seed, config hash
 //   trial_KK/generations.csv    one row per individual per generation (docs/experiments.md)
+//   trial_KK/episodes.csv       one row per episode: generation, individual, episode, final x, return, learner hash
 //   trial_KK/morphologies/      every individual's body, ind_NNNN.xml, written when it is created
 //   trial_KK/best/gen_GGG.xml   the best body of each generation
-//   trial_KK/snapshot.bin       everything the next generation reads (and snapshot.prev.bin)
+//   trial_KK/snapshot.bin       everything the rest of the trial reads (and snapshot.prev.bin)
+//   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state at the start of generation GGG
 //
-// Files are rewritten atomically and a snapshot is taken after every generation, so an
-// interrupted trial keeps the generations it finished and resumes from the next one with the
-// same bits as a run that was never stopped.
+// Files are rewritten atomically. A snapshot is taken after every generation and, inside one,
+// every [snapshots] every_episodes episodes and on a stop request (each individual's episodes
+// so far), so an interrupted trial resumes from its last snapshot with the same bits as a run
+// that was never stopped.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -38,15 +41,18 @@ struct TrialSummary {
   int ran = 0;                   // generations run by this call
   bool complete = false;         // every planned generation is done
   bool stopped = false;          // stopped early (a stop request or stop_after) after a snapshot
+  std::size_t episodes_in_generation = 0;  // stopped inside a generation: its episodes finished so far
   double best_fitness = 0;       // best fitness of the last generation, m
   double best_return = 0;        // its last-episode return
   int best_segments = 0;         // its body size
 };
 
-// When to stop early: after a generation whose snapshot is on disk.
+// When to stop early, always with a snapshot on disk: at the next episode boundary of every
+// individual being evaluated (requested, after_episodes) or after a generation.
 struct StopRule {
   const std::atomic<bool>* requested = nullptr;  // set by a signal handler (SIGINT, SIGTERM)
   int after_generations = 0;                     // > 0: stop after this many generations of this call
+  std::size_t after_episodes = 0;                // > 0: stop once this many episodes of this call are done
 };
 
 // Runs trial `trial` (seed = seeds[trial]) into folder `dir` (created) from generation 0.

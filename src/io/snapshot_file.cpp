@@ -75,6 +75,10 @@ void save_snapshot(const std::string& dir, const TrialSnapshot& s) {
   sync_folder(dir);
 }
 
+void write_snapshot_file(const std::string& path, const TrialSnapshot& s) {
+  write_file_atomically(path, encode_snapshot(s));
+}
+
 LoadedSnapshot read_snapshot_file(const std::string& path) {
   const std::string bytes = read_file(path, kMaxSnapshotFileBytes, "snapshot");
   LoadedSnapshot l;

@@ -22,6 +22,10 @@ std::string previous_snapshot_path(const std::string& dir);  // DIR/snapshot.pre
 // then still on disk (restored to snapshot.bin where the second rename failed).
 void save_snapshot(const std::string& dir, const TrialSnapshot& s);
 
+// Writes one snapshot to `path` atomically (temporary file, fsync, rename): a trial's history
+// (snapshots/gen_GGG.bin). RuntimeError naming the path on failure.
+void write_snapshot_file(const std::string& path, const TrialSnapshot& s);
+
 // A snapshot read back, with what its header says and where it came from.
 struct LoadedSnapshot {
   TrialSnapshot snapshot;  // the state

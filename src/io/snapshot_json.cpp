@@ -48,14 +48,26 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
         info->format_version, quoted(info->erl2d_version), quoted(info->fingerprint),
         info->fingerprint == build_fingerprint(), quoted(hex64(info->config_hash)), info->payload_bytes,
         quoted(hex64(info->payload_checksum)));
-  const auto csv_rows = std::count(s.generations_csv.begin(), s.generations_csv.end(), '\n');
+  auto rows = [](const std::string& csv) {  // data rows: lines after the header
+    const auto lines = std::count(csv.begin(), csv.end(), '\n');
+    return lines > 0 ? lines - 1 : 0;
+  };
+  std::string in_progress = "null";  // between generations
+  if (!s.generation_episodes.empty()) {
+    in_progress = fmt::format("{{\"generation\": {}, \"episodes_done\": {}, \"per_individual\": [", s.next_generation,
+                              episodes_in_progress(s));
+    for (std::size_t i = 0; i < s.generation_episodes.size(); ++i)
+      in_progress += fmt::format("{}{}", i ? ", " : "", s.generation_episodes[i].size());
+    in_progress += "]}";
+  }
   out += fmt::format(
       "  \"trial\": {},\n  \"seed\": {},\n  \"config_hash\": {},\n  \"next_generation\": {},\n  \"next_id\": {},\n"
-      "  \"population\": {},\n  \"learners\": {},\n  \"generations_csv\": {{\"bytes\": {}, \"rows\": {}}},\n"
+      "  \"population\": {},\n  \"learners\": {},\n  \"generation_in_progress\": {},\n"
+      "  \"generations_csv\": {{\"bytes\": {}, \"rows\": {}}},\n  \"episodes_csv\": {{\"bytes\": {}, \"rows\": {}}},\n"
       "  \"config_toml\": {},\n  \"individuals\": [",
       s.trial, quoted(fmt::format("{:016x}", s.seed)), quoted(hex64(s.config_hash)), s.next_generation, s.next_id,
-      s.population.size(), s.learners.size(), s.generations_csv.size(), csv_rows > 0 ? csv_rows - 1 : 0,
-      quoted(s.config_toml));
+      s.population.size(), s.learners.size(), in_progress, s.generations_csv.size(), rows(s.generations_csv),
+      s.episodes_csv.size(), rows(s.episodes_csv), quoted(s.config_toml));
   auto learner_of = [&s](std::uint64_t id) -> const rl::LearnerState* {
     const auto it = std::lower_bound(s.learners.begin(), s.learners.end(), id,
                                      [](const auto& entry, std::uint64_t key) { return entry.first < key; });

@@ -31,7 +31,8 @@ CEREAL_CLASS_VERSION(erl2d::nn::MlpParams<float>, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::PolicyParams, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::AdamState<erl2d::nn::PolicyParams>, 1)
 CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, 1)
-CEREAL_CLASS_VERSION(erl2d::io::TrialSnapshot, 1)
+CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 1)
+CEREAL_CLASS_VERSION(erl2d::io::TrialSnapshot, erl2d::io::kTrialSnapshotClassVersion)
 
 namespace erl2d::io {
 namespace {
@@ -66,12 +67,12 @@ thread_local LoadContext* t_load = nullptr;  // set by decode_payload for the du
 
 std::uint64_t remaining() { return t_load->bytes->remaining(); }
 
-void check_version(std::uint32_t version, const char* type) {
-  if (version > kPayloadClassVersion)
+void check_version(std::uint32_t version, const char* type, std::uint32_t newest = kPayloadClassVersion) {
+  if (version > newest)
     throw InputError(fmt::format(
         "{}: this snapshot was written by a newer erl2d ({} is at version {}, this build reads up to version {}); "
         "use that erl2d or a newer one to resume it",
-        *t_load->source, type, version, kPayloadClassVersion));
+        *t_load->source, type, version, newest));
   if (version == 0) corrupt(fmt::format("{} has class version 0, which no erl2d writes", type));
 }
 
@@ -173,7 +174,7 @@ void get_matrix(InArchive& ar, M& m, const char* what) {
 
 // Minimum payload bytes of one element, for the count checks (smaller than the true sizes).
 constexpr std::uint64_t kMinGeomBytes = 64, kMinMotorBytes = 24, kMinBodyBytes = 32, kMinIndividualBytes = 64,
-                        kMinLayerBytes = 32, kMinLearnerBytes = 64;
+                        kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 28, kMinEpisodeListBytes = 8;
 
 // A learner whose parts disagree in shape would fail deep inside nn later; refuse it here.
 void check_mlp(const nn::MlpParams<float>& p, int in, int out, const char* what) {
@@ -443,6 +444,14 @@ void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
   io::check_learner(s);
 }
 
+void save(OutArchive& ar, const io::EpisodeDone& e, std::uint32_t) {
+  ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
+}
+void load(InArchive& ar, io::EpisodeDone& e, std::uint32_t version) {
+  io::check_version(version, "EpisodeDone");
+  ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
+}
+
 void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   io::put_string(ar, s.config_toml);
   ar(s.config_hash);
@@ -454,9 +463,13 @@ void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   ar(static_cast<std::uint64_t>(s.learners.size()));
   for (const auto& [id, learner] : s.learners) ar(id, learner);
   io::put_string(ar, s.generations_csv);
+  // Version 2 on.
+  io::put_string(ar, s.episodes_csv);
+  ar(static_cast<std::uint64_t>(s.generation_episodes.size()));
+  for (const auto& done : s.generation_episodes) io::put_vector(ar, done);
 }
 void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
-  io::check_version(version, "TrialSnapshot");
+  io::check_version(version, "TrialSnapshot", io::kTrialSnapshotClassVersion);
   s.config_toml = io::get_string(ar, "the config text");
   ar(s.config_hash);
   s.trial = io::get_int(ar);
@@ -474,6 +487,18 @@ void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
       io::corrupt(fmt::format("learner ids are not ascending ({} after {})", id, s.learners[i - 1].first));
   }
   s.generations_csv = io::get_string(ar, "the generations CSV");
+  s.episodes_csv.clear();
+  s.generation_episodes.clear();
+  if (version < 2) return;  // written between generations, before episodes.csv existed
+  s.episodes_csv = io::get_string(ar, "the episodes CSV");
+  const std::uint64_t listed =
+      io::get_count(ar, "the generation in progress", io::kMaxVectorCount, io::kMinEpisodeListBytes);
+  if (listed != 0 && listed != s.population.size())
+    io::corrupt(fmt::format("the generation in progress lists {} individuals, but the population has {}", listed,
+                            s.population.size()));
+  s.generation_episodes.resize(static_cast<std::size_t>(listed));
+  for (auto& done : s.generation_episodes)
+    io::get_vector(ar, done, "an individual's finished episodes", io::kMaxVectorCount, io::kMinEpisodeBytes);
 }
 
 }  // namespace cereal

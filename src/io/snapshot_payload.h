@@ -10,8 +10,12 @@
 
 namespace erl2d::io {
 
-// Version written for every serialised class; a file stating a larger one is refused.
+// Version written for every serialised class but TrialSnapshot; a file stating a larger one is
+// refused.
 inline constexpr std::uint32_t kPayloadClassVersion = 1;
+// TrialSnapshot's version: 2 added episodes.csv and the generation in progress (snapshots inside a
+// generation). Version 1 files are still read (as snapshots between generations).
+inline constexpr std::uint32_t kTrialSnapshotClassVersion = 2;
 
 // The payload bytes; the same snapshot always gives the same bytes. std::invalid_argument when
 // the learners are not in strictly ascending id order (a snapshot must have one order only).

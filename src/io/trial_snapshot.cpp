@@ -10,17 +10,36 @@ bool same_individual(const evo::Individual& a, const evo::Individual& b) {
          std::bit_cast<std::uint64_t>(a.fitness) == std::bit_cast<std::uint64_t>(b.fitness);
 }
 
+bool same_episode(const EpisodeDone& a, const EpisodeDone& b) {
+  return a.episode == b.episode && a.learner_hash == b.learner_hash &&
+         std::bit_cast<std::uint64_t>(a.episode_return) == std::bit_cast<std::uint64_t>(b.episode_return) &&
+         std::bit_cast<std::uint32_t>(a.final_x) == std::bit_cast<std::uint32_t>(b.final_x);
+}
+
 }  // namespace
+
+std::size_t episodes_in_progress(const TrialSnapshot& s) {
+  std::size_t n = 0;
+  for (const auto& done : s.generation_episodes) n += done.size();
+  return n;
+}
 
 bool operator==(const TrialSnapshot& a, const TrialSnapshot& b) {
   if (a.config_toml != b.config_toml || a.config_hash != b.config_hash || a.trial != b.trial || a.seed != b.seed ||
       a.next_generation != b.next_generation || a.next_id != b.next_id || a.generations_csv != b.generations_csv ||
+      a.episodes_csv != b.episodes_csv || a.generation_episodes.size() != b.generation_episodes.size() ||
       a.population.size() != b.population.size() || a.learners.size() != b.learners.size())
     return false;
   for (std::size_t i = 0; i < a.population.size(); ++i)
     if (!same_individual(a.population[i], b.population[i])) return false;
   for (std::size_t i = 0; i < a.learners.size(); ++i)
     if (a.learners[i].first != b.learners[i].first || !(a.learners[i].second == b.learners[i].second)) return false;
+  for (std::size_t i = 0; i < a.generation_episodes.size(); ++i) {
+    const auto &x = a.generation_episodes[i], &y = b.generation_episodes[i];
+    if (x.size() != y.size()) return false;
+    for (std::size_t e = 0; e < x.size(); ++e)
+      if (!same_episode(x[e], y[e])) return false;
+  }
   return true;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Everything the next generation of a trial reads, as one plain value: what a snapshot file
-// holds (docs/snapshots.md). Taken after a generation completes; resuming from it and running on
-// gives the same bits as a run that was never stopped.
+// Everything the rest of a trial reads, as one plain value: what a snapshot file holds
+// (docs/snapshots.md). Taken at an episode boundary: after every generation, and inside one (every
+// K episodes, or on a stop request) with the episodes each individual has finished so far.
+// Resuming from it and running on gives the same bits as a run that was never stopped.
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -12,6 +13,15 @@
 
 namespace erl2d::io {
 
+// One finished episode of the generation in progress: what its rows of generations.csv and
+// episodes.csv need once the generation completes.
+struct EpisodeDone {
+  std::uint64_t episode = 0;       // index in the learner's life (0-based)
+  double episode_return = 0;       // sum of unscaled rewards
+  float final_x = 0;               // torso x after the last step, m
+  std::uint64_t learner_hash = 0;  // hash of the learner state after the episode's update
+};
+
 struct TrialSnapshot {
   std::string config_toml;                   // the resolved config, exactly as exp::to_toml writes it
   std::uint64_t config_hash = 0;             // exp::config_hash of that config (hash of config_toml)
@@ -21,8 +31,16 @@ struct TrialSnapshot {
   std::uint64_t next_id = 0;                 // id the next new individual gets
   std::vector<evo::Individual> population;   // the individuals of the next generation, in order
   std::vector<std::pair<std::uint64_t, rl::LearnerState>> learners;  // controllers by individual id, ascending ids
+                                             // (inside a generation: after the episodes each has done)
   std::string generations_csv;               // generations.csv as written so far (header included)
+  std::string episodes_csv;                  // episodes.csv as written so far (header included)
+  // Inside generation next_generation: per population index, the episodes finished so far
+  // (empty when the snapshot lies between generations).
+  std::vector<std::vector<EpisodeDone>> generation_episodes;
 };
+
+// Episodes finished inside the generation in progress.
+std::size_t episodes_in_progress(const TrialSnapshot& s);
 
 // Compares every field; fitness by its bits (NaN marks a failed evaluation and equals itself),
 // morphologies with morph::Morphology's == (source file and line numbers included).

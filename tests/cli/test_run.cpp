@@ -94,17 +94,91 @@ TEST_CASE("a trial stopped after a snapshot and resumed on other threads equals 
   fs::remove_all(stopped);
 }
 
-TEST_CASE("SIGINT finishes the generation, writes the snapshot, says how to resume and exits 0", "[cli][run][signal]") {
+TEST_CASE("SIGINT finishes the current episodes, writes the snapshot, says how to resume and exits 0 at once",
+          "[cli][run][signal]") {
   const fs::path dir = fresh_dir("sigint");
+  // The time from the signal to the exit is measured in the shell: it must be a few seconds at
+  // most (an episode of course.toml is 1500 steps, a tenth of a second).
   const std::string cmd = "sh -c '" ERL2D_CLI " run configs/course.toml --out " + dir.string() +
-                          " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo exit=$?'";
+                          " & pid=$!; sleep 2; kill -INT $pid; t0=$(date +%s%N); wait $pid; rc=$?; "
+                          "echo exit=$rc ms=$(( ($(date +%s%N) - t0) / 1000000 ))'";
   const auto r = run_cli("", cmd + " #");
   INFO(r.output);
   CHECK(r.output.find("exit=0") != std::string::npos);
-  CHECK(r.output.find("stopped after generation") != std::string::npos);
+  const auto ms_at = r.output.find("ms=");
+  REQUIRE(ms_at != std::string::npos);
+  CHECK(std::stol(r.output.substr(ms_at + 3)) < 5000);
+  CHECK((r.output.find("stopped inside generation") != std::string::npos ||
+         r.output.find("stopped after generation") != std::string::npos));
+  CHECK(r.output.find("erl2d resume") != std::string::npos);
   CHECK(fs::exists(dir / "trial_00" / "snapshot.bin"));
   const auto more = run_cli("resume " + (dir / "trial_00").string() + " --stop-after 1");
   INFO(more.output);
   CHECK(more.code == 0);
   fs::remove_all(dir);
+}
+
+TEST_CASE("trials stopped inside generations and resumed on other threads equal one run straight through",
+          "[cli][run][resume][determinism]") {
+  const fs::path straight = fresh_dir("partial_straight"), stopped = fresh_dir("partial_stopped");
+  REQUIRE(run_cli("run configs/smoke.toml --trials 0 --threads 1 --out " + straight.string()).code == 0);
+  // Stops at episode counts that fall inside generations, on 1, 2 and 3 threads.
+  const auto first =
+      run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after-episodes 3 --out " + stopped.string());
+  INFO(first.output);
+  REQUIRE(first.code == 0);
+  CHECK(first.output.find("stopped inside generation 1") != std::string::npos);
+  const fs::path trial = stopped / "trial_00";
+  const auto inspect = run_cli("inspect " + (trial / "snapshot.bin").string());
+  CHECK(inspect.output.find("\"generation_in_progress\": {\"generation\": 0") != std::string::npos);
+  for (const char* args : {" --threads 3 --stop-after-episodes 7", " --threads 1 --stop-after-episodes 2", " --threads 2"}) {
+    const auto more = run_cli("resume " + trial.string() + args);
+    INFO(args << "\n" << more.output);
+    REQUIRE(more.code == 0);
+  }
+  std::size_t files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(straight / "trial_00")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), straight / "trial_00");
+    INFO(rel.string());
+    if (rel.filename() != "snapshot.prev.bin") CHECK(slurp(e.path()) == slurp(trial / rel));
+    ++files;
+  }
+  CHECK(files > 10);
+  CHECK(slurp(trial / "episodes.csv").rfind("generation,individual,episode,final_x,episode_return,learner_hash\n", 0) == 0);
+  fs::remove_all(straight);
+  fs::remove_all(stopped);
+}
+
+TEST_CASE("[snapshots] every_episodes snapshots inside generations without changing a result",
+          "[cli][run][resume][determinism]") {
+  const fs::path base = fresh_dir("every_k");
+  fs::create_directories(base);
+  {
+    std::ofstream cfg(base / "every.toml");
+    cfg << "[experiment]\nmethod = \"erl\"\ngenerations = 2\npopulation = 3\nepisodes_per_generation = 3\n"
+           "morphology = \"" << ERL2D_SOURCE_DIR "/morphologies/antwalker.xml" << "\"\nseeds = \""
+        << ERL2D_SOURCE_DIR "/seeds/thesis.txt" << "\"\n[env]\nepisode_steps = 200\n"
+           "[snapshots]\nevery_episodes = 4\nkeep = \"all\"\n";
+    std::ofstream plain(base / "plain.toml");
+    plain << "[experiment]\nmethod = \"erl\"\ngenerations = 2\npopulation = 3\nepisodes_per_generation = 3\n"
+             "morphology = \"" << ERL2D_SOURCE_DIR "/morphologies/antwalker.xml" << "\"\nseeds = \""
+          << ERL2D_SOURCE_DIR "/seeds/thesis.txt" << "\"\n[env]\nepisode_steps = 200\n";
+  }
+  const auto every = run_cli("run " + (base / "every.toml").string() + " --threads 2 --out " + (base / "every").string());
+  INFO(every.output);
+  REQUIRE(every.code == 0);
+  REQUIRE(run_cli("run " + (base / "plain.toml").string() + " --out " + (base / "plain").string()).code == 0);
+  for (const char* f : {"generations.csv", "episodes.csv", "best/gen_001.xml"})
+    CHECK(slurp(base / "every" / "trial_00" / f) == slurp(base / "plain" / "trial_00" / f));
+  // The same config hash: [snapshots] never changes results.
+  const std::string m1 = slurp(base / "every" / "trial_00" / "manifest.json"),
+                    m2 = slurp(base / "plain" / "trial_00" / "manifest.json");
+  CHECK(m1.substr(m1.find("config_hash")) .substr(0, 40) == m2.substr(m2.find("config_hash")).substr(0, 40));
+  // keep = "all": the state at the start of every generation, and the end.
+  for (const char* g : {"gen_000.bin", "gen_001.bin", "gen_002.bin"}) CHECK(fs::exists(base / "every" / "trial_00" / "snapshots" / g));
+  const auto start1 = run_cli("inspect " + (base / "every" / "trial_00" / "snapshots" / "gen_001.bin").string());
+  CHECK(start1.output.find("\"next_generation\": 1") != std::string::npos);
+  CHECK(start1.output.find("\"generation_in_progress\": null") != std::string::npos);
+  fs::remove_all(base);
 }

@@ -100,6 +100,11 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
   CHECK(changed([](io::TrialSnapshot& t) { t.learners[2].second.minibatch_stream.counter += 1; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generations_csv += "1,4\n"; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.next_id += 1; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.episodes_csv += "1,4,0\n"; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[1][0].final_x = 2.5000002f; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[0][1].final_x = 0.0f; }));  // was -0.0
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[2].push_back({}); }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes.clear(); }));
 }
 
 TEST_CASE("empty and truncated snapshots are refused", "[io][snapshot][corrupt]") {
@@ -145,10 +150,27 @@ TEST_CASE("a file that is not a snapshot, or is from a newer format, is refused"
 TEST_CASE("a class version newer than this build knows is refused", "[io][snapshot][corrupt]") {
   const io::TrialSnapshot s = io_test::make_snapshot();
   std::string payload = io::encode_payload(s);
-  REQUIRE(payload.substr(1, 4) == std::string("\x01\x00\x00\x00", 4));  // TrialSnapshot's class version
-  payload[1] = 2;
+  REQUIRE(payload.substr(1, 4) == std::string("\x02\x00\x00\x00", 4));  // TrialSnapshot's class version
+  payload[1] = 3;
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash)),
-             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 2"));
+             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 3, this "
+                                "build reads up to version 2)"));
+}
+
+TEST_CASE("a version-1 snapshot (before episodes.csv) is still read, as one between generations",
+          "[io][snapshot]") {
+  io::TrialSnapshot s = io_test::make_snapshot();
+  const std::string v2 = io::encode_payload(s);
+  // Version 1 is version 2 without its last two fields: cut them off and mark the version.
+  s.episodes_csv.clear();
+  s.generation_episodes.clear();
+  std::string v1 = io::encode_payload(s);
+  const std::size_t v2_tail = 8 + 8;  // empty episodes CSV (u64 length 0) and empty list (u64 count 0)
+  v1.resize(v1.size() - v2_tail);
+  v1[1] = 1;
+  REQUIRE(v1.size() < v2.size());
+  const io::TrialSnapshot read = io::decode_payload(v1, kSource);
+  CHECK(read == s);
 }
 
 TEST_CASE("absurd lengths are refused before anything is allocated", "[io][snapshot][corrupt]") {
