@@ -50,6 +50,9 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
     fmt::print("trial {:2}: {} generation(s) in {:.1f} s; generation {} best fitness {:.3f} m, its last-episode "
                "return {:.1f}, {} segments -> {}\n",
                trial, s.ran, seconds, s.generations, s.best_fitness, s.best_return, s.best_segments, dir);
+  if (s.failed > 0)
+    fmt::print("trial {:2}: {} evaluation(s) failed with a NaN or infinity; they rank last (see {}/failures.csv)\n",
+               trial, s.failed, dir);
   if (s.complete)
     fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
   else if (s.stopped && s.episodes_in_generation > 0)

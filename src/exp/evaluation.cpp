@@ -30,7 +30,12 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
     // whether the individual's life ran in one process or across a resume.
     Stream reset(task.trial_seed, Purpose::kEnvReset, {task.individual, learner.episodes()});
     r.episodes.push_back(train_episode(learner, env, reset));
-    if (progress) progress(task_index, e);
+    const bool failed = !r.episodes.back().failure.empty();
+    if (progress) progress(task_index, e, failed);
+    if (failed) {  // the learner is unusable: the evaluation ends failed
+      r.failed = true;
+      return r;
+    }
   }
   r.learner = learner.state();
   return r;

@@ -30,6 +30,8 @@ struct EvaluationTask {
 struct EvaluationResult {
   rl::LearnerState learner;                  // the controller after the episodes (unset when none ran)
   std::vector<EpisodeRecord> episodes;       // one record per episode run, in order
+  bool failed = false;                       // the last episode hit a NaN or infinity (its `failure` says
+                                             // where); no more episodes ran and `learner` is unset
 };
 
 // Set (by any thread) to ask every task to stop at its next episode boundary: each returns the
@@ -38,8 +40,9 @@ struct EvaluationResult {
 using PauseFlag = std::atomic<bool>;
 
 // Called after every finished episode (from worker threads; implementations must be
-// thread-safe): task index and episode index within the task.
-using EpisodeProgress = std::function<void(std::size_t task, int episode)>;
+// thread-safe): task index, episode index within the task, and whether the episode failed
+// (then it is the task's last: its remaining episodes will not run).
+using EpisodeProgress = std::function<void(std::size_t task, int episode, bool failed)>;
 
 // Runs one task on the calling thread (what every dispatcher calls): all its episodes, or those
 // before *pause was seen set (pause may be null).

@@ -1,8 +1,22 @@
 #include "exp/train_episode.h"
 
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
 #include "core/fp_env.h"
 
 namespace erl2d::exp {
+namespace {
+
+bool all_finite(std::span<const float> v) {
+  for (const float x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace
 
 EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng) {
   require_default_fp_env("PPO episode");
@@ -11,15 +25,35 @@ EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream
   env.Reset(reset_rng);
   learner.begin_episode();
   bool done = false;
-  while (!done) {
-    const env::StepResult r = env.Step(learner.act(env.observation()));
+  for (int step = 0; !done; ++step) {
+    const std::span<const float> action = learner.act(env.observation());
+    if (!all_finite(action)) {
+      rec.failure = fmt::format("learning: the policy's action is not finite at step {}", step);
+      break;
+    }
+    const env::StepResult r = env.Step(action);
+    if (!std::isfinite(r.reward) || !all_finite(env.observation())) {
+      rec.failure = fmt::format("physics: the {} is not finite after step {} (torso x {})",
+                                std::isfinite(r.reward) ? "observation" : "reward", step, env.fitness());
+      break;
+    }
     learner.record(r.reward);
     rec.episode_return += r.reward;
     done = r.truncated;
   }
   rec.final_x = env.fitness();
+  if (!rec.failure.empty()) {
+    rec.episode_return = std::numeric_limits<double>::quiet_NaN();
+    rec.final_x = std::numeric_limits<float>::quiet_NaN();
+    return rec;
+  }
   rec.update = learner.end_episode(env.observation());
   rec.learner_hash = learner.hash();
+  if (!rec.update.fault.empty()) {
+    rec.failure = rec.update.fault;
+    rec.episode_return = std::numeric_limits<double>::quiet_NaN();
+    rec.final_x = std::numeric_limits<float>::quiet_NaN();
+  }
   return rec;
 }
 

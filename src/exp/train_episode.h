@@ -2,6 +2,7 @@
 // One PPO episode of a learner on its body: roll out env.episode_steps steps, then update.
 // This is the unit of work of every experiment (ERL evaluations, RL-only, `erl2d train`).
 #include <cstdint>
+#include <string>
 
 #include "env/walker_env.h"
 #include "rl/ppo_learner.h"
@@ -14,9 +15,13 @@ struct EpisodeRecord {
   float final_x = 0;               // torso x after the last step, m (the fitness)
   std::uint64_t learner_hash = 0;  // hash of the whole learner state after the update
   rl::UpdateStats update;          // what the PPO update did
+  std::string failure;             // non-empty: a NaN or infinity arose in physics or learning (what, where);
+                                   // the episode stopped there and the learner is unusable
 };
 
-// Resets env with `reset_rng`, runs one episode with learner acting and learning.
+// Resets env with `reset_rng`, runs one episode with learner acting and learning. Checks every
+// step's action, observation and reward, and the update, for NaN and infinity: the first one
+// found ends the episode with `failure` saying where it arose.
 EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng);
 
 // The streams of a fresh learner for (seed, indices...): init, actions, minibatches.

@@ -27,6 +27,15 @@ namespace fs = std::filesystem;
 
 constexpr const char* kEpisodesCsvHeader = "generation,individual,episode,final_x,episode_return,learner_hash\n";
 
+constexpr const char* kFailuresCsvHeader = "generation,individual,episode,reason\n";
+
+// A CSV field in double quotes (quotes doubled): failure reasons contain commas.
+std::string csv_field(const std::string& text) {
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies/ind_{:04}.xml", id); }
 
 std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
@@ -57,6 +66,7 @@ void save_state(const Config& config, const io::TrialSnapshot& state, const std:
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
   write_file_atomically(path("generations.csv"), state.generations_csv);
   write_file_atomically(path("episodes.csv"), state.episodes_csv);
+  write_file_atomically(path("failures.csv"), state.failures_csv);
   io::save_snapshot(dir, state);
   if (state.generation_episodes.empty()) {  // between generations
     if (config.snapshots.keep == "all")
@@ -84,7 +94,7 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
 
   const std::size_t per_generation = static_cast<std::size_t>(ex.population) * per_individual;
   std::atomic<std::size_t> episodes_done{static_cast<std::size_t>(state.next_generation) * per_generation +
-                                         io::episodes_in_progress(state)};
+                                         io::episodes_in_progress(state, per_individual)};
   std::atomic<std::size_t> episodes_this_call{0};
   const std::size_t episodes_total = static_cast<std::size_t>(ex.generations) * per_generation;
   TrialSummary summary;
@@ -106,11 +116,11 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
     std::vector<std::size_t> member;  // population index of each task
     int individuals_before = 0;       // individuals of this generation done before this dispatch
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      const int left = per_individual - static_cast<int>(state.generation_episodes[i].size());
-      if (left == 0) {
+      if (io::evaluation_finished(state, i, per_individual)) {
         ++individuals_before;
         continue;
       }
+      const int left = per_individual - static_cast<int>(state.generation_episodes[i].size());
       EvaluationTask& task = tasks.emplace_back();
       task.trial_seed = seed;
       task.individual = pop[i].id;
@@ -121,30 +131,35 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
     }
     PauseFlag pause{false};
     std::atomic<int> individuals_done{individuals_before};
-    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t t, int episode) {
-      const int inds = episode + 1 == tasks[t].episodes ? ++individuals_done : individuals_done.load();
-      const std::size_t done = ++episodes_done;
+    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t t, int episode, bool failed) {
+      const bool last = failed || episode + 1 == tasks[t].episodes;
+      const int inds = last ? ++individuals_done : individuals_done.load();
+      // A failed evaluation's remaining episodes count as done: they will never run.
+      const std::size_t skipped = failed ? static_cast<std::size_t>(tasks[t].episodes - episode - 1) : 0;
+      const std::size_t done = episodes_done += 1 + skipped;
       ++episodes_this_call;
-      if (stop_requested() ||
-          (config.snapshots.every_episodes > 0 && done % static_cast<std::size_t>(config.snapshots.every_episodes) == 0))
-        pause = true;
+      const auto every = static_cast<std::size_t>(config.snapshots.every_episodes);
+      if (stop_requested() || (every > 0 && (done - 1 - skipped) / every != done / every)) pause = true;
       if (progress) progress(TrialProgress{trial, g, ex.generations, inds, ex.population, done, episodes_total});
     }, &pause);
 
     bool generation_done = true;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
       const std::size_t i = member[t];
-      if (!results[t].episodes.empty()) learners[pop[i].id] = results[t].learner;
+      if (results[t].failed)  // its learner holds the NaN: it is dropped (a survivor starts afresh)
+        learners.erase(pop[i].id);
+      else if (!results[t].episodes.empty())
+        learners[pop[i].id] = results[t].learner;
       for (const EpisodeRecord& r : results[t].episodes)
-        state.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash});
-      if (state.generation_episodes[i].size() < static_cast<std::size_t>(per_individual)) generation_done = false;
+        state.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
+      if (!io::evaluation_finished(state, i, per_individual)) generation_done = false;
     }
     if (!generation_done) {  // paused inside the generation: snapshot where every individual stands
       state.learners.assign(learners.begin(), learners.end());
       save_state(config, state, dir);
       if (stop_requested()) {
         summary.stopped = true;
-        summary.episodes_in_generation = io::episodes_in_progress(state);
+        summary.episodes_in_generation = io::episodes_in_progress(state, per_individual);
         break;
       }
       continue;
@@ -153,7 +168,12 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
     for (std::size_t i = 0; i < pop.size(); ++i) {
       const std::vector<io::EpisodeDone>& episodes = state.generation_episodes[i];
       const io::EpisodeDone& last = episodes.back();
-      pop[i].fitness = last.final_x;
+      // A failed evaluation's fitness is NaN: every selection and report ranks it last.
+      pop[i].fitness = last.failure.empty() ? static_cast<double>(last.final_x) : std::nan("");
+      if (!last.failure.empty()) {
+        state.failures_csv += fmt::format("{},{},{},{}\n", g, pop[i].id, last.episode, csv_field(last.failure));
+        ++summary.failed;
+      }
       state.generations_csv += fmt::format(
           "{},{},{},{},{},{},{},{},{},{},{}\n", g, pop[i].id, pop[i].parent_id, pop[i].age,
           morph::count_segments(pop[i].morphology.root), pop[i].morphology.motors.size(), last.final_x,
@@ -237,6 +257,7 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   state.generations_csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
                           "morphology_hash,learner_hash\n";
   state.episodes_csv = kEpisodesCsvHeader;
+  state.failures_csv = kFailuresCsvHeader;
   write_file_atomically(path("config.toml"), state.config_toml);
   save_state(config, state, dir);  // readers see 0 generations
   return run_generations(config, state, dir, dispatcher, progress, stop);
@@ -260,8 +281,10 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
   // The files after the snapshot's generation may be ahead (a crash between writes): rewrite
   // them from the snapshot so the folder matches it before going on.
   if (state.episodes_csv.empty()) state.episodes_csv = kEpisodesCsvHeader;  // a version-1 snapshot
+  if (state.failures_csv.empty()) state.failures_csv = kFailuresCsvHeader;
   write_file_atomically((fs::path(dir) / "generations.csv").string(), state.generations_csv);
   write_file_atomically((fs::path(dir) / "episodes.csv").string(), state.episodes_csv);
+  write_file_atomically((fs::path(dir) / "failures.csv").string(), state.failures_csv);
   if (config.snapshots.keep == "all") {
     std::error_code ec;
     fs::create_directories(fs::path(dir) / "snapshots", ec);

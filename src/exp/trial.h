@@ -5,6 +5,7 @@
 //   trial_KK/manifest.json      erl2d version, git commit, compiler, flags, libraries, seed, config hash
 //   trial_KK/generations.csv    one row per individual per generation (docs/experiments.md)
 //   trial_KK/episodes.csv       one row per episode: generation, individual, episode, final x, return, learner hash
+//   trial_KK/failures.csv       one row per failed evaluation (a NaN or infinity): where and why
 //   trial_KK/morphologies/      every individual's body, ind_NNNN.xml, written when it is created
 //   trial_KK/best/gen_GGG.xml   the best body of each generation
 //   trial_KK/snapshot.bin       everything the rest of the trial reads (and snapshot.prev.bin)
@@ -42,6 +43,7 @@ struct TrialSummary {
   bool complete = false;         // every planned generation is done
   bool stopped = false;          // stopped early (a stop request or stop_after) after a snapshot
   std::size_t episodes_in_generation = 0;  // stopped inside a generation: its episodes finished so far
+  int failed = 0;                // evaluations of this call that failed (NaN or infinity; failures.csv)
   double best_fitness = 0;       // best fitness of the last generation, m
   double best_return = 0;        // its last-episode return
   int best_segments = 0;         // its body size

@@ -54,8 +54,10 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
   };
   std::string in_progress = "null";  // between generations
   if (!s.generation_episodes.empty()) {
+    std::size_t recorded = 0;
+    for (const auto& done : s.generation_episodes) recorded += done.size();
     in_progress = fmt::format("{{\"generation\": {}, \"episodes_done\": {}, \"per_individual\": [", s.next_generation,
-                              episodes_in_progress(s));
+                              recorded);
     for (std::size_t i = 0; i < s.generation_episodes.size(); ++i)
       in_progress += fmt::format("{}{}", i ? ", " : "", s.generation_episodes[i].size());
     in_progress += "]}";
@@ -64,10 +66,11 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
       "  \"trial\": {},\n  \"seed\": {},\n  \"config_hash\": {},\n  \"next_generation\": {},\n  \"next_id\": {},\n"
       "  \"population\": {},\n  \"learners\": {},\n  \"generation_in_progress\": {},\n"
       "  \"generations_csv\": {{\"bytes\": {}, \"rows\": {}}},\n  \"episodes_csv\": {{\"bytes\": {}, \"rows\": {}}},\n"
+      "  \"failures_csv\": {{\"bytes\": {}, \"rows\": {}}},\n"
       "  \"config_toml\": {},\n  \"individuals\": [",
       s.trial, quoted(fmt::format("{:016x}", s.seed)), quoted(hex64(s.config_hash)), s.next_generation, s.next_id,
       s.population.size(), s.learners.size(), in_progress, s.generations_csv.size(), rows(s.generations_csv),
-      s.episodes_csv.size(), rows(s.episodes_csv), quoted(s.config_toml));
+      s.episodes_csv.size(), rows(s.episodes_csv), s.failures_csv.size(), rows(s.failures_csv), quoted(s.config_toml));
   auto learner_of = [&s](std::uint64_t id) -> const rl::LearnerState* {
     const auto it = std::lower_bound(s.learners.begin(), s.learners.end(), id,
                                      [](const auto& entry, std::uint64_t key) { return entry.first < key; });

@@ -174,7 +174,7 @@ void get_matrix(InArchive& ar, M& m, const char* what) {
 
 // Minimum payload bytes of one element, for the count checks (smaller than the true sizes).
 constexpr std::uint64_t kMinGeomBytes = 64, kMinMotorBytes = 24, kMinBodyBytes = 32, kMinIndividualBytes = 64,
-                        kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 28, kMinEpisodeListBytes = 8;
+                        kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 36, kMinEpisodeListBytes = 8;
 
 // A learner whose parts disagree in shape would fail deep inside nn later; refuse it here.
 void check_mlp(const nn::MlpParams<float>& p, int in, int out, const char* what) {
@@ -446,10 +446,12 @@ void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
 
 void save(OutArchive& ar, const io::EpisodeDone& e, std::uint32_t) {
   ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
+  io::put_string(ar, e.failure);
 }
 void load(InArchive& ar, io::EpisodeDone& e, std::uint32_t version) {
   io::check_version(version, "EpisodeDone");
   ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
+  e.failure = io::get_string(ar, "an episode's failure text");
 }
 
 void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
@@ -465,6 +467,7 @@ void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   io::put_string(ar, s.generations_csv);
   // Version 2 on.
   io::put_string(ar, s.episodes_csv);
+  io::put_string(ar, s.failures_csv);
   ar(static_cast<std::uint64_t>(s.generation_episodes.size()));
   for (const auto& done : s.generation_episodes) io::put_vector(ar, done);
 }
@@ -488,9 +491,11 @@ void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
   }
   s.generations_csv = io::get_string(ar, "the generations CSV");
   s.episodes_csv.clear();
+  s.failures_csv.clear();
   s.generation_episodes.clear();
   if (version < 2) return;  // written between generations, before episodes.csv existed
   s.episodes_csv = io::get_string(ar, "the episodes CSV");
+  s.failures_csv = io::get_string(ar, "the failures CSV");
   const std::uint64_t listed =
       io::get_count(ar, "the generation in progress", io::kMaxVectorCount, io::kMinEpisodeListBytes);
   if (listed != 0 && listed != s.population.size())

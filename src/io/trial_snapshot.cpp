@@ -11,23 +11,30 @@ bool same_individual(const evo::Individual& a, const evo::Individual& b) {
 }
 
 bool same_episode(const EpisodeDone& a, const EpisodeDone& b) {
-  return a.episode == b.episode && a.learner_hash == b.learner_hash &&
+  return a.episode == b.episode && a.learner_hash == b.learner_hash && a.failure == b.failure &&
          std::bit_cast<std::uint64_t>(a.episode_return) == std::bit_cast<std::uint64_t>(b.episode_return) &&
          std::bit_cast<std::uint32_t>(a.final_x) == std::bit_cast<std::uint32_t>(b.final_x);
 }
 
 }  // namespace
 
-std::size_t episodes_in_progress(const TrialSnapshot& s) {
+bool evaluation_finished(const TrialSnapshot& s, std::size_t i, int per_individual) {
+  const auto& done = s.generation_episodes[i];
+  return done.size() >= static_cast<std::size_t>(per_individual) || (!done.empty() && !done.back().failure.empty());
+}
+
+std::size_t episodes_in_progress(const TrialSnapshot& s, int per_individual) {
   std::size_t n = 0;
-  for (const auto& done : s.generation_episodes) n += done.size();
+  for (std::size_t i = 0; i < s.generation_episodes.size(); ++i)
+    n += evaluation_finished(s, i, per_individual) ? static_cast<std::size_t>(per_individual)
+                                                   : s.generation_episodes[i].size();
   return n;
 }
 
 bool operator==(const TrialSnapshot& a, const TrialSnapshot& b) {
   if (a.config_toml != b.config_toml || a.config_hash != b.config_hash || a.trial != b.trial || a.seed != b.seed ||
       a.next_generation != b.next_generation || a.next_id != b.next_id || a.generations_csv != b.generations_csv ||
-      a.episodes_csv != b.episodes_csv || a.generation_episodes.size() != b.generation_episodes.size() ||
+      a.episodes_csv != b.episodes_csv || a.failures_csv != b.failures_csv || a.generation_episodes.size() != b.generation_episodes.size() ||
       a.population.size() != b.population.size() || a.learners.size() != b.learners.size())
     return false;
   for (std::size_t i = 0; i < a.population.size(); ++i)

@@ -20,6 +20,7 @@ struct EpisodeDone {
   double episode_return = 0;       // sum of unscaled rewards
   float final_x = 0;               // torso x after the last step, m
   std::uint64_t learner_hash = 0;  // hash of the learner state after the episode's update
+  std::string failure;             // non-empty: the evaluation failed in this episode (NaN or infinity: where)
 };
 
 struct TrialSnapshot {
@@ -34,13 +35,18 @@ struct TrialSnapshot {
                                              // (inside a generation: after the episodes each has done)
   std::string generations_csv;               // generations.csv as written so far (header included)
   std::string episodes_csv;                  // episodes.csv as written so far (header included)
+  std::string failures_csv;                  // failures.csv as written so far (header included)
   // Inside generation next_generation: per population index, the episodes finished so far
   // (empty when the snapshot lies between generations).
   std::vector<std::vector<EpisodeDone>> generation_episodes;
 };
 
-// Episodes finished inside the generation in progress.
-std::size_t episodes_in_progress(const TrialSnapshot& s);
+// Episodes of the generation in progress that are done or will never run (those a failed
+// evaluation skips): with `per_individual` episodes each.
+std::size_t episodes_in_progress(const TrialSnapshot& s, int per_individual);
+
+// Whether individual i of the generation in progress needs no more episodes (all done, or failed).
+bool evaluation_finished(const TrialSnapshot& s, std::size_t i, int per_individual);
 
 // Compares every field; fitness by its bits (NaN marks a failed evaluation and equals itself),
 // morphologies with morph::Morphology's == (source file and line numbers included).

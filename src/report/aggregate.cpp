@@ -116,6 +116,16 @@ Summary aggregate(std::vector<TrialTable> trials) {
           "trial reached (shortest: trial {}); later points of the curves average fewer trials",
           method, ms.common_generations, ms.longest_generations, ms.common_generations - 1, join_ints(short_ones)));
     }
+    std::size_t failed_rows = 0, rows = 0;  // evaluations, and those that failed (NaN fitness)
+    for (const TrialTable* t : ts)
+      for (const TrialRow& r : t->rows) {
+        ++rows;
+        failed_rows += std::isnan(r.fitness) ? 1 : 0;
+      }
+    if (failed_rows > 0)
+      s.notes.push_back(fmt::format("{}: {} of {} evaluations failed with a NaN or infinity and rank last (why and "
+                                    "where: failures.csv in each trial folder)",
+                                    method, failed_rows, rows));
     for (std::size_t i = 0; i < ts.size(); ++i) {
       std::vector<int> failed;  // generations where every individual of this trial failed
       for (const BestAgent& b : bests[i])

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/det_math.h"
 #include "core/error.h"
 #include "nn/grad_clip.h"
@@ -159,7 +161,14 @@ UpdateStats PpoLearner::update() {
                             std::span<const float>(mb_old_log_probs_.data(), b),
                             std::span<const float>(mb_adv_.data(), b), std::span<const float>(mb_returns_.data(), b)};
       const LossParts loss = ppo_loss(policy_, workspace_, batch, params_, loss_scratch_, &grads_);
-      st.grad_norm += nn::clip_grad_norm(grads_, params_.max_grad_norm);
+      const double norm = nn::clip_grad_norm(grads_, params_.max_grad_norm);
+      if (!std::isfinite(norm)) {  // exploding or NaN gradients: stop before they reach the weights
+        st.fault = fmt::format("learning: the gradient norm is {} in epoch {} minibatch {} of the PPO update "
+                               "(policy loss {}, value loss {})",
+                               norm, epoch + 1, start / mb + 1, loss.policy, loss.value);
+        return st;
+      }
+      st.grad_norm += norm;
       nn::adam_step(adam_, adam_def_, policy_.params(), grads_);
 
       st.policy_loss += loss.policy;
@@ -178,6 +187,13 @@ UpdateStats PpoLearner::update() {
     st.grad_norm *= k;
   }
   st.entropy = policy_.entropy();  // state-independent: the same for every sample
+  bool finite = true;
+  nn::for_each_tensor(
+      [&finite](auto t) {
+        for (const float w : t) finite = finite && std::isfinite(w);
+      },
+      policy_.params());
+  if (!finite) st.fault = "learning: a policy or value weight is not finite after the PPO update";
   return st;
 }
 

@@ -8,6 +8,7 @@
 //   stats = learner.end_episode(env.observation());
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "nn/gaussian_policy.h"
@@ -35,6 +36,7 @@ struct UpdateStats {
   double clip_fraction = 0; // fraction of samples whose ratio was clipped
   double grad_norm = 0;     // global gradient norm before clipping
   int minibatches = 0;      // gradient steps taken
+  std::string fault;        // non-empty: a NaN or infinity arose (what and where); the learner is then unusable
 };
 
 class PpoLearner {

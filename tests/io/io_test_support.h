@@ -67,7 +67,8 @@ inline io::TrialSnapshot make_snapshot() {
   s.generations_csv = "generation,individual\n0,0\n0,1\n";
   s.episodes_csv = "generation,individual,episode\n0,0,0\n";
   // Inside a generation: individual 4 has done two episodes, 5 one, 6 none yet.
-  s.generation_episodes = {{{3, 12.5, 0.75f, 0x1234}, {4, -3.0, -0.0f, 0x5678}}, {{0, 1e300, 2.5f, 9}}, {}};
+  s.failures_csv = "generation,individual,episode,reason\n";
+  s.generation_episodes = {{{3, 12.5, 0.75f, 0x1234, ""}, {4, -3.0, -0.0f, 0x5678, ""}}, {{0, 1e300, 2.5f, 9, "physics: x"}}, {}};
   return s;
 }
 

@@ -105,6 +105,8 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[0][1].final_x = 0.0f; }));  // was -0.0
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[2].push_back({}); }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes.clear(); }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[1][0].failure = "physics: y"; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.failures_csv += "0,5,0,physics\n"; }));
 }
 
 TEST_CASE("empty and truncated snapshots are refused", "[io][snapshot][corrupt]") {
@@ -163,9 +165,10 @@ TEST_CASE("a version-1 snapshot (before episodes.csv) is still read, as one betw
   const std::string v2 = io::encode_payload(s);
   // Version 1 is version 2 without its last two fields: cut them off and mark the version.
   s.episodes_csv.clear();
+  s.failures_csv.clear();
   s.generation_episodes.clear();
   std::string v1 = io::encode_payload(s);
-  const std::size_t v2_tail = 8 + 8;  // empty episodes CSV (u64 length 0) and empty list (u64 count 0)
+  const std::size_t v2_tail = 8 + 8 + 8;  // empty episodes and failures CSVs (u64 length 0), empty list (u64 count 0)
   v1.resize(v1.size() - v2_tail);
   v1[1] = 1;
   REQUIRE(v1.size() < v2.size());

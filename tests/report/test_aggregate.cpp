@@ -44,7 +44,9 @@ TEST_CASE("per method and generation: mean and sample std over trials, hand-comp
   const report::Summary s = summarize({report_data("run_rl/trial_01"), report_data("run_erl/trial_01"),
                                        report_data("run_rl/trial_00"), report_data("run_erl/trial_00")});
   REQUIRE(s.methods.size() == 2);
-  CHECK(s.notes.empty());
+  REQUIRE(s.notes.size() == 2);  // the failed evaluations (nan): two of erl, one of rl-only
+  CHECK(s.notes[0].rfind("erl: 2 of ", 0) == 0);
+  CHECK(s.notes[1].rfind("rl-only: 1 of ", 0) == 0);
   const report::MethodSummary& erl = s.methods[0];
   const report::MethodSummary& rl = s.methods[1];
   CHECK(erl.method == "erl");
@@ -123,8 +125,11 @@ TEST_CASE("a generation where everyone failed gives a NaN point, not a number", 
   REQUIRE(s.methods[0].curve.size() == 2);
   CHECK(s.methods[0].curve[0].fitness.mean == 1.0);
   CHECK(std::isnan(s.methods[0].curve[1].fitness.mean));
-  REQUIRE(s.notes.size() == 1);
+  REQUIRE(s.notes.size() == 2);
   CHECK(s.notes[0] ==
+        "erl: 2 of 4 evaluations failed with a NaN or infinity and rank last (why and where: failures.csv in each "
+        "trial folder)");
+  CHECK(s.notes[1] ==
         "erl: in trial 0 every individual failed (nan) in generation 1; the means there are nan and the "
         "curves break");
 }
