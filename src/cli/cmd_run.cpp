@@ -1,4 +1,4 @@
-// erl2d run CONFIG [--trials 0-19] [--threads N] [--out DIR] [--resume | --force] [--stop-after G] [--stop-after-episodes E]
+// erl2d run CONFIG [--trials 0-19] [--threads N] [--parallel-trials K] [--out DIR] [--resume | --force] [--stop-after G] [--stop-after-episodes E]
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -24,6 +24,7 @@ struct RunArgs {
   StopOptions stop;
   bool force = false;
   bool resume = false;
+  int parallel_trials = 0;  // 0: default_parallel_trials
 };
 
 int run_run(const RunArgs& a) {
@@ -61,16 +62,25 @@ int run_run(const RunArgs& a) {
              config.env.episode_steps, a.threads, out);
   const exp::StopRule stop = stop_rule(a.stop);
   exp::ThreadDispatcher dispatcher(a.threads);
-  for (int t : trials) {
-    if (stop.requested->load()) break;
+  const int parallel = a.parallel_trials > 0 ? a.parallel_trials
+                                             : default_parallel_trials(a.threads, ex.population,
+                                                                       static_cast<int>(trials.size()));
+  if (parallel > 1)
+    fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel, a.threads);
+  run_concurrently(static_cast<int>(trials.size()), parallel, [&](int k) {
+    const int t = trials[static_cast<std::size_t>(k)];
+    if (stop.requested->load()) return;
     const std::string dir = trial_dir(t);
     if (a.resume && io::has_snapshot(dir))
-      resume_displayed(t, dir, dispatcher, stop, a.threads);
+      resume_displayed(t, dir, dispatcher, stop, a.threads, parallel == 1);
     else
-      run_displayed(t, dir, a.threads, [&](const exp::TrialProgressFn& show) {
-        return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
-      });
-  }
+      run_displayed(
+          t, dir, a.threads,
+          [&](const exp::TrialProgressFn& show) {
+            return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
+          },
+          parallel == 1);
+  });
   return 0;
 }
 
@@ -86,6 +96,10 @@ Run setup_run(CLI::App& sub) {
   sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");
   sub.add_flag("--force", a->force, "Delete the chosen trials' folders if they hold results, then run");
   sub.add_flag("--resume", a->resume, "Continue trials whose folders hold a snapshot; start the others");
+  add_decimal_option(sub, "--parallel-trials", a->parallel_trials,
+                     "Trials run at the same time, sharing the worker threads (default: 1 when the threads divide the "
+                     "population, else enough to keep every thread busy); never changes results",
+                     0, 1024);
   add_stop_options(sub, a->stop);
   return [a] { return run_run(*a); };
 }

@@ -7,10 +7,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
 
 namespace erl2d::cli {
 
-ProgressDisplay::ProgressDisplay() : tty_(isatty(STDOUT_FILENO) == 1) {}
+ProgressDisplay::ProgressDisplay(bool in_place) : tty_(in_place && isatty(STDOUT_FILENO) == 1) {}
 
 void ProgressDisplay::start_trial() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -67,8 +71,9 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
 }
 
 exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
-                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body) {
-  ProgressDisplay display;
+                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
+                                bool in_place) {
+  ProgressDisplay display(in_place);
   display.start_trial();
   const auto t0 = std::chrono::steady_clock::now();
   const exp::TrialSummary s = body([&](const exp::TrialProgress& p) { display.update(p); });
@@ -79,13 +84,45 @@ exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
 }
 
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, int threads) {
-  return run_displayed(trial, dir, threads, [&](const exp::TrialProgressFn& show) {
-    std::string warning;
-    const exp::TrialSummary s = exp::resume_trial(dir, dispatcher, show, stop, warning);
-    if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
-    return s;
-  });
+                                   const exp::StopRule& stop, int threads, bool in_place) {
+  return run_displayed(
+      trial, dir, threads,
+      [&](const exp::TrialProgressFn& show) {
+        std::string warning;
+        const exp::TrialSummary s = exp::resume_trial(dir, dispatcher, show, stop, warning);
+        if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
+        return s;
+      },
+      in_place);
+}
+
+int default_parallel_trials(int threads, int population, int trials) {
+  const int n = population % threads == 0 ? 1 : 1 + (threads + population - 1) / population;
+  return std::clamp(n, 1, std::max(trials, 1));
+}
+
+void run_concurrently(int count, int parallel, const std::function<void(int)>& job) {
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(count, 0)));
+  std::atomic<int> next{0};
+  auto drive = [&] {
+    for (int k = next++; k < count; k = next++) {
+      try {
+        job(k);
+      } catch (...) {
+        errors[static_cast<std::size_t>(k)] = std::current_exception();
+      }
+    }
+  };
+  const int n = std::clamp(parallel, 1, std::max(count, 1));
+  if (n == 1) {
+    drive();
+  } else {
+    std::vector<std::thread> drivers;
+    for (int t = 0; t < n; ++t) drivers.emplace_back(drive);
+    for (std::thread& t : drivers) t.join();
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 void add_stop_options(CLI::App& sub, StopOptions& stop) {

@@ -14,7 +14,8 @@ namespace erl2d::cli {
 // One status line, redrawn in place on a terminal, or a plain line per generation otherwise.
 class ProgressDisplay {
  public:
-  ProgressDisplay();
+  // in_place: redraw one line on a terminal; false (or not a terminal) prints a line per generation.
+  explicit ProgressDisplay(bool in_place = true);
   void start_trial();
   void update(const exp::TrialProgress& p);
   void end_line();
@@ -34,11 +35,21 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
 // Runs one trial through `body` (a run_trial or resume_trial call given the progress callback)
 // with a progress line, then prints its summary.
 exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
-                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body);
+                                const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
+                                bool in_place = true);
 
 // resume_trial on `dir` through run_displayed, printing the snapshot warning if there is one.
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, int threads);
+                                   const exp::StopRule& stop, int threads, bool in_place = true);
+
+// How many trials `run` runs at once by default: 1 when `threads` divides the population (every
+// worker is busy to the end of each generation), else enough that the waiting tasks of other
+// trials fill the workers left idle at a generation's end: 1 + ceil(threads / population).
+int default_parallel_trials(int threads, int population, int trials);
+
+// Runs job(k) for k in [0, count) on `parallel` threads (each takes the next k), so several
+// trials share one dispatcher's workers; the first exception (by k) is rethrown after all end.
+void run_concurrently(int count, int parallel, const std::function<void(int)>& job);
 
 // The --stop-after and --stop-after-episodes options that run and resume share.
 struct StopOptions {

@@ -4,6 +4,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <algorithm>
 
 #include "env/walker_env.h"
 #include "rl/ppo_learner.h"
@@ -41,33 +42,67 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
   return r;
 }
 
+struct ThreadDispatcher::Call {
+  const std::vector<EvaluationTask>* tasks;
+  const Config* config;
+  const EpisodeProgress* progress;
+  const PauseFlag* pause;
+  std::vector<EvaluationResult> results;
+  std::vector<std::exception_ptr> errors;
+  std::size_t next = 0;       // the next unstarted task (guarded by the pool's mutex)
+  std::size_t unfinished = 0; // tasks not yet finished (guarded by the pool's mutex)
+  std::condition_variable finished;
+};
+
+ThreadDispatcher::ThreadDispatcher(int threads) {
+  sim::initialize_box2d_globals();  // before any worker touches Box2D
+  for (int t = 0; t < std::max(threads, 1); ++t) workers_.emplace_back([this] { work(); });
+}
+
+ThreadDispatcher::~ThreadDispatcher() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void ThreadDispatcher::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return closing_ || !waiting_.empty(); });
+    if (waiting_.empty()) return;  // closing, and nothing left to start
+    Call& call = *waiting_.front();
+    const std::size_t i = call.next++;
+    if (call.next == call.tasks->size()) waiting_.pop_front();
+    lock.unlock();
+    try {
+      call.results[i] = evaluate((*call.tasks)[i], *call.config, i, *call.progress, call.pause);
+    } catch (...) {
+      call.errors[i] = std::current_exception();
+    }
+    lock.lock();
+    if (--call.unfinished == 0) call.finished.notify_all();
+  }
+}
+
 std::vector<EvaluationResult> ThreadDispatcher::evaluate_all(const std::vector<EvaluationTask>& tasks,
                                                              const Config& config, const EpisodeProgress& progress,
                                                              const PauseFlag* pause) {
-  std::vector<EvaluationResult> results(tasks.size());
-  std::vector<std::exception_ptr> errors(tasks.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next.fetch_add(1); i < tasks.size(); i = next.fetch_add(1)) {
-      try {
-        results[i] = evaluate(tasks[i], config, i, progress, pause);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), tasks.size()));
-  sim::initialize_box2d_globals();  // before any worker touches Box2D
-  if (n <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
+  if (tasks.empty()) return {};
+  Call call{&tasks, &config, &progress, pause, std::vector<EvaluationResult>(tasks.size()),
+            std::vector<std::exception_ptr>(tasks.size())};
+  call.unfinished = tasks.size();
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    waiting_.push_back(&call);
+    wake_.notify_all();
+    call.finished.wait(lock, [&call] { return call.unfinished == 0; });
   }
-  for (const std::exception_ptr& e : errors)  // the first failure by task index, whatever finished first
+  for (const std::exception_ptr& e : call.errors)  // the first failure by task index, whatever finished first
     if (e) std::rethrow_exception(e);
-  return results;
+  return std::move(call.results);
 }
 
 }  // namespace erl2d::exp

@@ -7,9 +7,13 @@
 // completion order, and every task uses only its own streams: results never depend on how many
 // workers run them or in which order they finish.
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "exp/config.h"
@@ -57,17 +61,32 @@ class EvaluationDispatcher {
                                                      const EpisodeProgress& progress, const PauseFlag* pause) = 0;
 };
 
-// Threads on this machine. Workers take the next unstarted task from a shared counter, so all
-// cores stay busy when the task count is not a multiple of the thread count (a worker that
-// finishes early takes the next task; only the last tasks can leave a worker idle).
+// A pool of worker threads on this machine, started once. Workers take the next unstarted task
+// of the oldest waiting call, so all cores stay busy when the task count is not a multiple of
+// the thread count as long as another call has tasks waiting: several trials may call
+// evaluate_all at the same time from their own threads (`erl2d run --parallel-trials`), and
+// their tasks share the workers. Within one call a worker that finishes early takes the next
+// task; only the last tasks of the last call can leave a worker idle.
 class ThreadDispatcher : public EvaluationDispatcher {
  public:
-  explicit ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {}
+  explicit ThreadDispatcher(int threads);
+  ~ThreadDispatcher() override;  // joins the workers
+  ThreadDispatcher(const ThreadDispatcher&) = delete;
+  ThreadDispatcher& operator=(const ThreadDispatcher&) = delete;
+  // Thread-safe: may be called from several threads at once.
   std::vector<EvaluationResult> evaluate_all(const std::vector<EvaluationTask>& tasks, const Config& config,
                                              const EpisodeProgress& progress, const PauseFlag* pause) override;
+  int threads() const { return static_cast<int>(workers_.size()); }
 
  private:
-  int threads_;
+  struct Call;  // one evaluate_all in progress
+  void work();
+
+  std::mutex mutex_;
+  std::condition_variable wake_;     // a call arrived, or the pool is closing
+  std::deque<Call*> waiting_;        // calls with unstarted tasks, oldest first
+  bool closing_ = false;
+  std::vector<std::thread> workers_;
 };
 
 }  // namespace erl2d::exp

@@ -45,6 +45,16 @@ TEST_CASE("smoke trials give byte-identical generations.csv on 1 and 2 threads",
     CHECK(slurp(one / t / "manifest.json").find("\"complete\": true") != std::string::npos);
   }
   CHECK(slurp(one / "trial_00" / "generations.csv") != slurp(one / "trial_01" / "generations.csv"));
+  // 3 threads do not divide the population of 4: both trials run at once, sharing the workers.
+  const fs::path shared = fresh_dir("run_t3_parallel");
+  const auto c = run_cli("run configs/smoke.toml --trials 0-1 --threads 3 --out " + shared.string());
+  INFO(c.output);
+  REQUIRE(c.code == 0);
+  CHECK(c.output.find("2 trials at a time share the 3 worker threads") != std::string::npos);
+  for (const char* t : {"trial_00", "trial_01"})
+    for (const char* f : {"generations.csv", "episodes.csv", "manifest.json", "snapshot.bin"})
+      CHECK(slurp(one / t / f) == slurp(shared / t / f));
+  fs::remove_all(shared);
   // Refuses to overwrite results unless told to.
   const auto again = run_cli("run configs/smoke.toml --trials 0 --out " + one.string());
   CHECK(again.code == 2);
