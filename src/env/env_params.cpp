@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "env/reward_registry.h"
 
 namespace erl2d::env {
 void validate(const EnvParams& p) {
@@ -13,6 +14,7 @@ void validate(const EnvParams& p) {
   require_config(std::isfinite(p.height_weight), "env.height_weight", "must be finite; thesis 1");
   require_config(std::isfinite(p.reset_noise) && p.reset_noise >= 0 && p.reset_noise <= 10, "env.reset_noise",
           "must be in [0, 10] rad/s; default 0.1");
+  make_reward(p.reward);  // an unknown name is refused here, naming env.reward
 }
 
 }  // namespace erl2d::env

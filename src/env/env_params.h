@@ -1,5 +1,6 @@
 #pragma once
 // Task settings: config section [env]. Defaults follow the thesis (chapter 2.2.1).
+#include <string>
 
 namespace erl2d::env {
 
@@ -11,6 +12,8 @@ struct EnvParams {
   float reset_noise = 0.1f;     // initial link angular velocities ~ U(-n, n), rad/s (env.reset_noise)
   bool observe_torso = false;   // append torso [height, sin a, cos a, vx, vz, omega] to O_t (env.observe_torso);
                                 // off = the thesis observation exactly
+  std::string reward = "forward-velocity";  // reward by name (env.reward; env/reward_registry.h);
+                                            // the default is the thesis' r_t = v_x - c |u|^2 + p_z
 };
 
 // Throws InputError naming the config key of the first value out of range.

@@ -4,6 +4,7 @@
 
 #include "core/det_math.h"
 #include "core/error.h"
+#include "env/reward_registry.h"
 
 namespace erl2d::env {
 namespace {
@@ -22,6 +23,7 @@ float clip_action(float a) {
 WalkerEnv::WalkerEnv(const sim::Model& model, const EnvParams& params)
     : model_(model),
       params_(params),
+      reward_(make_reward(params.reward)),
       act_dim_(static_cast<int>(model.motors.size())),
       obs_dim_(2 * static_cast<int>(model.joints.size()) + act_dim_ + (params.observe_torso ? kTorsoObs : 0)) {
   validate(params_);
@@ -51,14 +53,8 @@ StepResult WalkerEnv::Step(std::span<const float> action) {
   }
   world_->step();
   ++steps_;
-  float torque2 = 0.0f;
-  for (int m = 0; m < act_dim_; ++m) {
-    const float u = world_->motor_torque(m);
-    torque2 += u * u;
-  }
   StepResult r;
-  r.reward = params_.velocity_weight * world_->root_vx() - params_.torque_cost * torque2 +
-             params_.height_weight * world_->root_height();
+  r.reward = reward_->reward(*world_, params_);
   r.truncated = steps_ >= params_.episode_steps;
   observe();
   return r;

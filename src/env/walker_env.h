@@ -5,7 +5,7 @@
 //   observation O_t = [q (joint angles, rad), dq/dt (rad/s), A_{t-1} (previous action)]
 //                     and, with env.observe_torso, [height, sin angle, cos angle, vx, vz, omega]
 //   action      a_i in [-1, 1] per motor (clipped), target speed a_i * sim.max_motor_speed
-//   reward      r_t = v_x - torque_cost * |u_t|^2 + p_z   (weights configurable)
+//   reward      r_t = v_x - torque_cost * |u_t|^2 + p_z   (weights configurable; env.reward picks another)
 //   episode     env.episode_steps steps, never terminated early (time-limit truncation)
 //   fitness     torso x at the end of the episode
 #include <memory>
@@ -14,6 +14,7 @@
 
 #include "core/rng.h"
 #include "env/env_params.h"
+#include "env/reward.h"
 #include "sim/model.h"
 #include "sim/world.h"
 
@@ -47,6 +48,7 @@ class WalkerEnv {
   void observe();
   const sim::Model& model_;
   EnvParams params_;
+  std::unique_ptr<const Reward> reward_;  // made from params_.reward
   int act_dim_, obs_dim_;
   std::unique_ptr<sim::World> world_;
   std::vector<float> obs_;

@@ -158,6 +158,7 @@ Config parse_config(std::string_view text, const std::string& source) {
   env.read("height_weight", c.env.height_weight);
   env.read("reset_noise", c.env.reset_noise);
   env.read("observe_torso", c.env.observe_torso);
+  env.read("reward", c.env.reward);
   env.finish();
   Section ppo(root, "ppo", source);
   ppo.read("hidden", c.ppo.hidden);
@@ -222,6 +223,10 @@ std::string to_toml(const Config& c) {
       fmt::join(p.hidden, ", "), p.gamma, p.gae_lambda, p.epochs, p.minibatch, p.clip, p.value_coef, p.entropy_coef,
       p.max_grad_norm, p.learning_rate, p.adam_eps, p.normalize_advantage, p.normalize_observation, p.normalize_reward,
       p.obs_clip, p.reward_clip, p.init_log_std);
+  // env.reward is written only when it is not the default: a config from before the key existed
+  // keeps its text and config_hash, so its snapshots still resume and its goldens still match.
+  const std::string reward =
+      c.env.reward == env::EnvParams{}.reward ? std::string() : fmt::format("reward = {}\n", quoted(c.env.reward));
   const ExperimentParams& e = c.experiment;
   const std::string experiment = fmt::format(
       "[experiment]\nmethod = {}\ngenerations = {}\npopulation = {}\nepisodes_per_generation = {}\n"
@@ -231,11 +236,11 @@ std::string to_toml(const Config& c) {
   return experiment + fmt::format(
       "[sim]\ndt = {}\nvelocity_iterations = {}\nposition_iterations = {}\ngravity = {}\nplanar_depth = {}\n"
       "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
-      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n\n"
+      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n{}\n"
       "{}[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
       c.sim.dt, c.sim.velocity_iterations, c.sim.position_iterations, c.sim.gravity, c.sim.planar_depth,
       c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
-      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, ppo, c.morph.max_segments,
+      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, reward, ppo, c.morph.max_segments,
       c.morph.max_file_bytes);
 }
 

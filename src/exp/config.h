@@ -25,7 +25,8 @@ struct Config {
 Config load_config(const std::string& path);
 // Same, from text; `source` names it in messages.
 Config parse_config(std::string_view text, const std::string& source);
-// The resolved config as TOML text with every key, in a fixed order (for run folders). Paths
+// The resolved config as TOML text with every key (env.reward only when it is not the default,
+// so configs older than that key keep their hash), in a fixed order (for run folders). Paths
 // are written as the file states them, so the text (and config_hash) is the same on every
 // machine and in every checkout folder.
 std::string to_toml(const Config& c);

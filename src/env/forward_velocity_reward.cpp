@@ -1,0 +1,27 @@
+#include "env/forward_velocity_reward.h"
+
+namespace erl2d::env {
+namespace {
+
+class ForwardVelocity final : public Reward {
+ public:
+  std::string_view name() const override { return "forward-velocity"; }
+
+  // The arithmetic (order, float) is the one WalkerEnv::Step had before rewards were plug-ins:
+  // changing it moves every result.
+  float reward(const sim::World& world, const EnvParams& p) const override {
+    const int motors = static_cast<int>(world.model().motors.size());
+    float torque2 = 0.0f;
+    for (int m = 0; m < motors; ++m) {
+      const float u = world.motor_torque(m);
+      torque2 += u * u;
+    }
+    return p.velocity_weight * world.root_vx() - p.torque_cost * torque2 + p.height_weight * world.root_height();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Reward> make_forward_velocity_reward() { return std::make_unique<ForwardVelocity>(); }
+
+}  // namespace erl2d::env
