@@ -1,5 +1,7 @@
 # evo: population members, selection (AFPO) and mutation operators, the generation step.
 # Depends on morph and core only: fitness arrives from outside (exp evaluates).
+# Plug-in operators are the .cpp files of plugins/, registered in plugins/plugins.def.
+file(GLOB ERL2D_EVO_PLUGINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*.cpp)
 add_library(erl2d_evo STATIC
   body_sites.cpp
   segment_geometry.cpp
@@ -9,6 +11,7 @@ add_library(erl2d_evo STATIC
   afpo_selection.cpp
   keep_best_half_selection.cpp
   registry.cpp
-  generation.cpp)
+  generation.cpp
+  ${ERL2D_EVO_PLUGINS})
 target_link_libraries(erl2d_evo PUBLIC erl2d_morph erl2d_core)
 erl2d_deterministic(erl2d_evo)

@@ -10,6 +10,13 @@
 
 namespace erl2d::evo {
 
+// The plug-ins' factories, declared from their registration lines (plugins/plugins.def).
+#define ERL2D_SELECTION(name, factory) std::unique_ptr<Selection> factory();
+#define ERL2D_MUTATION(name, factory) std::unique_ptr<Mutation> factory();
+#include "evo/plugins/plugins.def"
+#undef ERL2D_SELECTION
+#undef ERL2D_MUTATION
+
 namespace {
 
 struct SelectionEntry {
@@ -22,15 +29,26 @@ struct MutationEntry {
   std::unique_ptr<Mutation> (*make)();    // factory, defined in the operator's own file
 };
 
-// One line per operator, in the order names are listed. Never rename one: configs name them.
+// One line per operator, in the order names are listed: the built-ins, then the plug-ins in
+// plugins/plugins.def order. Never rename one: configs name them.
+#define ERL2D_SELECTION(name, factory) {name, factory},
+#define ERL2D_MUTATION(name, factory)
 constexpr SelectionEntry kSelections[] = {
     {"afpo", make_afpo_selection},
     {"keep-best-half", make_keep_best_half_selection},
+#include "evo/plugins/plugins.def"
 };
+#undef ERL2D_SELECTION
+#undef ERL2D_MUTATION
 
+#define ERL2D_SELECTION(name, factory)
+#define ERL2D_MUTATION(name, factory) {name, factory},
 constexpr MutationEntry kMutations[] = {
     {"add-remove-segment", make_add_remove_segment},
+#include "evo/plugins/plugins.def"
 };
+#undef ERL2D_SELECTION
+#undef ERL2D_MUTATION
 
 template <class Entry, std::size_t N>
 std::vector<std::string> names(const Entry (&table)[N]) {

@@ -1,6 +1,7 @@
 #pragma once
 // Selection and mutation operators by name. Each operator lives in its own .cpp file and has one
-// registration line in registry.cpp (docs/evolution.md, "Adding an operator").
+// registration line: built-ins in registry.cpp, plug-ins (plugins/*.cpp) in plugins/plugins.def
+// (docs/course/extending.md).
 #include <memory>
 #include <string>
 #include <vector>

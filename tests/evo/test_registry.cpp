@@ -10,18 +10,18 @@ using namespace erl2d::evo;
 using Catch::Matchers::Contains;
 using Names = std::vector<std::string>;
 
-TEST_CASE("the registry lists and makes the built-in operators", "[evo][registry]") {
-  CHECK(selection_names() == Names{"afpo", "keep-best-half"});
-  CHECK(mutation_names() == Names{"add-remove-segment"});
+TEST_CASE("the registry lists and makes the built-in operators and the plug-ins", "[evo][registry]") {
+  CHECK(selection_names() == Names{"afpo", "keep-best-half", "tournament"});
+  CHECK(mutation_names() == Names{"add-remove-segment", "motor-strength"});
   for (const std::string& n : selection_names()) CHECK(make_selection(n)->name() == n);
   for (const std::string& n : mutation_names()) CHECK(make_mutation(n)->name() == n);
 }
 
 TEST_CASE("an unknown operator name is an input error naming the key and the known names", "[evo][registry]") {
-  CHECK_THROWS_AS(make_selection("tournament"), erl2d::InputError);
+  CHECK_THROWS_AS(make_selection("roulette"), erl2d::InputError);
   CHECK_THROWS_AS(make_mutation("crossover"), erl2d::InputError);
-  CHECK_THROWS_WITH(make_selection("tournament"),
-                    Contains("experiment.selection") && Contains("'tournament'") && Contains("afpo") &&
+  CHECK_THROWS_WITH(make_selection("roulette"),
+                    Contains("experiment.selection") && Contains("'roulette'") && Contains("afpo") &&
                         Contains("keep-best-half"));
   CHECK_THROWS_WITH(make_mutation("crossover"),
                     Contains("experiment.mutation") && Contains("'crossover'") && Contains("add-remove-segment"));
