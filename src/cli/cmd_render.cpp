@@ -1,22 +1,71 @@
 // erl2d render MORPH -o out.svg: a picture of the body at rest.
+// erl2d render RUN_DIR --generation G -o sheet.svg: every body of generation G in a grid (a
+// contact sheet), each with its id, fitness, segments; the generation's best framed.
 #include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
 
 #include "cli/body_loading.h"
 #include "cli/commands.h"
+#include "cli/decimal_option.h"
+#include "cli/trial_folder.h"
+#include "core/error.h"
 #include "core/file_io.h"
+#include "morph/mjcf_reader.h"
 #include "viz/body_svg.h"
+#include "viz/contact_sheet.h"
 
 namespace erl2d::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct RenderArgs {
   std::string morph;
   std::string config;
   std::string out;
   bool no_labels = false;
+  int generation = -1;  // >= 0: contact sheet of that generation (morph is then a trial or run folder)
+  int trial = 0;
+  int columns = 5;
 };
 
+int run_sheet(const RenderArgs& a) {
+  const std::string dir = resolve_trial_folder(a.morph, a.trial);
+  const exp::Config config = trial_config(dir);
+  const std::vector<CsvRow> rows = generation_rows(dir, a.generation);
+  const std::size_t best = best_row(rows);
+  std::vector<std::unique_ptr<sim::Model>> models;
+  std::vector<viz::SheetCell> cells;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CsvRow& r = rows[i];
+    const std::string file = (fs::path(dir) / r.morphology_file).string();
+    models.push_back(std::make_unique<sim::Model>(sim::compile(morph::read_morphology(file, config.morph), config.sim)));
+    viz::SheetCell c;
+    c.model = models.back().get();
+    c.lines = {fmt::format("#{}{}", r.individual, i == best ? "  (best)" : ""),
+               fmt::format("fitness {} m", r.fitness),
+               fmt::format("{} segments, {} motors", r.segments, r.motors),
+               r.parent == "-1" ? fmt::format("age {}, initial body", r.age)
+                                : fmt::format("age {}, parent #{}", r.age, r.parent)};
+    c.highlight = i == best;
+    cells.push_back(std::move(c));
+  }
+  const std::string title = fmt::format("generation {} of {} ({}, {} individuals)", a.generation, dir,
+                                        config.experiment.method, rows.size());
+  write_file_atomically(a.out, viz::render_contact_sheet(cells, title, a.columns));
+  fmt::print("wrote {} (generation {}: {} bodies, best #{} with fitness {} m)\n", a.out, a.generation, rows.size(),
+             rows[best].individual, rows[best].fitness);
+  return 0;
+}
+
 int run_render(const RenderArgs& a) {
+  const bool folder = fs::is_directory(a.morph);
+  if (folder != (a.generation >= 0))
+    throw InputError(folder ? fmt::format("{} is a folder: give --generation G to draw that generation", a.morph)
+                            : fmt::format("--generation draws a trial folder's generation; {} is a file", a.morph));
+  if (folder) return run_sheet(a);
   auto body = load_body(a.morph, a.config);
   viz::SvgOptions opt;
   opt.labels = !a.no_labels;
@@ -31,9 +80,14 @@ int run_render(const RenderArgs& a) {
 
 Run setup_render(CLI::App& sub) {
   auto a = std::make_shared<RenderArgs>();
-  sub.add_option("morphology", a->morph, "Morphology file (planar MJCF)")->required();
+  sub.add_option("morphology", a->morph, "Morphology file (planar MJCF), or a trial/run folder with --generation")
+      ->required();
   sub.add_option("-o,--output", a->out, "SVG file to write")->required();
   sub.add_flag("--no-labels", a->no_labels, "Draw shapes and hinges only");
+  add_decimal_option(sub, "--generation", a->generation, "Contact sheet of this generation of a trial folder", 0,
+                     1000000);
+  add_decimal_option(sub, "--trial", a->trial, "Trial index when the folder is a run folder (default 0)", 0, 99);
+  add_decimal_option(sub, "--columns", a->columns, "Bodies per row of the contact sheet (default 5)", 1, 50);
   add_config_option(sub, a->config);
   return [a] { return run_render(*a); };
 }

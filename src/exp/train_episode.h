@@ -2,6 +2,7 @@
 // One PPO episode of a learner on its body: roll out env.episode_steps steps, then update.
 // This is the unit of work of every experiment (ERL evaluations, RL-only, `erl2d train`).
 #include <cstdint>
+#include <functional>
 
 #include "env/walker_env.h"
 #include "rl/ppo_learner.h"
@@ -18,6 +19,14 @@ struct EpisodeRecord {
 
 // Resets env with `reset_rng`, runs one episode with learner acting and learning.
 EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng);
+
+// Called with the env after its reset and after every step (env.steps() says which): to record
+// an episode (erl2d replay), never to change it.
+using StepObserver = std::function<void(const env::WalkerEnv&)>;
+
+// The same episode, with `observe` called as StepObserver says; the same bits as without it.
+EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng,
+                            const StepObserver& observe);
 
 // The streams of a fresh learner for (seed, indices...): init, actions, minibatches.
 rl::LearnerSeeds learner_seeds(std::uint64_t seed, std::initializer_list<std::uint64_t> indices);

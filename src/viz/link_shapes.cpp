@@ -1,0 +1,109 @@
+#include "viz/link_shapes.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <utility>
+
+namespace erl2d::viz {
+namespace {
+
+struct Pt {
+  float x, y;
+};
+
+// World position of a point given in a link frame, for a link at (x, y, angle).
+Pt to_world(const sim::LinkState& s, float lx, float ly) {
+  const float c = std::cos(s.angle), sn = std::sin(s.angle);
+  return {s.x + c * lx - sn * ly, s.y + sn * lx + c * ly};
+}
+
+const char* kLinkColours[] = {"#c0504d", "#4f81bd", "#9bbb59", "#8064a2", "#f79646", "#4bacc6"};
+
+}  // namespace
+
+void Bounds::grow(float x, float y, float r) {
+  x0 = std::min(x0, x - r);
+  x1 = std::max(x1, x + r);
+  y0 = std::min(y0, y - r);
+  y1 = std::max(y1, y + r);
+}
+
+void Bounds::grow(const Bounds& b) {
+  x0 = std::min(x0, b.x0);
+  x1 = std::max(x1, b.x1);
+  y0 = std::min(y0, b.y0);
+  y1 = std::max(y1, b.y1);
+}
+
+const char* link_colour(std::size_t l) { return kLinkColours[l % std::size(kLinkColours)]; }
+
+std::string link_shapes_svg(const sim::Model& model, std::size_t l, const sim::LinkState& s, const PixelMap& m) {
+  std::string out;
+  for (const sim::ShapeModel& sh : model.links[l].shapes) {
+    if (sh.kind == sim::ShapeKind::kCircle) {
+      const Pt c = to_world(s, sh.center.x, sh.center.y);
+      out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\"/>\n", m.X(c.x), m.Y(c.y), sh.radius * m.k);
+    } else {
+      const float c = std::cos(sh.angle), sn = std::sin(sh.angle);
+      std::string pts;
+      for (auto [u, v] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}}) {
+        const Pt p = to_world(s, sh.center.x + c * u * sh.half_w - sn * v * sh.half_h,
+                              sh.center.y + sn * u * sh.half_w + c * v * sh.half_h);
+        pts += fmt::format("{:.1f},{:.1f} ", m.X(p.x), m.Y(p.y));
+      }
+      out += fmt::format("<polygon points=\"{}\"/>\n", pts);
+    }
+  }
+  return out;
+}
+
+std::string link_hinges_svg(const sim::Model& model, std::size_t l, const sim::LinkState& s, const PixelMap& m,
+                            float dot_radius) {
+  std::string out;
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const sim::JointModel& jm = model.joints[j];
+    if (jm.child_link != static_cast<int>(l)) continue;
+    const sim::LinkModel& child = model.links[l];
+    const Pt p = to_world(s, jm.anchor.x - child.origin.x, jm.anchor.y - child.origin.y);
+    bool motor = false;
+    for (const sim::MotorModel& mo : model.motors) motor = motor || mo.joint == static_cast<int>(j);
+    out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#fff\" stroke=\"#000\" "
+                       "stroke-width=\"{:.1f}\"/>\n",
+                       m.X(p.x), m.Y(p.y), dot_radius, motor ? dot_radius / 2 : dot_radius / 6);
+  }
+  return out;
+}
+
+Bounds body_bounds(const sim::Model& model, std::span<const sim::LinkState> pose) {
+  Bounds b;
+  for (std::size_t l = 0; l < model.links.size(); ++l)
+    for (const sim::ShapeModel& s : model.links[l].shapes) {
+      const Pt c = to_world(pose[l], s.center.x, s.center.y);
+      b.grow(c.x, c.y, s.kind == sim::ShapeKind::kCircle ? s.radius : std::hypot(s.half_w, s.half_h));
+    }
+  return b;
+}
+
+std::vector<sim::LinkState> rest_pose(const sim::Model& model) {
+  std::vector<sim::LinkState> pose(model.links.size());
+  for (std::size_t l = 0; l < model.links.size(); ++l)
+    pose[l] = {model.links[l].origin.x, model.links[l].origin.y, 0, 0, 0, 0};
+  return pose;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace erl2d::viz
