@@ -27,3 +27,19 @@ catch_discover_tests(erl2d_tests)
 # The build refuses non-baseline ISA and fast-math flags (a configure per case, a few seconds).
 add_test(NAME configure_refuses_isa_and_fast_math_flags
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_refuses_flags.sh ${PROJECT_SOURCE_DIR})
+
+# The course kit (docs/course/): the reference erl2d is the same CLI with the reference
+# tournament selection (course/reference_tournament.cpp) linked in. Its make_tournament_selection
+# is an object of the executable, so the linker never takes the student's stub
+# (src/evo/plugins/tournament_selection.cpp) out of erl2d_evo's archive.
+add_executable(erl2d_course_reference ${ERL2D_CLI_SOURCES} course/reference_tournament.cpp)
+target_link_libraries(erl2d_course_reference PRIVATE erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_env erl2d_sim
+                      erl2d_morph erl2d_core CLI11::CLI11)
+target_compile_definitions(erl2d_course_reference PRIVATE ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+erl2d_deterministic(erl2d_course_reference)
+# tools/grade with the stub fails with a first-divergence message; with the reference it passes
+# (a 3-generation prefix of the golden each, a few seconds).
+add_test(NAME course_grade_stub_fails_reference_passes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/grade_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_reference> ${CMAKE_CURRENT_BINARY_DIR}/course_grade)
+set_tests_properties(course_grade_stub_fails_reference_passes PROPERTIES LABELS course)

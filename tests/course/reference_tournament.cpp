@@ -1,0 +1,57 @@
+// The reference solution of the course assignment (docs/course/assignment.md): tournament
+// selection exactly as the handout states it. Test-only: it is linked into the course's
+// reference erl2d (tests/CMakeLists.txt), whose make_tournament_selection then replaces the
+// student's stub in src/evo/plugins/tournament_selection.cpp. golden/course/tournament.csv was
+// made with it.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "evo/selection.h"
+
+namespace erl2d::evo {
+namespace {
+
+constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament
+
+double ranked(double fitness) { return std::isnan(fitness) ? -std::numeric_limits<double>::infinity() : fitness; }
+
+// Whether a beats b: higher fitness (NaN lowest), then lower age, then lower index.
+bool beats(std::span<const Individual> pop, std::size_t a, std::size_t b) {
+  const double fa = ranked(pop[a].fitness), fb = ranked(pop[b].fitness);
+  if (fa != fb) return fa > fb;
+  if (pop[a].age != pop[b].age) return pop[a].age < pop[b].age;
+  return a < b;
+}
+
+class ReferenceTournament final : public Selection {
+ public:
+  std::string_view name() const override { return "tournament"; }
+
+  std::vector<std::size_t> survivors(std::span<const Individual> pop, Stream& rng) const override {
+    std::vector<std::size_t> remaining(pop.size());  // not yet selected, ascending
+    for (std::size_t i = 0; i < pop.size(); ++i) remaining[i] = i;
+    std::vector<std::size_t> chosen;
+    const std::size_t wanted = (pop.size() + 1) / 2;
+    while (chosen.size() < wanted) {
+      std::size_t winner_pos = static_cast<std::size_t>(rng.below(remaining.size()));
+      for (std::size_t c = 1; c < kTournamentSize; ++c) {
+        const std::size_t pos = static_cast<std::size_t>(rng.below(remaining.size()));
+        if (beats(pop, remaining[pos], remaining[winner_pos])) winner_pos = pos;
+      }
+      chosen.push_back(remaining[winner_pos]);
+      remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(winner_pos));
+    }
+    std::sort(chosen.begin(), chosen.end());
+    return chosen;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Selection> make_tournament_selection() { return std::make_unique<ReferenceTournament>(); }
+
+}  // namespace erl2d::evo
