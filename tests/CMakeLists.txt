@@ -43,3 +43,8 @@ add_test(NAME course_grade_stub_fails_reference_passes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/grade_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_reference> ${CMAKE_CURRENT_BINARY_DIR}/course_grade)
 set_tests_properties(course_grade_stub_fails_reference_passes PROPERTIES LABELS course)
+# The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
+add_test(NAME course_pictures_in_chromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
+                 ${CMAKE_CURRENT_BINARY_DIR}/course_pictures)
+set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
