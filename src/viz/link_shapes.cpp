@@ -38,7 +38,8 @@ void Bounds::grow(const Bounds& b) {
   y1 = std::max(y1, b.y1);
 }
 
-const char* link_colour(std::size_t l) { return kLinkColours[l % std::size(kLinkColours)]; }
+// The torso alone is red: the other links cycle through the rest of the palette.
+const char* link_colour(std::size_t l) { return l == 0 ? kLinkColours[0] : kLinkColours[1 + (l - 1) % (std::size(kLinkColours) - 1)]; }
 
 std::string link_shapes_svg(const sim::Model& model, std::size_t l, const sim::LinkState& s, const PixelMap& m) {
   std::string out;

@@ -25,7 +25,7 @@ struct Bounds {
   void grow(const Bounds& b);
 };
 
-// The colour of link l (the palette of render_pose_svg).
+// The colour of link l (render_pose_svg's palette; only the torso, link 0, is red).
 const char* link_colour(std::size_t l);
 
 // The shapes of link l at pose s, as SVG elements (fill from the enclosing group).
