@@ -19,11 +19,17 @@ bool all_finite(std::span<const float> v) {
 }  // namespace
 
 EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng) {
+  return train_episode(learner, env, reset_rng, StepObserver{});
+}
+
+EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng,
+                            const StepObserver& observe) {
   require_default_fp_env("PPO episode");
   EpisodeRecord rec;
   rec.episode = learner.episodes();
   env.Reset(reset_rng);
   learner.begin_episode();
+  if (observe) observe(env);
   bool done = false;
   for (int step = 0; !done; ++step) {
     const std::span<const float> action = learner.act(env.observation());
@@ -40,6 +46,7 @@ EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream
     learner.record(r.reward);
     rec.episode_return += r.reward;
     done = r.truncated;
+    if (observe) observe(env);
   }
   rec.final_x = env.fitness();
   if (!rec.failure.empty()) {
