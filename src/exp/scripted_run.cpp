@@ -29,7 +29,8 @@ ScriptedActions parse_scripted_actions(const std::string& name) {
   throw InputError("--actions: '" + name + "' is not one of zero, random, sine");
 }
 
-ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps) {
+ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps,
+                            const StepObserver& observe) {
   require_default_fp_env("erl2d simulate");
   Stream reset_rng(seed, Purpose::kEnvReset, {0});
   Stream action_rng(seed, Purpose::kSimActions);
@@ -59,6 +60,7 @@ ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::u
       const sim::LinkState ls = env.world().link_state(l);
       for (float v : {ls.x, ls.y, ls.angle, ls.vx, ls.vy, ls.omega}) h.f32(v);
     }
+    if (observe) observe(t + 1, env, r.total_return);
   }
   r.steps = steps;
   r.final_x = env.fitness();

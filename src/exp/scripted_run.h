@@ -2,6 +2,7 @@
 // One episode of the walker task under scripted actions (no learning): `erl2d simulate`,
 // the determinism tests and the benchmarks use it.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "env/walker_env.h"
@@ -24,7 +25,12 @@ struct ScriptedResult {
   std::uint64_t hash = 0;     // Hasher over every link's state and the reward, every step
 };
 
+// Called after each step with the steps done so far (1-based), the environment and the return
+// so far: the physics golden samples the trajectory through it without changing a bit of it.
+using StepObserver = std::function<void(int step, const env::WalkerEnv& env, double return_so_far)>;
+
 // Runs `steps` steps from a reset with stream (seed, kEnvReset, {0}).
-ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps);
+ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps,
+                            const StepObserver& observe = {});
 
 }  // namespace erl2d::exp
