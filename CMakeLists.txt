@@ -35,6 +35,7 @@ add_subdirectory(src/viz)
 add_subdirectory(src/io)
 add_subdirectory(src/exp)
 add_subdirectory(src/report)
+add_subdirectory(src/golden)
 add_subdirectory(src/cli)
 
 if(ERL2D_BUILD_TESTS)

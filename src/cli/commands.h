@@ -24,6 +24,8 @@ Run setup_run(CLI::App& sub);
 Run setup_resume(CLI::App& sub);
 Run setup_inspect(CLI::App& sub);
 Run setup_report(CLI::App& sub);
+Run setup_verify(CLI::App& sub);
+Run setup_golden(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
@@ -33,6 +35,8 @@ inline const std::vector<Command>& command_table() {
       {"run", "Run ERL or RL-only trials from a config; writes generations.csv, bodies, manifest per trial", setup_run},
       {"report", "Aggregate trials into Table 2.1 (Markdown) and Figure 2.3 (SVG)", setup_report},
       {"resume", "Continue interrupted trials from their newest good snapshot, bit-identically", setup_resume},
+      {"verify", "Compare a run's results with a trial golden exactly; name the first divergence (or write one)", setup_verify},
+      {"golden", "Recompute the layer goldens (math, RNG, physics, PPO, train) and compare with golden/ (or write them)", setup_golden},
       {"inspect", "Print a snapshot as JSON (header, counters, individuals)", setup_inspect},
       {"train", "Train a controller with PPO on one body; per episode return, final x, learner hash", setup_train},
       {"bench", "Speed: env step vs raw Box2D, PPO update and inference vs the PyTorch anchor, in one run", setup_bench},
