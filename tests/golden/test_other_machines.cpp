@@ -1,0 +1,55 @@
+// The golden suite on "other machines" through the erl2d CLI: glibc's FMA/AVX code paths
+// masked, and an emulated Nehalem (no AVX, no FMA) under qemu-user.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/run_cli.h"
+#include "support/skip.h"
+
+using erl2d::test::run_cli;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMask = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4";
+
+void check_layers(const std::string& prefix, const std::vector<std::string>& layers) {
+  std::string args = "golden golden";
+  for (const std::string& l : layers) args += " --layer " + l;
+  const auto r = run_cli(args, prefix);
+  INFO(prefix << "\n" << r.output);
+  CHECK(r.code == 0);
+  for (const std::string& layer : layers)
+    CHECK(r.output.find(layer + std::string(12 - layer.size(), ' ') + "identical") != std::string::npos);
+}
+
+bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0; }
+
+}  // namespace
+
+TEST_CASE("the layer goldens hold under the glibc hwcaps mask", "[golden][other_machine]") {
+  check_layers(kMask, {"det_math", "rng", "physics", "ppo_update", "train"});
+}
+
+TEST_CASE("a smoke trial under the glibc hwcaps mask equals its golden", "[golden][other_machine]") {
+  const fs::path dir = fs::temp_directory_path() / "erl2d_test_golden_mask";
+  fs::remove_all(dir);
+  const auto run = run_cli("run configs/smoke.toml --trials 1 --threads 3 --out " + dir.string(), kMask);
+  INFO(run.output);
+  REQUIRE(run.code == 0);
+  const auto v = run_cli("verify " + (dir / "trial_01").string() + " --golden golden/trial-smoke-erl.csv", kMask);
+  INFO(v.output);
+  CHECK(v.code == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the layer goldens hold under qemu -cpu Nehalem", "[golden][other_machine][qemu]") {
+  if (!have_qemu()) ERL2D_SKIP("qemu-x86_64 (Debian package qemu-user) is not installed");
+  // train is left out to keep ctest short (about 15 s of emulation); tests/cli runs erl2d train
+  // under Nehalem, and tools/cross-check runs every layer under Nehalem and qemu64.
+  check_layers("qemu-x86_64 -cpu Nehalem", {"det_math", "rng", "physics", "ppo_update"});
+}

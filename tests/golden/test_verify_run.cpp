@@ -1,0 +1,155 @@
+// erl2d verify: smoke trials against their goldens, a reward constant changed (the divergence
+// is named), a run edited by one bit, and bad input (exit 2 naming the file and line).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/run_cli.h"
+
+using erl2d::test::run_cli;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kGoldenErl = "golden/trial-smoke-erl.csv";
+const std::string kGoldenRlOnly = "golden/trial-smoke-rl-only.csv";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// Runs `config` trials 0-1 into a fresh folder (once per test binary run and config).
+fs::path smoke_run(const std::string& config, const std::string& name) {
+  const fs::path out = fresh_dir(name);
+  const auto r = run_cli("run " + config + " --trials 0-1 --threads 2 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("smoke ERL and RL-only trials equal their goldens", "[golden][trials]") {
+  const fs::path erl = smoke_run("configs/smoke.toml", "erl");
+  const auto a = run_cli("verify " + erl.string() + " --golden " + kGoldenErl);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical") == 0);
+  // A trial folder alone is compared with its trial of the golden.
+  const auto one = run_cli("verify " + (erl / "trial_01").string() + " --golden " + kGoldenErl);
+  INFO(one.output);
+  CHECK(one.code == 0);
+  const fs::path rl = smoke_run("configs/smoke-rl-only.toml", "rl_only");
+  const auto b = run_cli("verify " + rl.string() + " --golden " + kGoldenRlOnly);
+  INFO(b.output);
+  CHECK(b.code == 0);
+  // The ERL golden is not the RL-only run's: the method differs, and so does the first number.
+  const auto c = run_cli("verify " + rl.string() + " --golden " + kGoldenErl);
+  INFO(c.output);
+  CHECK(c.code == 1);
+  CHECK(c.output.find("note: method differs for trial 0") != std::string::npos);
+  fs::remove_all(erl);
+  fs::remove_all(rl);
+}
+
+TEST_CASE("changing one reward constant makes verify fail at generation 0 naming episode_return", "[golden][trials]") {
+  // The demonstration of issue 6: smoke.toml with torque_cost 2e-6 instead of 1e-6.
+  const fs::path dir = fresh_dir("reward");
+  fs::create_directories(dir);
+  const std::string src = ERL2D_SOURCE_DIR;
+  spit(dir / "reward.toml", "[experiment]\nmethod = \"erl\"\ngenerations = 3\npopulation = 4\n"
+                            "episodes_per_generation = 2\nmorphology = \"" + src + "/morphologies/antwalker.xml\"\n"
+                            "seeds = \"" + src + "/seeds/thesis.txt\"\n\n[env]\nepisode_steps = 200\ntorque_cost = 2e-6\n");
+  const auto run = run_cli("run " + (dir / "reward.toml").string() + " --trials 0 --out " + (dir / "run").string());
+  INFO(run.output);
+  REQUIRE(run.code == 0);
+  const auto v = run_cli("verify " + (dir / "run").string() + " --golden " + kGoldenErl);
+  INFO(v.output);
+  CHECK(v.code == 1);
+  CHECK(v.output.find("note: config_hash differs for trial 0") != std::string::npos);
+  CHECK(v.output.find("first divergence: trial 0, generation 0, individual 0, episode 0: episode_return: run 0x") !=
+        std::string::npos);
+  CHECK(v.output.find(", golden 0x") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("one changed bit in a run's episodes.csv is the first divergence", "[golden][trials]") {
+  const fs::path erl = smoke_run("configs/smoke.toml", "edited");
+  // The last digit of the last episode's return in trial 1 (generation 2, the last individual).
+  const fs::path csv = erl / "trial_01" / "episodes.csv";
+  std::string text = slurp(csv);
+  const auto end = text.rfind(',');
+  const auto begin = text.rfind(',', end - 1);
+  std::string value = text.substr(begin + 1, end - begin - 1);
+  value.back() = value.back() == '1' ? '2' : '1';
+  text.replace(begin + 1, end - begin - 1, value);
+  spit(csv, text);
+  const auto v = run_cli("verify " + erl.string() + " --golden " + kGoldenErl);
+  INFO(v.output);
+  CHECK(v.code == 1);
+  CHECK(v.output.find("first divergence: trial 1, generation 2, individual") != std::string::npos);
+  CHECK(v.output.find(": episode_return: run 0x") != std::string::npos);
+  // Goldens made from the same run folder compare identical to it.
+  const fs::path made = erl / "made.csv";
+  REQUIRE(run_cli("verify " + erl.string() + " --write-golden " + made.string() + " --command test").code == 0);
+  CHECK(run_cli("verify " + erl.string() + " --golden " + made.string()).code == 0);
+  CHECK(slurp(made).find("# erl2d golden: trial\n") == 0);
+  fs::remove_all(erl);
+}
+
+TEST_CASE("verify refuses bad input with exit 2 naming the file and line", "[golden][trials]") {
+  const fs::path dir = fresh_dir("bad");
+  fs::create_directories(dir / "trial_00");
+  // Missing golden, missing run.
+  auto r = run_cli("verify " + dir.string() + " --golden " + (dir / "none.csv").string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find("none.csv: no such golden") != std::string::npos);
+  r = run_cli("verify " + (dir / "nowhere").string() + " --golden " + kGoldenErl);
+  CHECK(r.code == 2);
+  CHECK(r.output.find("nowhere: no such folder") != std::string::npos);
+  // A golden with wrong columns.
+  std::string g = slurp(fs::path(ERL2D_SOURCE_DIR) / kGoldenErl);
+  const auto at = g.find("fitness,fitness_hex");
+  REQUIRE(at != std::string::npos);
+  spit(dir / "bad.csv", std::string(g).replace(at, 19, "fitness"));
+  r = run_cli("verify " + dir.string() + " --golden " + (dir / "bad.csv").string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find("bad.csv:") != std::string::npos);
+  CHECK(r.output.find(": wrong columns in [generations]") != std::string::npos);
+  // A run folder whose trial has a truncated episodes.csv.
+  const auto run = run_cli("run configs/smoke.toml --trials 0 --out " + (dir / "run").string() + " --stop-after 1");
+  REQUIRE(run.code == 0);
+  spit(dir / "run" / "trial_00" / "episodes.csv", "generation,individual,episode,final_x,episode_return\n");
+  r = run_cli("verify " + (dir / "run").string() + " --golden " + kGoldenErl);
+  CHECK(r.code == 2);
+  CHECK(r.output.find("trial_00/episodes.csv:1: wrong columns") != std::string::npos);
+  // Neither --golden nor --write-golden.
+  CHECK(run_cli("verify " + dir.string()).code == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an unfinished run diverges where it ends", "[golden][trials]") {
+  const fs::path dir = fresh_dir("short");
+  const auto run = run_cli("run configs/smoke.toml --trials 0-1 --stop-after 1 --out " + dir.string());
+  INFO(run.output);
+  REQUIRE(run.code == 0);
+  const auto v = run_cli("verify " + dir.string() + " --golden " + kGoldenErl);
+  INFO(v.output);
+  CHECK(v.code == 1);
+  CHECK(v.output.find("first divergence: trial 0, generation 1, individual ") != std::string::npos);
+  CHECK(v.output.find(": row: run missing (ends after 0 rows of 8)") != std::string::npos);
+  fs::remove_all(dir);
+}
