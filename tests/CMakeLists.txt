@@ -10,7 +10,7 @@ erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io)
+foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
@@ -33,7 +33,7 @@ add_test(NAME configure_refuses_isa_and_fast_math_flags
 # is an object of the executable, so the linker never takes the student's stub
 # (src/evo/plugins/tournament_selection.cpp) out of erl2d_evo's archive.
 add_executable(erl2d_course_reference ${ERL2D_CLI_SOURCES} course/reference_tournament.cpp)
-target_link_libraries(erl2d_course_reference PRIVATE erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_env erl2d_sim
+target_link_libraries(erl2d_course_reference PRIVATE erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_env erl2d_sim
                       erl2d_morph erl2d_core CLI11::CLI11)
 target_compile_definitions(erl2d_course_reference PRIVATE ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 erl2d_deterministic(erl2d_course_reference)

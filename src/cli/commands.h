@@ -27,6 +27,8 @@ Run setup_report(CLI::App& sub);
 Run setup_mutate(CLI::App& sub);
 Run setup_grade(CLI::App& sub);
 Run setup_replay(CLI::App& sub);
+Run setup_verify(CLI::App& sub);
+Run setup_golden(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
@@ -38,6 +40,8 @@ inline const std::vector<Command>& command_table() {
       {"run", "Run ERL or RL-only trials from a config; writes generations.csv, bodies, manifest per trial", setup_run},
       {"report", "Aggregate trials into Table 2.1 (Markdown) and Figure 2.3 (SVG)", setup_report},
       {"resume", "Continue interrupted trials from their newest good snapshot, bit-identically", setup_resume},
+      {"verify", "Compare a run's results with a trial golden exactly; name the first divergence (or write one)", setup_verify},
+      {"golden", "Recompute the layer goldens (math, RNG, physics, PPO, train) and compare with golden/ (or write them)", setup_golden},
       {"inspect", "Print a snapshot as JSON (header, counters, individuals)", setup_inspect},
       {"mutate", "Apply one mutation to a body with a seed; write the mutant, print what changed", setup_mutate},
       {"grade", "Course: compare a trial with its golden (PASS or the first difference); exit 0 or 1", setup_grade},
