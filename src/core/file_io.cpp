@@ -16,13 +16,13 @@
 
 namespace erl2d {
 
-std::string read_file(const std::string& path, std::size_t max_bytes, const char* what) {
+std::string read_file(const std::string& path, std::size_t max_bytes, const char* what, const char* raise) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such {} (or not a regular file)", path, what));
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(fmt::format("{}: cannot read {}: {}", path, what, ec.message()));
   if (size > max_bytes)
-    throw InputError(fmt::format("{}: {} is {} bytes, over the limit of {} bytes", path, what, size, max_bytes));
+    throw InputError(fmt::format("{}: {} is {} bytes, over the limit of {} bytes; {}", path, what, size, max_bytes, raise));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open {}", path, what));
   std::ostringstream ss;

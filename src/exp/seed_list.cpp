@@ -41,7 +41,7 @@ std::vector<std::uint64_t> parse_seed_list(std::string_view text, const std::str
       throw InputError(located(source, line_no,
                                fmt::format("'{}' is not a 64-bit hex seed (up to 16 hex digits, optional 0x)", line)));
     if (seeds.size() >= kMaxSeeds)
-      throw InputError(located(source, line_no, fmt::format("more than {} seeds", kMaxSeeds)));
+      throw InputError(located(source, line_no, fmt::format("more than {} seeds, the fixed limit of a seed list; split the list", kMaxSeeds)));
     seeds.push_back(v);
   }
   if (seeds.empty()) throw InputError(source + ": no seeds in the file");
@@ -49,7 +49,7 @@ std::vector<std::uint64_t> parse_seed_list(std::string_view text, const std::str
 }
 
 std::vector<std::uint64_t> read_seed_list(const std::string& path) {
-  return parse_seed_list(read_file(path, kMaxSeedFileBytes, "seed list"), path);
+  return parse_seed_list(read_file(path, kMaxSeedFileBytes, "seed list", "the limit is fixed; split the list"), path);
 }
 
 std::vector<int> parse_trial_set(const std::string& text, int count, const std::string& seeds_source) {

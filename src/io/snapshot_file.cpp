@@ -76,7 +76,8 @@ void save_snapshot(const std::string& dir, const TrialSnapshot& s) {
 }
 
 LoadedSnapshot read_snapshot_file(const std::string& path) {
-  const std::string bytes = read_file(path, kMaxSnapshotFileBytes, "snapshot");
+  const std::string bytes = read_file(path, kMaxSnapshotFileBytes, "snapshot",
+                                    "the limit is fixed (io/snapshot_limits.h); erl2d never writes a larger one");
   LoadedSnapshot l;
   l.snapshot = decode_snapshot(bytes, path, &l.info);
   l.path = path;

@@ -621,7 +621,8 @@ Morphology read_morphology(const std::string& path, const MorphLimits& limits,
                                                   "morph.max_file_bytes", bytes,
                                                   limits.max_file_bytes)));
   // The checks above give the specific messages; read_file still caps what it reads.
-  return parse_morphology(read_file(path, limits.max_file_bytes, "morphology file"), path, limits, warnings);
+  return parse_morphology(read_file(path, limits.max_file_bytes, "morphology file",
+                                    "raise the limit with the config key morph.max_file_bytes"), path, limits, warnings);
 }
 
 }  // namespace erl2d::morph
