@@ -12,11 +12,14 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "evo/registry.h"
+#include "io/snapshot_limits.h"
 
 namespace erl2d::exp {
 namespace {
 
 constexpr std::size_t kMaxConfigBytes = 1u << 20;  // a config is a few hundred bytes
+constexpr std::size_t kMaxMorphologyFileBytes = 256u << 20;  // largest morph.max_file_bytes: far above any body
 
 // Reads the keys of one TOML table into struct fields and refuses keys nobody read.
 class Section {
@@ -103,6 +106,23 @@ class Section {
   std::set<std::string> read_;
 };
 
+// A run whose snapshot could not be written fails after its first generation; refuse it before.
+// Every individual's learner keeps actor and critic, each with at least the weights and biases
+// between its hidden layers, and Adam's two moments of them, all floats: a lower bound of what a
+// snapshot holds.
+void check_snapshot_fits(const Config& c) {
+  const std::vector<int>& h = c.ppo.hidden;
+  std::uint64_t hidden = 0;  // parameters between hidden layers, of one network
+  for (std::size_t i = 1; i < h.size(); ++i)
+    hidden += static_cast<std::uint64_t>(h[i - 1]) * static_cast<std::uint64_t>(h[i]) + static_cast<std::uint64_t>(h[i]);
+  const std::uint64_t bytes = static_cast<std::uint64_t>(c.experiment.population) * hidden * 2 * 3 * sizeof(float);
+  require_config(bytes <= io::kMaxSnapshotFileBytes, "ppo.hidden",
+                 fmt::format("with experiment.population = {} the hidden layers [{}] need at least {} MiB of snapshot, "
+                             "over the fixed limit of {} MiB a snapshot may have; use narrower or fewer hidden layers "
+                             "or a smaller population",
+                             c.experiment.population, fmt::join(h, ", "), bytes >> 20, io::kMaxSnapshotFileBytes >> 20));
+}
+
 // Value-range errors from the modules name the key but not the line; add the file.
 template <class F>
 void with_source(const std::string& source, F&& f) {
@@ -184,18 +204,25 @@ Config parse_config(std::string_view text, const std::string& source) {
   morph.finish();
   with_source(source, [&] {
     validate(c.experiment);
+    // Operator names are checked here too, so the message names the file and no trial folder
+    // is made for a config that cannot run.
+    evo::make_selection(c.experiment.selection);
+    evo::make_mutation(c.experiment.mutation);
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.
     require_config(c.morph.max_segments >= 1 && c.morph.max_segments <= 256, "morph.max_segments",
                    "must be in [1, 256]; default 64");
+    require_config(c.morph.max_file_bytes >= 1 && c.morph.max_file_bytes <= kMaxMorphologyFileBytes,
+                   "morph.max_file_bytes", fmt::format("must be in [1, {}] bytes; default 4194304", kMaxMorphologyFileBytes));
+    check_snapshot_fits(c);
   });
   return c;
 }
 
 Config load_config(const std::string& path) {
-  return parse_config(read_file(path, kMaxConfigBytes, "config file"), path);
+  return parse_config(read_file(path, kMaxConfigBytes, "config file", "the limit is fixed (a config is a few hundred bytes)"), path);
 }
 
 namespace {
