@@ -10,12 +10,11 @@ namespace erl2d::test {
 
 struct CliResult {
   int code = -1;       // exit code
-  std::string output;  // stdout and stderr together
+  std::string output;  // stdout and stderr together (run_cli_stderr: stderr only)
 };
 
-// `prefix` goes before the program (environment variables, an emulator).
-inline CliResult run_cli(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = "cd '" ERL2D_SOURCE_DIR "' && " + prefix + " '" ERL2D_CLI "' " + args + " 2>&1";
+// Runs a shell command and collects what it prints.
+inline CliResult run_shell(const std::string& cmd) {
   CliResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -25,6 +24,16 @@ inline CliResult run_cli(const std::string& args, const std::string& prefix = ""
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+// `prefix` goes before the program (environment variables, an emulator).
+inline CliResult run_cli(const std::string& args, const std::string& prefix = "") {
+  return run_shell("cd '" ERL2D_SOURCE_DIR "' && " + prefix + " '" ERL2D_CLI "' " + args + " 2>&1");
+}
+
+// The same, collecting only what the program writes to stderr (stdout is discarded).
+inline CliResult run_cli_stderr(const std::string& args) {
+  return run_shell("cd '" ERL2D_SOURCE_DIR "' && '" ERL2D_CLI "' " + args + " 2>&1 >/dev/null");
 }
 
 // The value of "key": "..." or "key": number in a one-line JSON object (test use only).
