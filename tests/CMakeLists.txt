@@ -7,7 +7,8 @@ file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_executable(erl2d_math_probe core/math_probe.cpp)
 target_link_libraries(erl2d_math_probe PRIVATE erl2d_core)
 erl2d_deterministic(erl2d_math_probe)
-add_executable(erl2d_tests main.cpp ${ERL2D_TEST_SOURCES})
+# fuzz/fuzz_inputs.cpp: what the fuzzers do with one input; the regression test replays their finds.
+add_executable(erl2d_tests main.cpp fuzz/fuzz_inputs.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io)
