@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -227,28 +228,41 @@ Config load_config(const std::string& path) {
 
 namespace {
 
-// A TOML basic string: quotes and backslashes escaped (paths and names are the only strings).
+// A TOML basic string: quotes and backslashes escaped (paths and names are the only strings),
+// and control characters as \uXXXX, which TOML does not allow raw (resume reads this text back).
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7F) {
+      out += fmt::format("\\u{:04X}", u);
+      continue;
+    }
     if (ch == '"' || ch == '\\') out += '\\';
     out += ch;
   }
   return out + "\"";
 }
 
+// A float or double as TOML: fmt's shortest text that reads back to the same bits. Only -0 needs
+// more: "-0" is the TOML integer 0, which reads back as +0.
+template <class T>
+std::string num(T v) {
+  return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
+}
+
 }  // namespace
 
 std::string to_toml(const Config& c) {
-  // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
+  // Numbers through num(): the shortest text that reads back to the same bits.
   const rl::PpoParams& p = c.ppo;
   const std::string ppo = fmt::format(
       "[ppo]\nhidden = [{}]\ngamma = {}\ngae_lambda = {}\nepochs = {}\nminibatch = {}\nclip = {}\nvalue_coef = {}\n"
       "entropy_coef = {}\nmax_grad_norm = {}\nlearning_rate = {}\nadam_eps = {}\nnormalize_advantage = {}\n"
       "normalize_observation = {}\nnormalize_reward = {}\nobs_clip = {}\nreward_clip = {}\ninit_log_std = {}\n\n",
-      fmt::join(p.hidden, ", "), p.gamma, p.gae_lambda, p.epochs, p.minibatch, p.clip, p.value_coef, p.entropy_coef,
-      p.max_grad_norm, p.learning_rate, p.adam_eps, p.normalize_advantage, p.normalize_observation, p.normalize_reward,
-      p.obs_clip, p.reward_clip, p.init_log_std);
+      fmt::join(p.hidden, ", "), num(p.gamma), num(p.gae_lambda), p.epochs, p.minibatch, num(p.clip), num(p.value_coef), num(p.entropy_coef),
+      num(p.max_grad_norm), num(p.learning_rate), num(p.adam_eps), p.normalize_advantage, p.normalize_observation, p.normalize_reward,
+      num(p.obs_clip), num(p.reward_clip), num(p.init_log_std));
   const ExperimentParams& e = c.experiment;
   const std::string experiment = fmt::format(
       "[experiment]\nmethod = {}\ngenerations = {}\npopulation = {}\nepisodes_per_generation = {}\n"
@@ -260,9 +274,9 @@ std::string to_toml(const Config& c) {
       "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
       "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n\n"
       "{}[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
-      c.sim.dt, c.sim.velocity_iterations, c.sim.position_iterations, c.sim.gravity, c.sim.planar_depth,
-      c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
-      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, ppo, c.morph.max_segments,
+      num(c.sim.dt), c.sim.velocity_iterations, c.sim.position_iterations, num(c.sim.gravity), num(c.sim.planar_depth),
+      num(c.sim.ground_friction), num(c.sim.ground_half_length), num(c.sim.max_motor_speed), c.env.episode_steps,
+      num(c.env.torque_cost), num(c.env.velocity_weight), num(c.env.height_weight), num(c.env.reset_noise), c.env.observe_torso, ppo, c.morph.max_segments,
       c.morph.max_file_bytes);
 }
 
