@@ -23,7 +23,14 @@ target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_CLI="$<TARGET_FILE:erl2d>")
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
-catch_discover_tests(erl2d_tests)
+# ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
+# build leaves out "~[slow]~[qemu]"); empty = all.
+set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")
+if(ERL2D_TEST_SPEC)
+  catch_discover_tests(erl2d_tests TEST_SPEC "${ERL2D_TEST_SPEC}")
+else()
+  catch_discover_tests(erl2d_tests)
+endif()
 
 # The build refuses non-baseline ISA and fast-math flags (a configure per case, a few seconds).
 add_test(NAME configure_refuses_isa_and_fast_math_flags
