@@ -51,7 +51,7 @@ TEST_CASE("train prints the same learner hashes twice, under the mask and under 
   CHECK(hash.size() == 16);
   CHECK(b.output == a.output);
   CHECK(masked.output == a.output);
-  if (std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0) {
+  if (!erl2d::test::kAddressSanitizer && std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0) {
     const auto emulated = run_cli(train, "qemu-x86_64 -cpu Nehalem");
     CHECK(emulated.output == a.output);
   }

@@ -8,6 +8,20 @@
 
 namespace erl2d::test {
 
+// Whether this build uses AddressSanitizer (tools/run-tests' build-asan/). qemu-user cannot host
+// ASan's shadow memory (the emulated erl2d is killed), so emulated runs are left out there.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kAddressSanitizer = true;
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+#else
+inline constexpr bool kAddressSanitizer = false;
+#endif
+
 struct CliResult {
   int code = -1;       // exit code
   std::string output;  // stdout and stderr together (run_cli_stderr: stderr only)
