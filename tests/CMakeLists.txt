@@ -7,7 +7,8 @@ file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_executable(erl2d_math_probe core/math_probe.cpp)
 target_link_libraries(erl2d_math_probe PRIVATE erl2d_core)
 erl2d_deterministic(erl2d_math_probe)
-add_executable(erl2d_tests main.cpp ${ERL2D_TEST_SOURCES})
+# fuzz/fuzz_inputs.cpp: what the fuzzers do with one input; the regression test replays their finds.
+add_executable(erl2d_tests main.cpp fuzz/fuzz_inputs.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden)
@@ -22,7 +23,14 @@ target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_CLI="$<TARGET_FILE:erl2d>")
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
-catch_discover_tests(erl2d_tests)
+# ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
+# build leaves out "~[slow]~[qemu]"); empty = all.
+set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")
+if(ERL2D_TEST_SPEC)
+  catch_discover_tests(erl2d_tests TEST_SPEC "${ERL2D_TEST_SPEC}")
+else()
+  catch_discover_tests(erl2d_tests)
+endif()
 
 # The build refuses non-baseline ISA and fast-math flags (a configure per case, a few seconds).
 add_test(NAME configure_refuses_isa_and_fast_math_flags
@@ -32,10 +40,8 @@ add_test(NAME configure_refuses_isa_and_fast_math_flags
 # tournament selection (course/reference_tournament.cpp) linked in. Its make_tournament_selection
 # is an object of the executable, so the linker never takes the student's stub
 # (src/evo/plugins/tournament_selection.cpp) out of erl2d_evo's archive.
-add_executable(erl2d_course_reference ${ERL2D_CLI_SOURCES} course/reference_tournament.cpp)
-target_link_libraries(erl2d_course_reference PRIVATE erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_env erl2d_sim
-                      erl2d_morph erl2d_core CLI11::CLI11)
-target_compile_definitions(erl2d_course_reference PRIVATE ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(erl2d_course_reference course/reference_tournament.cpp)
+target_link_libraries(erl2d_course_reference PRIVATE erl2d_cli_objects)
 erl2d_deterministic(erl2d_course_reference)
 # tools/grade with the stub fails with a first-divergence message; with the reference it passes
 # (a 3-generation prefix of the golden each, a few seconds).

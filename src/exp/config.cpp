@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -12,11 +13,14 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "evo/registry.h"
+#include "io/snapshot_limits.h"
 
 namespace erl2d::exp {
 namespace {
 
 constexpr std::size_t kMaxConfigBytes = 1u << 20;  // a config is a few hundred bytes
+constexpr std::size_t kMaxMorphologyFileBytes = 256u << 20;  // largest morph.max_file_bytes: far above any body
 
 // Reads the keys of one TOML table into struct fields and refuses keys nobody read.
 class Section {
@@ -102,6 +106,23 @@ class Section {
   const toml::table* table_ = nullptr;
   std::set<std::string> read_;
 };
+
+// A run whose snapshot could not be written fails after its first generation; refuse it before.
+// Every individual's learner keeps actor and critic, each with at least the weights and biases
+// between its hidden layers, and Adam's two moments of them, all floats: a lower bound of what a
+// snapshot holds.
+void check_snapshot_fits(const Config& c) {
+  const std::vector<int>& h = c.ppo.hidden;
+  std::uint64_t hidden = 0;  // parameters between hidden layers, of one network
+  for (std::size_t i = 1; i < h.size(); ++i)
+    hidden += static_cast<std::uint64_t>(h[i - 1]) * static_cast<std::uint64_t>(h[i]) + static_cast<std::uint64_t>(h[i]);
+  const std::uint64_t bytes = static_cast<std::uint64_t>(c.experiment.population) * hidden * 2 * 3 * sizeof(float);
+  require_config(bytes <= io::kMaxSnapshotFileBytes, "ppo.hidden",
+                 fmt::format("with experiment.population = {} the hidden layers [{}] need at least {} MiB of snapshot, "
+                             "over the fixed limit of {} MiB a snapshot may have; use narrower or fewer hidden layers "
+                             "or a smaller population",
+                             c.experiment.population, fmt::join(h, ", "), bytes >> 20, io::kMaxSnapshotFileBytes >> 20));
+}
 
 // Value-range errors from the modules name the key but not the line; add the file.
 template <class F>
@@ -190,6 +211,10 @@ Config parse_config(std::string_view text, const std::string& source) {
   snapshots.finish();
   with_source(source, [&] {
     validate(c.experiment);
+    // Operator names are checked here too, so the message names the file and no trial folder
+    // is made for a config that cannot run.
+    evo::make_selection(c.experiment.selection);
+    evo::make_mutation(c.experiment.mutation);
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);
@@ -197,24 +222,40 @@ Config parse_config(std::string_view text, const std::string& source) {
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.
     require_config(c.morph.max_segments >= 1 && c.morph.max_segments <= 256, "morph.max_segments",
                    "must be in [1, 256]; default 64");
+    require_config(c.morph.max_file_bytes >= 1 && c.morph.max_file_bytes <= kMaxMorphologyFileBytes,
+                   "morph.max_file_bytes", fmt::format("must be in [1, {}] bytes; default 4194304", kMaxMorphologyFileBytes));
+    check_snapshot_fits(c);
   });
   return c;
 }
 
 Config load_config(const std::string& path) {
-  return parse_config(read_file(path, kMaxConfigBytes, "config file"), path);
+  return parse_config(read_file(path, kMaxConfigBytes, "config file", "the limit is fixed (a config is a few hundred bytes)"), path);
 }
 
 namespace {
 
-// A TOML basic string: quotes and backslashes escaped (paths and names are the only strings).
+// A TOML basic string: quotes and backslashes escaped (paths and names are the only strings),
+// and control characters as \uXXXX, which TOML does not allow raw (resume reads this text back).
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7F) {
+      out += fmt::format("\\u{:04X}", u);
+      continue;
+    }
     if (ch == '"' || ch == '\\') out += '\\';
     out += ch;
   }
   return out + "\"";
+}
+
+// A float or double as TOML: fmt's shortest text that reads back to the same bits. Only -0 needs
+// more: "-0" is the TOML integer 0, which reads back as +0.
+template <class T>
+std::string num(T v) {
+  return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
 }
 
 }  // namespace
@@ -223,15 +264,15 @@ namespace {
 
 // Everything but [snapshots]: what config_hash covers.
 std::string result_sections_toml(const Config& c) {
-  // fmt's "{}" for float/double is the shortest text that reads back to the same bits.
+  // Numbers through num(): the shortest text that reads back to the same bits.
   const rl::PpoParams& p = c.ppo;
   const std::string ppo = fmt::format(
       "[ppo]\nhidden = [{}]\ngamma = {}\ngae_lambda = {}\nepochs = {}\nminibatch = {}\nclip = {}\nvalue_coef = {}\n"
       "entropy_coef = {}\nmax_grad_norm = {}\nlearning_rate = {}\nadam_eps = {}\nnormalize_advantage = {}\n"
       "normalize_observation = {}\nnormalize_reward = {}\nobs_clip = {}\nreward_clip = {}\ninit_log_std = {}\n\n",
-      fmt::join(p.hidden, ", "), p.gamma, p.gae_lambda, p.epochs, p.minibatch, p.clip, p.value_coef, p.entropy_coef,
-      p.max_grad_norm, p.learning_rate, p.adam_eps, p.normalize_advantage, p.normalize_observation, p.normalize_reward,
-      p.obs_clip, p.reward_clip, p.init_log_std);
+      fmt::join(p.hidden, ", "), num(p.gamma), num(p.gae_lambda), p.epochs, p.minibatch, num(p.clip), num(p.value_coef), num(p.entropy_coef),
+      num(p.max_grad_norm), num(p.learning_rate), num(p.adam_eps), p.normalize_advantage, p.normalize_observation, p.normalize_reward,
+      num(p.obs_clip), num(p.reward_clip), num(p.init_log_std));
   // env.reward is written only when it is not the default: a config from before the key existed
   // keeps its text and config_hash, so its snapshots still resume and its goldens still match.
   const std::string reward =
@@ -247,9 +288,9 @@ std::string result_sections_toml(const Config& c) {
       "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
       "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n{}\n"
       "{}[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
-      c.sim.dt, c.sim.velocity_iterations, c.sim.position_iterations, c.sim.gravity, c.sim.planar_depth,
-      c.sim.ground_friction, c.sim.ground_half_length, c.sim.max_motor_speed, c.env.episode_steps,
-      c.env.torque_cost, c.env.velocity_weight, c.env.height_weight, c.env.reset_noise, c.env.observe_torso, reward, ppo, c.morph.max_segments,
+      num(c.sim.dt), c.sim.velocity_iterations, c.sim.position_iterations, num(c.sim.gravity), num(c.sim.planar_depth),
+      num(c.sim.ground_friction), num(c.sim.ground_half_length), num(c.sim.max_motor_speed), c.env.episode_steps,
+      num(c.env.torque_cost), num(c.env.velocity_weight), num(c.env.height_weight), num(c.env.reset_noise), c.env.observe_torso, reward, ppo, c.morph.max_segments,
       c.morph.max_file_bytes);
 }
 
