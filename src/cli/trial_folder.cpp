@@ -1,5 +1,7 @@
 #include "cli/trial_folder.h"
 
+#include "report/csv_fields.h"
+
 #include <fmt/format.h>
 
 #include <charconv>
@@ -15,15 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 constexpr std::size_t kMaxCsvBytes = 64u << 20;  // a thesis-size generations.csv is about 60 kB
 constexpr std::size_t kMaxConfigBytes = 1u << 20;
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') out.emplace_back();
-    else if (c != '\r') out.back() += c;
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -51,7 +44,7 @@ std::vector<CsvRow> generation_rows(const std::string& trial_dir, int g) {
     ++line;
     const std::size_t end = text.find('\n', start + 1);
     const std::vector<std::string> c =
-        split(text.substr(start + 1, (end == std::string::npos ? text.size() : end) - start - 1));
+        report::split_csv_fields(text.substr(start + 1, (end == std::string::npos ? text.size() : end) - start - 1));
     start = end;
     if (c.size() != 11) throw InputError(located(file, line, fmt::format("{} columns, expected 11", c.size())));
     int gen = -1;

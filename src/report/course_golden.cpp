@@ -1,5 +1,7 @@
 #include "report/course_golden.h"
 
+#include "report/csv_fields.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -28,15 +30,6 @@ struct Row {
   std::vector<std::string> f;  // the 12 golden columns
   int line = 0;                // 1-based line in its file
 };
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') out.emplace_back();
-    else if (c != '\r') out.back() += c;
-  }
-  return out;
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -68,7 +61,7 @@ std::vector<Row> trial_rows(const std::string& dir) {
   std::vector<Row> rows;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const int line = static_cast<int>(i) + 1;
-    const std::vector<std::string> c = split(lines[i]);
+    const std::vector<std::string> c = split_csv_fields(lines[i]);
     if (c.size() != 11) throw InputError(located(file, line, fmt::format("{} columns, expected 11", c.size())));
     // fitness is written from a float, last_return from a double: read each as its own type.
     rows.push_back({{c[0], c[1], c[2], c[3], c[4], c[5], c[6], hex_of<float>(c[6], file, line), c[7],
@@ -135,7 +128,7 @@ GradeResult grade_against_course_golden(const std::string& dir, const std::strin
   const std::string golden_hash = lines[1].substr(14);
   std::vector<Row> golden;
   for (std::size_t i = 3; i < lines.size(); ++i) {
-    Row r{split(lines[i]), static_cast<int>(i) + 1};
+    Row r{split_csv_fields(lines[i]), static_cast<int>(i) + 1};
     if (r.f.size() != 12) throw InputError(located(golden_path, r.line, "12 columns expected"));
     if (generations > 0 && std::stoi(r.f[0]) >= generations) break;
     golden.push_back(std::move(r));

@@ -1,5 +1,7 @@
 #include "viz/link_shapes.h"
 
+#include "viz/link_frame.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,21 +10,6 @@
 #include <utility>
 
 namespace erl2d::viz {
-namespace {
-
-struct Pt {
-  float x, y;
-};
-
-// World position of a point given in a link frame, for a link at (x, y, angle).
-Pt to_world(const sim::LinkState& s, float lx, float ly) {
-  const float c = std::cos(s.angle), sn = std::sin(s.angle);
-  return {s.x + c * lx - sn * ly, s.y + sn * lx + c * ly};
-}
-
-const char* kLinkColours[] = {"#c0504d", "#4f81bd", "#9bbb59", "#8064a2", "#f79646", "#4bacc6"};
-
-}  // namespace
 
 void Bounds::grow(float x, float y, float r) {
   x0 = std::min(x0, x - r);

@@ -6,26 +6,15 @@
 #include <sstream>
 
 #include "support/run_cli.h"
+#include "support/files.h"
 
+using erl2d::test::slurp;
+using erl2d::test::fresh_dir;
 using erl2d::test::run_cli;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("erl2d_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::size_t count(const std::string& s, const std::string& what) {
   std::size_t n = 0;

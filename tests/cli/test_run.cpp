@@ -6,26 +6,12 @@
 #include <sstream>
 
 #include "support/run_cli.h"
+#include "support/files.h"
 
+using erl2d::test::slurp;
+using erl2d::test::fresh_dir;
 using erl2d::test::run_cli;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("erl2d_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-}  // namespace
 
 TEST_CASE("smoke trials give byte-identical generations.csv on 1 and 2 threads", "[cli][run][determinism]") {
   const fs::path one = fresh_dir("run_t1"), two = fresh_dir("run_t2");

@@ -14,7 +14,9 @@
 #include "rl/ppo_learner.h"
 #include "sim/model.h"
 #include "support/run_cli.h"
+#include "support/files.h"
 
+using erl2d::test::slurp;
 using namespace erl2d;
 namespace fs = std::filesystem;
 
@@ -41,13 +43,6 @@ rl::PpoLearner fresh(const Setup& s) {
   const env::WalkerEnv env(s.model, s.params);
   return rl::PpoLearner(env.obs_dim(), env.act_dim(), s.params.episode_steps, rl::PpoParams{},
                         exp::learner_seeds(5, {0}));
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "support/run_cli.h"
+#include "support/files.h"
 
+using erl2d::test::slurp;
 using erl2d::test::run_cli;
 namespace fs = std::filesystem;
 
@@ -20,13 +22,6 @@ fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
   fs::remove_all(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }

@@ -1,0 +1,26 @@
+#pragma once
+// Files for the tests that run erl2d: read one whole, make an empty scratch folder.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace erl2d::test {
+
+// The whole file as bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// TMPDIR/erl2d_test_NAME, emptied and created.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("erl2d_test_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace erl2d::test
