@@ -23,6 +23,11 @@ target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_CLI="$<TARGET_FILE:erl2d>")
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
+# Catch2 v2 is one large header: parse it once for all the test files (a good part of the
+# suite's build time in CI, which builds it twice: Release and sanitizers).
+target_precompile_headers(erl2d_tests PRIVATE <catch2/catch.hpp>)
+# main.cpp defines CATCH_CONFIG_MAIN before its include, which a precompiled header would precede.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
 # build leaves out "~[slow]~[qemu]"); empty = all.
 set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")
