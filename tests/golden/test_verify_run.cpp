@@ -42,7 +42,7 @@ TEST_CASE("smoke ERL and RL-only trials equal their goldens", "[golden][trials]"
   const auto a = run_cli("verify " + erl.string() + " --golden " + kGoldenErl);
   INFO(a.output);
   CHECK(a.code == 0);
-  CHECK(a.output.find("identical") == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);  // after any notes
   // A trial folder alone is compared with its trial of the golden.
   const auto one = run_cli("verify " + (erl / "trial_01").string() + " --golden " + kGoldenErl);
   INFO(one.output);
