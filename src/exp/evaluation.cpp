@@ -43,10 +43,10 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
 }
 
 struct ThreadDispatcher::Call {
-  const std::vector<EvaluationTask>* tasks;
-  const Config* config;
-  const EpisodeProgress* progress;
-  const PauseFlag* pause;
+  const std::vector<EvaluationTask>* tasks = nullptr;
+  const Config* config = nullptr;
+  const EpisodeProgress* progress = nullptr;
+  const PauseFlag* pause = nullptr;
   std::vector<EvaluationResult> results;
   std::vector<std::exception_ptr> errors;
   std::size_t next = 0;       // the next unstarted task (guarded by the pool's mutex)
@@ -91,8 +91,13 @@ std::vector<EvaluationResult> ThreadDispatcher::evaluate_all(const std::vector<E
                                                              const Config& config, const EpisodeProgress& progress,
                                                              const PauseFlag* pause) {
   if (tasks.empty()) return {};
-  Call call{&tasks, &config, &progress, pause, std::vector<EvaluationResult>(tasks.size()),
-            std::vector<std::exception_ptr>(tasks.size())};
+  Call call;
+  call.tasks = &tasks;
+  call.config = &config;
+  call.progress = &progress;
+  call.pause = pause;
+  call.results.resize(tasks.size());
+  call.errors.resize(tasks.size());
   call.unfinished = tasks.size();
   {
     std::unique_lock<std::mutex> lock(mutex_);

@@ -19,7 +19,7 @@
 namespace erl2d::evo {
 namespace {
 
-constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament
+[[maybe_unused]] constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament (for your code)
 
 class Tournament final : public Selection {
  public:
