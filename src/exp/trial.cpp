@@ -60,13 +60,29 @@ std::size_t best_index(const std::vector<evo::Individual>& pop) {
   return best;
 }
 
+// The trial folder's subfolders (snapshots/ only when the config keeps the history).
+void make_trial_folders(const Config& config, const std::string& dir) {
+  for (const char* sub : {"morphologies", "best", "snapshots"}) {
+    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != "all") continue;
+    std::error_code ec;
+    fs::create_directories(fs::path(dir) / sub, ec);
+    if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
+  }
+}
+
+// The result CSVs as the snapshot state holds them.
+void write_results(const io::TrialSnapshot& state, const std::string& dir) {
+  auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };
+  write_file_atomically(path("generations.csv"), state.generations_csv);
+  write_file_atomically(path("episodes.csv"), state.episodes_csv);
+  write_file_atomically(path("failures.csv"), state.failures_csv);
+}
+
 // Results first, then the snapshot that says they are done, then the manifest: after a crash
 // between writes, resume rewrites the results from the snapshot.
 void save_state(const Config& config, const io::TrialSnapshot& state, const std::string& dir) {
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
-  write_file_atomically(path("generations.csv"), state.generations_csv);
-  write_file_atomically(path("episodes.csv"), state.episodes_csv);
-  write_file_atomically(path("failures.csv"), state.failures_csv);
+  write_results(state, dir);
   io::save_snapshot(dir, state);
   if (state.generation_episodes.empty()) {  // between generations
     if (config.snapshots.keep == "all")
@@ -231,12 +247,7 @@ TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, con
 TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, const std::string& dir,
                        EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop) {
   const ExperimentParams& ex = config.experiment;
-  for (const char* sub : {"morphologies", "best", "snapshots"}) {
-    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != "all") continue;
-    std::error_code ec;
-    fs::create_directories(fs::path(dir) / sub, ec);
-    if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
-  }
+  make_trial_folders(config, dir);
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
   evo::make_selection(ex.selection);  // unknown operator names fail before any file is written
   evo::make_mutation(ex.mutation);
@@ -282,14 +293,8 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
   // them from the snapshot so the folder matches it before going on.
   if (state.episodes_csv.empty()) state.episodes_csv = kEpisodesCsvHeader;  // a version-1 snapshot
   if (state.failures_csv.empty()) state.failures_csv = kFailuresCsvHeader;
-  write_file_atomically((fs::path(dir) / "generations.csv").string(), state.generations_csv);
-  write_file_atomically((fs::path(dir) / "episodes.csv").string(), state.episodes_csv);
-  write_file_atomically((fs::path(dir) / "failures.csv").string(), state.failures_csv);
-  if (config.snapshots.keep == "all") {
-    std::error_code ec;
-    fs::create_directories(fs::path(dir) / "snapshots", ec);
-    if (ec) throw RuntimeError(fmt::format("{}/snapshots: cannot create the folder: {}", dir, ec.message()));
-  }
+  write_results(state, dir);
+  make_trial_folders(config, dir);  // [snapshots] keep = "all" may be new to this trial
   return run_generations(config, state, dir, dispatcher, progress, stop);
 }
 
