@@ -14,7 +14,7 @@
 
 namespace erl2d::nn {
 
-// How a policy is built. Defaults are DESIGN.md's PPO reference.
+// How a policy is built. Defaults are the PPO reference of docs/ppo.md ("The reference").
 struct PolicyDef {
   std::vector<int> hidden{64, 64};           // hidden widths, shared by actor and critic
   double hidden_gain = 1.4142135623730951;   // orthogonal gain of hidden layers, sqrt(2)

@@ -1,4 +1,5 @@
-// erl2d_nn_bench: throughput of the PPO networks at DESIGN.md's shapes (obs 24, act 8, 64x64).
+// erl2d_nn_bench: throughput of the PPO networks at the reference shapes (obs 24, act 8, 64x64;
+// docs/ppo.md, "The reference").
 //   update: per minibatch of 64, actor+critic forward, Gaussian log-prob and its backward, actor
 //           and critic backward, global grad-norm clip, Adam step; reported in samples/s.
 //   inference: per step, actor mean + Gaussian sample + log-prob + critic value; steps/s.

@@ -1,6 +1,6 @@
 #pragma once
 // PPO on one body: collects an episode step by step, then updates the policy (one update per
-// episode, DESIGN.md's PPO reference). The environment loop lives with the caller (exp), so
+// episode, docs/ppo.md's reference). The environment loop lives with the caller (exp), so
 // rl depends on nn and core only:
 //
 //   env.Reset(rng); learner.begin_episode();

@@ -1,5 +1,5 @@
 #pragma once
-// The PPO loss of one minibatch and its gradient (DESIGN.md's PPO reference):
+// The PPO loss of one minibatch and its gradient (docs/ppo.md, "The reference"):
 //   L = mean_j max(-A_j r_j, -A_j clip(r_j, 1-c, 1+c)) + value_coef * 0.5 mean_j (V_j - R_j)^2
 //       - entropy_coef * H,     r_j = exp(log_prob_j - old_log_prob_j)
 // Advantages arrive already normalised (when configured). Separate from the learner so the

@@ -1,6 +1,6 @@
 #pragma once
 // PPO hyperparameters: config section [ppo]. Defaults are the CleanRL / Stable-Baselines3
-// consensus in DESIGN.md ("PPO reference"); any departure is a config key.
+// consensus written out in docs/ppo.md ("The reference"); any departure is a config key.
 #include <vector>
 
 namespace erl2d::rl {
