@@ -19,6 +19,9 @@ find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+# Boost.Math (header-only, libboost-math-dev): the t and normal distributions of erl2d report's
+# statistical tests. Only report uses it; it is on no simulated or trained path.
+find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
