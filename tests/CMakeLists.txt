@@ -59,3 +59,8 @@ add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
                  ${CMAKE_CURRENT_BINARY_DIR}/course_pictures)
 set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
+
+# docs/results.md shows exactly what `erl2d report golden/thesis --trials LIST` prints for the
+# trial list the page names (tools/results-page --check); its figures are the report's too.
+add_test(NAME results_page_matches_report
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/results-page --check --erl2d $<TARGET_FILE:erl2d>)

@@ -1,12 +1,16 @@
-// erl2d report DIR... [-o OUTDIR]: the thesis' Table 2.1 (Markdown) and Figure 2.3 (SVG) from
-// the trial folders a run wrote.
+// erl2d report DIR... [-o OUTDIR] [--trials LIST]: the thesis' Table 2.1 (Markdown), the
+// statistical tests between methods and Figure 2.3 (SVG), from the trial folders a run wrote or
+// from a golden set (golden/thesis/), which holds the same numbers.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "exp/seed_list.h"
+#include "golden/golden_set.h"
 #include "report/aggregate.h"
 #include "report/curve_svg.h"
 #include "report/markdown_table.h"
@@ -20,13 +24,28 @@ namespace {
 struct ReportArgs {
   std::vector<std::string> dirs;  // trial or run folders
   std::string out;                // output folder; empty = the first of dirs
+  std::string trials;             // trial indices to keep ("0-9"); empty = all
 };
 
 int run_report(const ReportArgs& a) {
   namespace fs = std::filesystem;
-  const std::vector<std::string> folders = report::find_trial_folders(a.dirs);
   std::vector<report::TrialTable> trials;
-  for (const std::string& f : folders) trials.push_back(report::read_trial(f));
+  int sources = 0;  // trial folders and golden trials read
+  for (const std::string& d : a.dirs) {
+    if (golden::is_golden_set(d)) {
+      for (report::TrialTable& t : golden::golden_trial_tables(d)) trials.push_back(std::move(t));
+    } else {
+      for (const std::string& f : report::find_trial_folders({d})) trials.push_back(report::read_trial(f));
+    }
+  }
+  if (!a.trials.empty()) {
+    const std::vector<int> keep = exp::parse_trial_set(a.trials, 1 << 20, "the report");
+    std::erase_if(trials, [&](const report::TrialTable& t) {
+      return std::find(keep.begin(), keep.end(), t.manifest.trial) == keep.end();
+    });
+    if (trials.empty()) throw InputError(fmt::format("--trials {}: none of the trials read is in the list", a.trials));
+  }
+  sources = static_cast<int>(trials.size());
   const report::Summary summary = report::aggregate(std::move(trials));
 
   const fs::path out = a.out.empty() ? fs::path(a.dirs.front()) : fs::path(a.out);
@@ -35,7 +54,7 @@ int run_report(const ReportArgs& a) {
   if (ec) throw RuntimeError(fmt::format("{}: cannot create the output folder: {}", out.string(), ec.message()));
   report::ReportSources src;
   src.dirs = a.dirs;
-  src.trial_folders = static_cast<int>(folders.size());
+  src.trials = sources;
   src.return_svg = "report_return.svg";
   src.fitness_svg = "report_fitness.svg";
   const std::string md = (out / "report.md").string(), ret = (out / src.return_svg).string(),
@@ -45,8 +64,9 @@ int run_report(const ReportArgs& a) {
   write_file_atomically(md, report::report_markdown(summary, src));
 
   fmt::print("{}", report::final_table_markdown(summary));
+  if (!summary.comparisons.empty()) fmt::print("\n{}", report::comparison_table_markdown(summary));
   for (const std::string& n : summary.notes) fmt::print("note: {}\n", n);
-  fmt::print("wrote {}, {}, {} ({} trial folders)\n", md, ret, fit, folders.size());
+  fmt::print("wrote {}, {}, {} ({} trials)\n", md, ret, fit, sources);
   return 0;
 }
 
@@ -54,8 +74,11 @@ int run_report(const ReportArgs& a) {
 
 Run setup_report(CLI::App& sub) {
   auto a = std::make_shared<ReportArgs>();
-  sub.add_option("dirs", a->dirs, "Trial folders (with manifest.json) or run folders (with trial_* subfolders)")
+  sub.add_option("dirs", a->dirs,
+                 "Trial folders (with manifest.json), run folders (with trial_* subfolders) or golden sets (a trial "
+                 "golden file, or a folder of them such as golden/thesis)")
       ->required();
+  sub.add_option("--trials", a->trials, "Only these trial indices, of every method: 3, 0-19, 0,2,5-7 (default: all)");
   sub.add_option("-o,--output", a->out,
                  "Folder for report.md, report_return.svg, report_fitness.svg (default: the first DIR)");
   return [a] { return run_report(*a); };

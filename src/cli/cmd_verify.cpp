@@ -1,10 +1,14 @@
-// erl2d verify RUN_DIR --golden FILE | --write-golden FILE [--command TEXT]:
-// a run's results (generations.csv, episodes.csv, manifest) against a trial golden, exactly.
-// Exit 0 "identical", 1 with the first divergence, 2 for bad input.
+// erl2d verify RUN_DIR --golden FILE|SET | --write-golden FILE [--command TEXT]:
+// a run's results (generations.csv, episodes.csv, manifest) against a trial golden, exactly,
+// or each of its trials against its golden in a golden set (a folder such as golden/thesis/).
+// Exit 0 "identical", 1 with the first divergence (or a trial without a golden), 2 for bad input.
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "golden/golden_set.h"
 #include "golden/verify_run.h"
 
 namespace erl2d::cli {
@@ -25,6 +29,11 @@ int run_verify(const VerifyArgs& a) {
     fmt::print("wrote {} from {}\n", a.write_golden, a.run_dir);
     return 0;
   }
+  if (std::filesystem::is_directory(a.golden)) {
+    const golden::SetVerifyReport r = golden::verify_run_against_set(a.run_dir, a.golden);
+    fmt::print("{}", golden::describe(r, a.run_dir, a.golden));
+    return r.identical() ? 0 : 1;
+  }
   const golden::VerifyReport r = golden::verify_run(a.run_dir, a.golden);
   fmt::print("{}", golden::describe(r, a.run_dir, a.golden));
   return r.divergence ? 1 : 0;
@@ -35,7 +44,7 @@ int run_verify(const VerifyArgs& a) {
 Run setup_verify(CLI::App& sub) {
   auto a = std::make_shared<VerifyArgs>();
   sub.add_option("run_dir", a->run_dir, "A trial folder (trial_KK) or a run folder holding trial_* folders")->required();
-  sub.add_option("--golden", a->golden, "Trial golden to compare with (golden/trial-*.csv)");
+  sub.add_option("--golden", a->golden, "Trial golden file (golden/trial-*.csv), or a folder of them (golden/thesis): each trial against its own golden");
   sub.add_option("--write-golden", a->write_golden, "Write RUN_DIR's results as a trial golden to this file instead");
   sub.add_option("--command", a->command, "With --write-golden: the command that made the run, recorded in the golden");
   return [a] { return run_verify(*a); };

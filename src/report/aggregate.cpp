@@ -32,7 +32,7 @@ std::vector<BestAgent> best_per_generation(const TrialTable& trial) {
   std::vector<BestAgent> out;
   const TrialRow* best = nullptr;
   auto flush = [&] {
-    if (best) out.push_back({best->generation, best->individual, best->fitness, best->last_return});
+    if (best) out.push_back({best->generation, best->individual, best->segments, best->fitness, best->last_return});
   };
   for (const TrialRow& r : trial.rows) {
     if (best && r.generation != best->generation) {
@@ -107,6 +107,7 @@ Summary aggregate(std::vector<TrialTable> trials) {
       gs.last_return = mean_std(ret);
       ms.curve.push_back(gs);
     }
+    for (const auto& b : bests) ms.finals.push_back(b[static_cast<std::size_t>(ms.common_generations - 1)]);
     if (ms.common_generations != ms.longest_generations) {
       std::vector<int> short_ones;
       for (const TrialTable* t : ts)
@@ -142,6 +143,19 @@ Summary aggregate(std::vector<TrialTable> trials) {
                                       method, t->manifest.trial, t->generations, t->manifest.planned_generations));
     s.methods.push_back(std::move(ms));
   }
+  for (std::size_t i = 0; i < s.methods.size(); ++i)
+    for (std::size_t j = i + 1; j < s.methods.size(); ++j) {
+      const MethodSummary &a = s.methods[i], &b = s.methods[j];
+      std::vector<double> fa, fb, ra, rb;
+      for (const BestAgent& x : a.finals) fa.push_back(x.fitness), ra.push_back(x.last_return);
+      for (const BestAgent& x : b.finals) fb.push_back(x.fitness), rb.push_back(x.last_return);
+      auto has_nan = [](const std::vector<double>& v) { return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); }); };
+      if (has_nan(fa) || has_nan(fb) || has_nan(ra) || has_nan(rb)) {
+        s.notes.push_back(fmt::format("{} vs {}: not compared: a trial's final best agent is nan", a.method, b.method));
+        continue;
+      }
+      s.comparisons.push_back({a.method, b.method, two_sample_test(fa, fb), two_sample_test(ra, rb)});
+    }
   return s;
 }
 

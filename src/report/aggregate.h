@@ -6,6 +6,7 @@
 
 #include "report/sample_stats.h"
 #include "report/trial_table.h"
+#include "report/two_sample_test.h"
 
 namespace erl2d::report {
 
@@ -13,6 +14,7 @@ namespace erl2d::report {
 struct BestAgent {
   int generation = 0;      // generation index
   int individual = 0;      // its id
+  int segments = 0;        // its body's segments
   double fitness = 0;      // its fitness, final torso x, m (NaN when every individual failed)
   double last_return = 0;  // its last episode's cumulative reward
 };
@@ -33,13 +35,22 @@ struct MethodSummary {
   std::vector<int> trials;             // trial indices that count, ascending (the summation order)
   std::vector<int> incomplete;         // those of them whose manifest says complete false
   std::vector<GenerationStats> curve;  // generation 0 .. longest - 1
+  std::vector<BestAgent> finals;       // per trial (order of `trials`), its best agent at generation common - 1
   int common_generations = 0;          // generations every trial reached: final values are at common - 1
   int longest_generations = 0;         // generations the longest trial reached
   const GenerationStats& final_stats() const { return curve[static_cast<std::size_t>(common_generations - 1)]; }
 };
 
+// Two methods' final values compared (the thesis' question: does a beat b?).
+struct MethodComparison {
+  std::string a, b;           // method names, a before b in summary order
+  TwoSampleTest fitness;      // best agent's final fitness, a vs b
+  TwoSampleTest last_return;  // best agent's final last-episode return, a vs b
+};
+
 struct Summary {
   std::vector<MethodSummary> methods;  // "erl", "rl-only", then others alphabetically
+  std::vector<MethodComparison> comparisons;  // every pair of methods (i < j in `methods`) whose finals have no NaN
   std::vector<std::string> notes;      // what a reader must know: uneven lengths, running trials, left-out rows
 };
 

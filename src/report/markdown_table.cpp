@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <utility>
+
 namespace erl2d::report {
 
 std::string mean_pm_std(const MeanStd& s) { return fmt::format("{:.3f} ± {:.3f}", s.mean, s.std); }
@@ -19,6 +22,53 @@ std::string final_table_markdown(const Summary& summary) {
     out += fmt::format("| {} | {} | {} | {} | {} |\n", m.method, m.trials.size(), gens, mean_pm_std(f.fitness),
                        mean_pm_std(f.last_return));
   }
+  return out;
+}
+
+std::string p_value_text(double p) { return p >= 0.001 || std::isnan(p) ? fmt::format("{:.4f}", p) : fmt::format("{:.2e}", p); }
+
+std::string comparison_table_markdown(const Summary& summary) {
+  if (summary.comparisons.empty()) return "";
+  std::string out =
+      "| Comparison | Quantity | Mean a | Mean b | a − b | Welch's t (df) | p (Welch) | Cohen's d | Mann-Whitney U | "
+      "p (U) | Rank-biserial r |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  bool exact = false, approx = false, too_few = false;
+  for (const MethodComparison& c : summary.comparisons) {
+    too_few = too_few || c.fitness.n_a < 2 || c.fitness.n_b < 2;
+    for (const auto& [name, t] : {std::pair<const char*, const TwoSampleTest&>{"Fitness (final x, m)", c.fitness},
+                                  {"Last-episode return", c.last_return}}) {
+      out += fmt::format("| {} vs {} (n = {}, {}) | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} ({:.1f}) | {} | {:.3f} | {:.1f} | "
+                         "{} | {:.3f} |\n",
+                         c.a, c.b, t.n_a, t.n_b, name, t.mean_a, t.mean_b, t.mean_diff, t.welch_t, t.welch_df,
+                         p_value_text(t.welch_p), t.cohens_d, t.u, p_value_text(t.mwu_p), t.rank_biserial);
+      (t.mwu_exact ? exact : approx) = true;
+    }
+  }
+  out += "\nTwo-sided tests of a against b over the trials' final best agents. Welch's t-test does not assume equal "
+         "variances; Cohen's d divides the difference by the pooled sample standard deviation. U counts the pairs "
+         "(trial of a, trial of b) where a's value is larger, ties counting one half; the rank-biserial correlation is "
+         "2U / (n_a n_b) − 1 (1: every trial of a above every trial of b). ";
+  out += exact && approx ? "The U test's p-value is exact where a sample has at most 8 values and no ties, and otherwise "
+                           "from the normal approximation with tie and continuity corrections."
+         : exact ? "The U test's p-value is exact (a sample of at most 8 values, no ties)."
+                 : "The U test's p-value is from the normal approximation with tie and continuity corrections.";
+  if (too_few) out += " A test needs at least two trials of each method: with fewer, its entries are nan.";
+  out += " Distributions from Boost.Math; the same numbers as SciPy's ttest_ind(a, b, equal_var=False) and "
+         "mannwhitneyu(a, b).\n";
+  return out;
+}
+
+std::string per_trial_table_markdown(const Summary& summary) {
+  std::string out =
+      "| Method | Trial | Generation | Best individual | Segments | Fitness (final x, m) | Last-episode return |\n"
+      "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const MethodSummary& m : summary.methods)
+    for (std::size_t i = 0; i < m.trials.size(); ++i) {
+      const BestAgent& b = m.finals[i];
+      out += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.3f} |\n", m.method, m.trials[i], b.generation,
+                         b.individual, b.segments, b.fitness, b.last_return);
+    }
   return out;
 }
 

@@ -14,6 +14,18 @@ std::string final_table_markdown(const Summary& summary);
 // | Generation | Trials | Fitness (final x, m) | Last-episode return |, one row per generation.
 std::string curve_table_markdown(const MethodSummary& method);
 
+// Per pair of methods, per quantity: both means, their difference, Welch's t-test and the
+// Mann-Whitney U test (two-sided p-values), Cohen's d and the rank-biserial correlation; then a
+// line saying which form of the U test was used. "" when the summary has no comparison.
+std::string comparison_table_markdown(const Summary& summary);
+
+// | Method | Trial | Best individual | Segments | Fitness | Last-episode return |: each trial's
+// best agent at its method's final generation.
+std::string per_trial_table_markdown(const Summary& summary);
+
+// A p-value as printed: 4 decimals, or 3 significant digits in scientific form below 0.001.
+std::string p_value_text(double p);
+
 // "mean ± std" with 3 decimals ("nan ± nan" when a value is missing).
 std::string mean_pm_std(const MeanStd& s);
 

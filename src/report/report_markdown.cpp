@@ -10,8 +10,8 @@ std::string report_markdown(const Summary& summary, const ReportSources& sources
   std::string dirs;
   for (std::size_t i = 0; i < sources.dirs.size(); ++i) dirs += fmt::format("{}`{}`", i ? ", " : "", sources.dirs[i]);
   std::string out = "# ERL vs RL only: results (thesis Table 2.1 and Figure 2.3)\n\n";
-  out += fmt::format("Read from {} ({} trial folder{}).\n\n", dirs, sources.trial_folders,
-                     sources.trial_folders == 1 ? "" : "s");
+  out += fmt::format("Read from {} ({} trial{}).\n\n", dirs, sources.trials,
+                     sources.trials == 1 ? "" : "s");
   out += "## Table 2.1: final results\n\n";
   out += final_table_markdown(summary);
   out +=
@@ -26,6 +26,12 @@ std::string report_markdown(const Summary& summary, const ReportSources& sources
     out += "\nNotes:\n\n";
     for (const std::string& n : summary.notes) out += fmt::format("- {}\n", n);
   }
+  if (!summary.comparisons.empty()) {
+    out += "\n## Statistical tests\n\n";
+    out += comparison_table_markdown(summary);
+  }
+  out += "\n## Per trial: the best agent at the final generation\n\n";
+  out += per_trial_table_markdown(summary);
   out += "\n## Figure 2.3: per generation, mean ± 1 std over trials\n\n";
   out += fmt::format("![Best agent's last-episode return per generation]({})\n\n", sources.return_svg);
   out += fmt::format("![Best agent's fitness per generation]({})\n", sources.fitness_svg);

@@ -10,7 +10,7 @@ namespace erl2d::report {
 
 struct ReportSources {
   std::vector<std::string> dirs;  // the folders named on the command line, as given
-  int trial_folders = 0;          // trial folders read from them
+  int trials = 0;                 // trials read from them (trial folders or golden trials)
   std::string return_svg;         // file name of the return figure, relative to report.md
   std::string fitness_svg;        // file name of the fitness figure, relative to report.md
 };

@@ -55,7 +55,7 @@ TEST_CASE("the report document holds the table, what it means, and the figures",
   report::ReportSources src{{"runs/a"}, 2, "report_return.svg", "report_fitness.svg"};
   const std::string md = report::report_markdown(s, src);
   CHECK(md.rfind("# ERL vs RL only", 0) == 0);
-  CHECK(md.find("Read from `runs/a` (2 trial folders).") != std::string::npos);
+  CHECK(md.find("Read from `runs/a` (2 trials).") != std::string::npos);
   CHECK(md.find(report::final_table_markdown(s)) != std::string::npos);
   CHECK(md.find("highest fitness") != std::string::npos);
   CHECK(md.find("sample standard deviation") != std::string::npos);
@@ -93,7 +93,7 @@ TEST_CASE("erl2d report writes report.md and both figures and prints the table",
   CHECK(r.output.find("wrote ") != std::string::npos);
   const std::string md = slurp(out / "report.md");
   CHECK(md.find(kTable) != std::string::npos);
-  CHECK(md.find("Read from `tests/data/report/run_erl`, `tests/data/report/run_rl` (4 trial folders).") !=
+  CHECK(md.find("Read from `tests/data/report/run_erl`, `tests/data/report/run_rl` (4 trials).") !=
         std::string::npos);
   for (const char* f : {"report_return.svg", "report_fitness.svg"}) {
     const std::string svg = slurp(out / f);

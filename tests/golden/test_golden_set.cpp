@@ -1,0 +1,107 @@
+// Golden sets (a folder of trial goldens, like golden/thesis/): `verify RUN --golden SET`
+// finds each run trial's golden by method and trial, one line per trial, absent trials named;
+// `report SET` gives the same tables as the run folders the goldens were made from.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/files.h"
+#include "support/run_cli.h"
+
+using erl2d::test::fresh_dir;
+using erl2d::test::run_cli;
+using erl2d::test::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// report.md without its "Read from ..." line, which names the folders.
+std::string report_body(const fs::path& md) {
+  std::string s = slurp(md);
+  const std::size_t a = s.find("Read from "), b = s.find('\n', a);
+  REQUIRE(a != std::string::npos);
+  return s.erase(a, b - a);
+}
+
+}  // namespace
+
+TEST_CASE("a golden set verifies each trial against its own golden and names the absent ones", "[golden][trials]") {
+  const fs::path dir = fresh_dir("golden_set");
+  const auto erl = run_cli("run configs/smoke.toml --trials 0-1 --threads 2 --out " + (dir / "erl").string());
+  const auto rl = run_cli("run configs/smoke-rl-only.toml --trials 0 --threads 1 --out " + (dir / "rl").string());
+  REQUIRE(erl.code == 0);
+  REQUIRE(rl.code == 0);
+  // The set: trial goldens one per trial and method, in subfolders, as golden/thesis/ is laid out.
+  const fs::path set = dir / "set";
+  fs::create_directories(set / "erl");
+  fs::create_directories(set / "rl-only");
+  for (const char* k : {"00", "01"}) {
+    const auto w = run_cli("verify " + (dir / "erl" / ("trial_" + std::string(k))).string() + " --write-golden " +
+                           (set / "erl" / ("trial_" + std::string(k) + ".csv")).string() + " --command smoke");
+    REQUIRE(w.code == 0);
+  }
+  REQUIRE(run_cli("verify " + (dir / "rl" / "trial_00").string() + " --write-golden " +
+                  (set / "rl-only" / "trial_00.csv").string())
+              .code == 0);
+  spit(set / "README.md", "not a golden\n");  // other files in the set are ignored
+
+  SECTION("each run trial is identical; the set's other trials are listed as absent") {
+    const auto v = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    INFO(v.output);
+    CHECK(v.code == 0);
+    CHECK(v.output.find("erl trial 0 (") != std::string::npos);
+    CHECK(v.output.find("erl trial 1 (") != std::string::npos);
+    CHECK(v.output.find(": identical to ") != std::string::npos);
+    CHECK(v.output.find("rl-only trial 0 of the golden set") != std::string::npos);
+    CHECK(v.output.find("identical: 2 of 2 run trials") != std::string::npos);
+  }
+  SECTION("an RL-only run verifies through the same set") {
+    const auto v = run_cli("verify " + (dir / "rl").string() + " --golden " + set.string());
+    INFO(v.output);
+    CHECK(v.code == 0);
+  }
+  SECTION("a trial without a golden, or a divergent one, fails the verification") {
+    fs::remove(set / "erl" / "trial_01.csv");
+    const auto missing = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    INFO(missing.output);
+    CHECK(missing.code == 1);
+    CHECK(missing.output.find("erl trial 1 (") != std::string::npos);
+    CHECK(missing.output.find("no golden in") != std::string::npos);
+    // The rl-only golden renamed to stand for erl trial 1: it diverges, and the line says where.
+    std::string text = slurp(set / "rl-only" / "trial_00.csv");
+    const std::string row = "0,rl-only,";
+    const std::size_t at = text.find(row);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, row.size(), "0,erl,");
+    // Its rows are led by trial 0; only the [trials] row is renamed, so trial 0 of erl is now in two files.
+    spit(set / "erl" / "trial_01.csv", text);
+    const auto twice = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    INFO(twice.output);
+    CHECK(twice.code == 2);
+    CHECK(twice.output.find("erl trial 0 is also in") != std::string::npos);
+  }
+  SECTION("report reads the set and prints what the run folders give") {
+    const auto from_runs =
+        run_cli("report " + (dir / "erl").string() + " " + (dir / "rl").string() + " -o " + (dir / "rep_runs").string());
+    const auto from_set = run_cli("report " + set.string() + " -o " + (dir / "rep_set").string());
+    INFO(from_runs.output);
+    INFO(from_set.output);
+    REQUIRE(from_runs.code == 0);
+    REQUIRE(from_set.code == 0);
+    CHECK(report_body(dir / "rep_runs" / "report.md") == report_body(dir / "rep_set" / "report.md"));
+    CHECK(slurp(dir / "rep_runs" / "report_fitness.svg") == slurp(dir / "rep_set" / "report_fitness.svg"));
+    CHECK(from_set.output.find("| erl vs rl-only (n = 2, 1) |") != std::string::npos);
+    // --trials keeps the chosen trial indices of every method.
+    const auto only0 = run_cli("report " + set.string() + " --trials 0 -o " + (dir / "rep0").string());
+    INFO(only0.output);
+    CHECK(only0.code == 0);
+    CHECK(only0.output.find("| erl | 1 |") != std::string::npos);
+    const auto none = run_cli("report " + set.string() + " --trials 7 -o " + (dir / "rep7").string());
+    CHECK(none.code == 2);
+    CHECK(none.output.find("--trials 7: none of the trials") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
