@@ -1,6 +1,10 @@
 #pragma once
 // Task settings: config section [env]. Defaults follow the thesis (chapter 2.2.1).
+#include <concepts>
 #include <string>
+#include <type_traits>
+
+#include "core/config_field.h"
 
 namespace erl2d::env {
 
@@ -15,6 +19,20 @@ struct EnvParams {
   std::string reward = "forward-velocity";  // reward by name (env.reward; env/reward_registry.h);
                                             // the default is the thesis' r_t = v_x - c |u|^2 + p_z
 };
+
+// The keys of [env], in file order (core/config_field.h). `reward` came after configs were
+// published: it is written only when it is not the default.
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, EnvParams>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"episode_steps", "steps"}, p.episode_steps);
+  v(FieldInfo{"torque_cost", "1/(N m)^2"}, p.torque_cost);
+  v(FieldInfo{"velocity_weight"}, p.velocity_weight);
+  v(FieldInfo{"height_weight"}, p.height_weight);
+  v(FieldInfo{"reset_noise", "rad/s"}, p.reset_noise);
+  v(FieldInfo{"observe_torso"}, p.observe_torso);
+  v(FieldInfo{"reward", "", true}, p.reward);
+}
 
 // Throws InputError naming the config key of the first value out of range.
 void validate(const EnvParams& p);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -143,72 +144,23 @@ Config parse_config(std::string_view text, const std::string& source) {
   } catch (const toml::parse_error& e) {
     throw InputError(located(source, static_cast<int>(e.source().begin.line), std::string(e.description())));
   }
+  std::vector<std::string> sections;
+  const Config defaults;
+  visit_sections(defaults, [&](const char* name, const auto&) { sections.emplace_back(name); });
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "experiment" && key != "sim" && key != "env" && key != "ppo" && key != "morph" &&
-        key != "snapshots")
-      throw InputError(located(
-          source, static_cast<int>(v.source().begin.line),
-          fmt::format("unknown config section or key '{}' (known: experiment, sim, env, ppo, morph, snapshots)", key)));
+    if (std::find(sections.begin(), sections.end(), key) == sections.end())
+      throw InputError(located(source, static_cast<int>(v.source().begin.line),
+                               fmt::format("unknown config section or key '{}' (known: {})", key,
+                                           fmt::join(sections, ", "))));
   }
   Config c;
   c.experiment.base_dir = std::filesystem::path(source).parent_path().string();
-  Section ex(root, "experiment", source);
-  ex.read("method", c.experiment.method);
-  ex.read("generations", c.experiment.generations);
-  ex.read("population", c.experiment.population);
-  ex.read("episodes_per_generation", c.experiment.episodes_per_generation);
-  ex.read("morphology", c.experiment.morphology);
-  ex.read("seeds", c.experiment.seeds);
-  ex.read("selection", c.experiment.selection);
-  ex.read("mutation", c.experiment.mutation);
-  ex.finish();
-  Section sim(root, "sim", source);
-  sim.read("dt", c.sim.dt);
-  sim.read("velocity_iterations", c.sim.velocity_iterations);
-  sim.read("position_iterations", c.sim.position_iterations);
-  sim.read("gravity", c.sim.gravity);
-  sim.read("planar_depth", c.sim.planar_depth);
-  sim.read("ground_friction", c.sim.ground_friction);
-  sim.read("ground_half_length", c.sim.ground_half_length);
-  sim.read("max_motor_speed", c.sim.max_motor_speed);
-  sim.finish();
-  Section env(root, "env", source);
-  env.read("episode_steps", c.env.episode_steps);
-  env.read("torque_cost", c.env.torque_cost);
-  env.read("velocity_weight", c.env.velocity_weight);
-  env.read("height_weight", c.env.height_weight);
-  env.read("reset_noise", c.env.reset_noise);
-  env.read("observe_torso", c.env.observe_torso);
-  env.read("reward", c.env.reward);
-  env.finish();
-  Section ppo(root, "ppo", source);
-  ppo.read("hidden", c.ppo.hidden);
-  ppo.read("gamma", c.ppo.gamma);
-  ppo.read("gae_lambda", c.ppo.gae_lambda);
-  ppo.read("epochs", c.ppo.epochs);
-  ppo.read("minibatch", c.ppo.minibatch);
-  ppo.read("clip", c.ppo.clip);
-  ppo.read("value_coef", c.ppo.value_coef);
-  ppo.read("entropy_coef", c.ppo.entropy_coef);
-  ppo.read("max_grad_norm", c.ppo.max_grad_norm);
-  ppo.read("learning_rate", c.ppo.learning_rate);
-  ppo.read("adam_eps", c.ppo.adam_eps);
-  ppo.read("normalize_advantage", c.ppo.normalize_advantage);
-  ppo.read("normalize_observation", c.ppo.normalize_observation);
-  ppo.read("normalize_reward", c.ppo.normalize_reward);
-  ppo.read("obs_clip", c.ppo.obs_clip);
-  ppo.read("reward_clip", c.ppo.reward_clip);
-  ppo.read("init_log_std", c.ppo.init_log_std);
-  ppo.finish();
-  Section morph(root, "morph", source);
-  morph.read("max_segments", c.morph.max_segments);
-  morph.read("max_file_bytes", c.morph.max_file_bytes);
-  morph.finish();
-  Section snapshots(root, "snapshots", source);
-  snapshots.read("every_episodes", c.snapshots.every_episodes);
-  snapshots.read("keep", c.snapshots.keep);
-  snapshots.finish();
+  visit_sections(c, [&](const char* name, auto& params) {
+    Section section(root, name, source);
+    visit_fields(params, [&](const FieldInfo& f, auto& value) { section.read(f.key, value); });
+    section.finish();
+  });
   with_source(source, [&] {
     validate(c.experiment);
     // Operator names are checked here too, so the message names the file and no trial folder
@@ -258,52 +210,47 @@ std::string num(T v) {
   return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
 }
 
-}  // namespace
+// One section as the resolved config writes it: "[name]" and a line per key.
+template <class P>
+std::string section_toml(const char* name, const P& params) {
+  std::vector<std::string> defaults;  // each key's default, as text, in visit order
+  const P fresh;
+  visit_fields(fresh, [&](const FieldInfo&, const auto& value) { defaults.push_back(toml_value(value)); });
+  std::string out = fmt::format("[{}]\n", name);
+  std::size_t i = 0;
+  visit_fields(params, [&](const FieldInfo& f, const auto& value) {
+    const std::string text = toml_value(value);
+    if (!(f.omit_when_default && text == defaults[i])) out += fmt::format("{} = {}\n", f.key, text);
+    ++i;
+  });
+  return out;
+}
 
-namespace {
-
-// Everything but [snapshots]: what config_hash covers.
-std::string result_sections_toml(const Config& c) {
-  // Numbers through num(): the shortest text that reads back to the same bits.
-  const rl::PpoParams& p = c.ppo;
-  const std::string ppo = fmt::format(
-      "[ppo]\nhidden = [{}]\ngamma = {}\ngae_lambda = {}\nepochs = {}\nminibatch = {}\nclip = {}\nvalue_coef = {}\n"
-      "entropy_coef = {}\nmax_grad_norm = {}\nlearning_rate = {}\nadam_eps = {}\nnormalize_advantage = {}\n"
-      "normalize_observation = {}\nnormalize_reward = {}\nobs_clip = {}\nreward_clip = {}\ninit_log_std = {}\n\n",
-      fmt::join(p.hidden, ", "), num(p.gamma), num(p.gae_lambda), p.epochs, p.minibatch, num(p.clip), num(p.value_coef), num(p.entropy_coef),
-      num(p.max_grad_norm), num(p.learning_rate), num(p.adam_eps), p.normalize_advantage, p.normalize_observation, p.normalize_reward,
-      num(p.obs_clip), num(p.reward_clip), num(p.init_log_std));
-  // env.reward is written only when it is not the default: a config from before the key existed
-  // keeps its text and config_hash, so its snapshots still resume and its goldens still match.
-  const std::string reward =
-      c.env.reward == env::EnvParams{}.reward ? std::string() : fmt::format("reward = {}\n", quoted(c.env.reward));
-  const ExperimentParams& e = c.experiment;
-  const std::string experiment = fmt::format(
-      "[experiment]\nmethod = {}\ngenerations = {}\npopulation = {}\nepisodes_per_generation = {}\n"
-      "morphology = {}\nseeds = {}\nselection = {}\nmutation = {}\n\n",
-      quoted(e.method), e.generations, e.population, e.episodes_per_generation, quoted(e.morphology),
-      quoted(e.seeds), quoted(e.selection), quoted(e.mutation));
-  return experiment + fmt::format(
-      "[sim]\ndt = {}\nvelocity_iterations = {}\nposition_iterations = {}\ngravity = {}\nplanar_depth = {}\n"
-      "ground_friction = {}\nground_half_length = {}\nmax_motor_speed = {}\n\n"
-      "[env]\nepisode_steps = {}\ntorque_cost = {}\nvelocity_weight = {}\nheight_weight = {}\nreset_noise = {}\nobserve_torso = {}\n{}\n"
-      "{}[morph]\nmax_segments = {}\nmax_file_bytes = {}\n",
-      num(c.sim.dt), c.sim.velocity_iterations, c.sim.position_iterations, num(c.sim.gravity), num(c.sim.planar_depth),
-      num(c.sim.ground_friction), num(c.sim.ground_half_length), num(c.sim.max_motor_speed), c.env.episode_steps,
-      num(c.env.torque_cost), num(c.env.velocity_weight), num(c.env.height_weight), num(c.env.reset_noise), c.env.observe_torso, reward, ppo, c.morph.max_segments,
-      c.morph.max_file_bytes);
+// Every section, a blank line between them; `results_only` leaves out [snapshots] (the hash's text).
+std::string config_toml(const Config& c, bool results_only) {
+  std::string out;
+  visit_sections(c, [&](const char* name, const auto& params) {
+    if (results_only && std::string_view(name) == "snapshots") return;
+    out += (out.empty() ? "" : "\n") + section_toml(name, params);
+  });
+  return out;
 }
 
 }  // namespace
 
-std::string to_toml(const Config& c) {
-  return result_sections_toml(c) + fmt::format("\n[snapshots]\nevery_episodes = {}\nkeep = {}\n",
-                                               c.snapshots.every_episodes, quoted(c.snapshots.keep));
-}
+std::string toml_value(int v) { return fmt::format("{}", v); }
+std::string toml_value(std::size_t v) { return fmt::format("{}", v); }
+std::string toml_value(float v) { return num(v); }
+std::string toml_value(double v) { return num(v); }
+std::string toml_value(bool v) { return v ? "true" : "false"; }
+std::string toml_value(const std::string& v) { return quoted(v); }
+std::string toml_value(const std::vector<int>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); }
+
+std::string to_toml(const Config& c) { return config_toml(c, false); }
 
 std::uint64_t config_hash(const Config& c) {
   Hasher h;
-  h.str(result_sections_toml(c));
+  h.str(config_toml(c, true));
   return h.value();
 }
 

@@ -2,8 +2,12 @@
 // The run configuration: one TOML file, sections [experiment], [sim], [env], [ppo], [morph], [snapshots]. Every key has a
 // default (the struct initialisers), so an empty file is a valid config; an unknown key, a
 // wrong type or an out-of-range value is refused with FILE:LINE and the key's name.
+#include <concepts>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "env/env_params.h"
 #include "exp/experiment_params.h"
@@ -23,12 +27,36 @@ struct Config {
   SnapshotParams snapshots;  // [snapshots] (not in config_hash: it never changes results)
 };
 
+// The sections in file order: v(name, params) for each. The config hash covers all but
+// [snapshots], which is last.
+template <class C, class V>
+  requires std::same_as<std::remove_const_t<C>, Config>
+void visit_sections(C& c, V&& v) {
+  v("experiment", c.experiment);
+  v("sim", c.sim);
+  v("env", c.env);
+  v("ppo", c.ppo);
+  v("morph", c.morph);
+  v("snapshots", c.snapshots);
+}
+
+// A value as the resolved config writes it (TOML): numbers in the shortest text that reads back
+// to the same bits, strings quoted, integer lists as [a, b].
+std::string toml_value(int v);
+std::string toml_value(std::size_t v);
+std::string toml_value(float v);
+std::string toml_value(double v);
+std::string toml_value(bool v);
+std::string toml_value(const std::string& v);
+std::string toml_value(const std::vector<int>& v);
+
 // Reads and validates a config file; throws InputError.
 Config load_config(const std::string& path);
 // Same, from text; `source` names it in messages.
 Config parse_config(std::string_view text, const std::string& source);
-// The resolved config as TOML text with every key (env.reward only when it is not the default,
-// so configs older than that key keep their hash), in a fixed order (for run folders). Paths
+// The resolved config as TOML text with every key (those marked omit_when_default only when they
+// differ from the default, so configs older than them keep their hash), in visit order (for run
+// folders). Paths
 // are written as the file states them, so the text (and config_hash) is the same on every
 // machine and in every checkout folder.
 std::string to_toml(const Config& c);

@@ -1,6 +1,10 @@
 #pragma once
 // What experiment a run performs: config section [experiment]. Defaults are the thesis' ERL.
+#include <concepts>
 #include <string>
+#include <type_traits>
+
+#include "core/config_field.h"
 
 namespace erl2d::exp {
 
@@ -18,6 +22,20 @@ struct ExperimentParams {
   std::string morphology_path() const;    // morphology resolved against base_dir
   std::string seeds_path() const;         // seeds resolved against base_dir
 };
+
+// The keys of [experiment], in file order (core/config_field.h); base_dir is not a key.
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, ExperimentParams>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"method"}, p.method);
+  v(FieldInfo{"generations"}, p.generations);
+  v(FieldInfo{"population", "individuals"}, p.population);
+  v(FieldInfo{"episodes_per_generation", "episodes"}, p.episodes_per_generation);
+  v(FieldInfo{"morphology", "path"}, p.morphology);
+  v(FieldInfo{"seeds", "path"}, p.seeds);
+  v(FieldInfo{"selection"}, p.selection);
+  v(FieldInfo{"mutation"}, p.mutation);
+}
 
 // Throws InputError naming the config key of the first value out of range.
 void validate(const ExperimentParams& p);

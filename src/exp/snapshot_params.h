@@ -1,7 +1,11 @@
 #pragma once
 // When a trial writes snapshots ([snapshots] in a config). These settings never change results,
 // so they are left out of the config hash: a run may be resumed with other settings.
+#include <concepts>
 #include <string>
+#include <type_traits>
+
+#include "core/config_field.h"
 
 namespace erl2d::exp {
 
@@ -11,6 +15,14 @@ struct SnapshotParams {
   std::string keep = "last";    // "last": snapshot.bin and snapshot.prev.bin; "all": also the state at the
                                 // start of every generation as snapshots/gen_GGG.bin (erl2d replay reads them)
 };
+
+// The keys of [snapshots], in file order (core/config_field.h).
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, SnapshotParams>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"every_episodes", "episodes"}, p.every_episodes);
+  v(FieldInfo{"keep"}, p.keep);
+}
 
 // Throws InputError naming the config key of the first value out of range.
 void validate(const SnapshotParams& p);

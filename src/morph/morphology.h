@@ -5,10 +5,14 @@
 // Values are kept exactly as the file states them (lengths in metres, angles in the file's
 // unit) so that writing a tree back gives the same numbers; sim compiles the tree into a
 // Box2D model. A tree is produced by read_morphology() and checked by validate().
+#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "core/config_field.h"
 
 namespace erl2d::morph {
 
@@ -96,6 +100,14 @@ struct MorphLimits {
   int max_segments = 64;            // bodies in the tree (config key morph.max_segments)
   std::size_t max_file_bytes = 4u << 20;  // largest morphology file read, bytes
 };
+
+// The keys of config section [morph], in file order (core/config_field.h).
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, MorphLimits>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"max_segments", "segments"}, p.max_segments);
+  v(FieldInfo{"max_file_bytes", "bytes"}, p.max_file_bytes);
+}
 
 // Counts every body in the tree (the root included).
 int count_segments(const Body& root);

@@ -1,7 +1,11 @@
 #pragma once
 // PPO hyperparameters: config section [ppo]. Defaults are the CleanRL / Stable-Baselines3
 // consensus written out in docs/ppo.md ("The reference"); any departure is a config key.
+#include <concepts>
+#include <type_traits>
 #include <vector>
+
+#include "core/config_field.h"
 
 namespace erl2d::rl {
 
@@ -24,6 +28,29 @@ struct PpoParams {
   float reward_clip = 10.0f;           // clip of scaled rewards (ppo.reward_clip)
   float init_log_std = 0.0f;           // initial log standard deviation of the policy (ppo.init_log_std)
 };
+
+// The keys of [ppo], in file order (core/config_field.h).
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, PpoParams>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"hidden", "units"}, p.hidden);
+  v(FieldInfo{"gamma"}, p.gamma);
+  v(FieldInfo{"gae_lambda"}, p.gae_lambda);
+  v(FieldInfo{"epochs"}, p.epochs);
+  v(FieldInfo{"minibatch", "samples"}, p.minibatch);
+  v(FieldInfo{"clip"}, p.clip);
+  v(FieldInfo{"value_coef"}, p.value_coef);
+  v(FieldInfo{"entropy_coef"}, p.entropy_coef);
+  v(FieldInfo{"max_grad_norm"}, p.max_grad_norm);
+  v(FieldInfo{"learning_rate"}, p.learning_rate);
+  v(FieldInfo{"adam_eps"}, p.adam_eps);
+  v(FieldInfo{"normalize_advantage"}, p.normalize_advantage);
+  v(FieldInfo{"normalize_observation"}, p.normalize_observation);
+  v(FieldInfo{"normalize_reward"}, p.normalize_reward);
+  v(FieldInfo{"obs_clip"}, p.obs_clip);
+  v(FieldInfo{"reward_clip"}, p.reward_clip);
+  v(FieldInfo{"init_log_std"}, p.init_log_std);
+}
 
 // Throws InputError naming the config key of the first value out of range.
 void validate(const PpoParams& p);

@@ -1,5 +1,9 @@
 #pragma once
 // Physics settings: config section [sim]. Defaults are the thesis-scale settings.
+#include <concepts>
+#include <type_traits>
+
+#include "core/config_field.h"
 
 namespace erl2d::sim {
 
@@ -13,6 +17,20 @@ struct SimParams {
   float ground_half_length = 5000;  // ground spans x in [-L, L], m (sim.ground_half_length)
   float max_motor_speed = 6.0f;     // joint speed at action 1.0, rad/s (sim.max_motor_speed)
 };
+
+// The keys of [sim], in file order (core/config_field.h).
+template <class P, class V>
+  requires std::same_as<std::remove_const_t<P>, SimParams>
+void visit_fields(P& p, V&& v) {
+  v(FieldInfo{"dt", "s"}, p.dt);
+  v(FieldInfo{"velocity_iterations"}, p.velocity_iterations);
+  v(FieldInfo{"position_iterations"}, p.position_iterations);
+  v(FieldInfo{"gravity", "m/s^2"}, p.gravity);
+  v(FieldInfo{"planar_depth", "m"}, p.planar_depth);
+  v(FieldInfo{"ground_friction"}, p.ground_friction);
+  v(FieldInfo{"ground_half_length", "m"}, p.ground_half_length);
+  v(FieldInfo{"max_motor_speed", "rad/s"}, p.max_motor_speed);
+}
 
 // Throws InputError naming the config key of the first value out of range.
 void validate(const SimParams& p);

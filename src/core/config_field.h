@@ -1,0 +1,17 @@
+#pragma once
+// One key of a config section as its params struct declares it. Each params struct has a
+// `visit_fields(params, visitor)` beside it that calls `visitor(FieldInfo, member)` for every
+// key, in the order the resolved config writes them. That list is the only place a key is
+// spelled: exp's config reader, the resolved-config writer, the config hash and the test that
+// docs/configuration.md documents every key (with its default and unit) all walk it.
+namespace erl2d {
+
+struct FieldInfo {
+  const char* key;                 // the TOML key within its section, e.g. "dt"
+  const char* unit = "";           // unit of the value ("s", "m", "rad/s"; "" for none), as the docs give it
+  bool omit_when_default = false;  // the resolved config states the key only when it differs from the
+                                   // default: for keys added after configs were published, so their text
+                                   // and config hash (and so their goldens and snapshots) stay as they were
+};
+
+}  // namespace erl2d

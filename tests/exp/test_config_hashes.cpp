@@ -1,0 +1,65 @@
+// The config hash identifies a config in manifests, snapshots and goldens: every config of
+// configs/ keeps the hash it has always had (pinned here), and every trial golden's recorded
+// config hash is the hash of the config its command names. A change to how configs are read or
+// written that moved one would orphan published goldens and snapshots.
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "exp/config.h"
+#include "support/files.h"
+
+namespace fs = std::filesystem;
+using erl2d::exp::config_hash;
+using erl2d::exp::load_config;
+
+TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
+  const std::map<std::string, std::string> pinned = {
+      {"course-assignment.toml", "b6b4822527ad6280"}, {"course-rl-only.toml", "95b3aaa2ece071e3"},
+      {"course.toml", "5e942a1b73402cd9"},            {"default.toml", "ab2fbcc553a25f9c"},
+      {"smoke-rl-only.toml", "9c984b3d0e282ecd"},     {"smoke.toml", "a65b5201d53ec5fb"},
+      {"thesis-erl.toml", "ab2fbcc553a25f9c"},        {"thesis-rl-only.toml", "05e161a2a14b070e"},
+  };
+  int seen = 0;
+  for (const auto& e : fs::directory_iterator(ERL2D_SOURCE_DIR "/configs")) {
+    if (e.path().extension() != ".toml") continue;
+    const std::string name = e.path().filename().string();
+    INFO(name);
+    const auto it = pinned.find(name);
+    REQUIRE(it != pinned.end());  // a new config gets its hash pinned here
+    CHECK(fmt::format("{:016x}", config_hash(load_config(e.path().string()))) == it->second);
+    ++seen;
+  }
+  CHECK(seen == static_cast<int>(pinned.size()));
+}
+
+TEST_CASE("every trial golden's config hash is its config's hash today", "[exp][config][golden]") {
+  const std::regex command(R"(^# command: erl2d run (configs/[A-Za-z0-9_.-]+\.toml) )");
+  const std::regex trials_row(R"(^[0-9]+,[A-Za-z0-9_.-]+,[0-9a-f]{16},([0-9a-f]{16})$)");
+  int checked = 0;
+  for (const auto& e : fs::recursive_directory_iterator(ERL2D_SOURCE_DIR "/golden")) {
+    if (e.path().extension() != ".csv") continue;
+    const std::string text = erl2d::test::slurp(e.path());
+    if (text.rfind("# erl2d golden: trial\n", 0) != 0) continue;
+    INFO(e.path().string());
+    std::smatch m;
+    std::string config, line;
+    std::istringstream in(text);
+    bool in_trials = false;
+    while (std::getline(in, line)) {
+      if (std::regex_search(line, m, command)) config = m[1];
+      if (line == "[trials]") in_trials = true;
+      else if (line.empty()) in_trials = false;
+      else if (in_trials && std::regex_match(line, m, trials_row)) {
+        REQUIRE(!config.empty());
+        CHECK(m[1].str() == fmt::format("{:016x}", config_hash(load_config(ERL2D_SOURCE_DIR "/" + config))));
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked >= 4);  // the smoke goldens (2 trials each) and the published thesis trials
+}
