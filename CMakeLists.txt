@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/Determinism.cmake)
+include(cmake/Layering.cmake)
 
 find_package(box2d 2.4.1 EXACT REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -19,6 +20,7 @@ find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)  # Debian nlohmann-json3-dev: every JSON read and written (core/json.h)
 # Boost.Math (header-only, libboost-math-dev): the t and normal distributions of erl2d report's
 # statistical tests. Only report uses it; it is on no simulated or trained path.
 find_package(Boost 1.74 REQUIRED)
@@ -50,6 +52,11 @@ add_subdirectory(src/exp)
 add_subdirectory(src/report)
 add_subdirectory(src/golden)
 add_subdirectory(src/cli)
+# Each module's headers on the include path of what links it, and nowhere else (cmake/Layering.cmake).
+foreach(_module core nn morph evo sim env rl viz io exp report golden)
+  erl2d_module_headers(erl2d_${_module} ${_module})
+endforeach()
+erl2d_module_headers(erl2d_cli_objects cli)
 
 if(ERL2D_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

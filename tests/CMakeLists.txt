@@ -59,3 +59,35 @@ add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
                  ${CMAKE_CURRENT_BINARY_DIR}/course_pictures)
 set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
+
+# MuJoCo as the outside check of the body format (tests/mujoco/mujoco_check.cpp): the baseline,
+# the Gymnasium bodies of ../shared/mjcf that erl2d accepts and every body of 1,000 seeded mutation
+# sequences load and step in MuJoCo and agree with erl2d (and `erl2d check`) on bodies, joints,
+# actuators and masses. Debian's libmujoco-dev (2.2.2); without it the test is skipped with a note.
+# Found by header and library, not by Debian's mujocoConfig.cmake: that names
+# /usr/include/libqhull_r/ as an include path, which exists only with libqhull-dev installed.
+find_path(ERL2D_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(ERL2D_MUJOCO_LIBRARY mujoco)
+if(ERL2D_MUJOCO_INCLUDE AND ERL2D_MUJOCO_LIBRARY)
+  add_executable(erl2d_mujoco_check mujoco/mujoco_check.cpp)
+  target_include_directories(erl2d_mujoco_check SYSTEM PRIVATE ${ERL2D_MUJOCO_INCLUDE})
+  target_link_libraries(erl2d_mujoco_check PRIVATE erl2d_evo erl2d_sim erl2d_morph erl2d_core ${ERL2D_MUJOCO_LIBRARY})
+  erl2d_deterministic(erl2d_mujoco_check)
+  add_test(NAME mujoco_loads_every_body_erl2d_writes
+           COMMAND erl2d_mujoco_check ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/mjcf $<TARGET_FILE:erl2d>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mujoco_check)
+else()
+  add_test(NAME mujoco_loads_every_body_erl2d_writes
+           COMMAND sh -c "echo 'note: MuJoCo not found (Debian: apt-get install libmujoco-dev): skipped'; exit 3")
+endif()
+set_tests_properties(mujoco_loads_every_body_erl2d_writes PROPERTIES LABELS mujoco SKIP_RETURN_CODE 3)
+
+# Layering (docs/architecture.md's table) checked on every #include of src/, and shown to fail
+# when an upward include, an include of an unlinked module or a library outside its module is added.
+add_test(NAME check_layers_passes_and_fails_on_an_upward_include
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/check_layers)
+set_tests_properties(check_layers_passes_and_fails_on_an_upward_include PROPERTIES LABELS layers)
+add_test(NAME build_refuses_an_include_of_an_unlinked_module
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/build_refuses_unlinked_include.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(build_refuses_an_include_of_an_unlinked_module PROPERTIES LABELS layers)

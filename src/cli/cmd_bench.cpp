@@ -14,7 +14,7 @@
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
 #include "cli/torch_anchor.h"
-#include "core/json_text.h"
+#include "core/json.h"
 #include "env/walker_env.h"
 #include "exp/env_benchmark.h"
 #include "exp/ppo_benchmark.h"
@@ -43,13 +43,14 @@ struct BenchArgs {
 
 // Collects "key": value pairs for --json and aligned lines for people.
 struct Report {
-  std::string json, text;
+  Json json = Json::object();
+  std::string text;
   void num(const char* key, double v, const char* unit, int decimals = 4) {
-    json += fmt::format("{}\"{}\": {:.{}f}", json.empty() ? "" : ", ", key, v, decimals);
+    json[key] = std::stod(fmt::format("{:.{}f}", v, decimals));  // rounded as printed for people
     text += fmt::format("  {:<26} {:>14.{}f} {}\n", key, v, decimals, unit);
   }
   void str(const char* key, const std::string& v) {
-    json += fmt::format("{}\"{}\": {}", json.empty() ? "" : ", ", key, json_string(v));
+    json[key] = v;
     text += fmt::format("  {:<26} {:>14}\n", key, v);
   }
 };
@@ -154,7 +155,7 @@ int run_bench(const BenchArgs& a) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   r.num("peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0, "MiB, this whole bench process", 1);
-  if (a.json) fmt::print("{{{}}}\n", r.json);
+  if (a.json) fmt::print("{}\n", json_text(r.json));
   else fmt::print("erl2d bench {} (env, ppo: one thread, best of {} repetitions; e2e: one trial per thread count)\n{}", a.what, a.repetitions, r.text);
   return 0;
 }

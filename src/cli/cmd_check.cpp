@@ -4,6 +4,7 @@
 #include "cli/body_loading.h"
 #include "cli/commands.h"
 #include "morph/morphology.h"
+#include "morph/solid_mass.h"
 
 namespace erl2d::cli {
 namespace {
@@ -16,9 +17,14 @@ struct CheckArgs {
 int run_check(const CheckArgs& a) {
   auto body = load_body(a.morph, a.config);
   for (const std::string& w : body->warnings) fmt::print(stderr, "{}: note: {}\n", a.morph, w);
-  fmt::print("{}: ok: model '{}', {} bodies, {} hinges, {} motors, {:.3f} kg\n", a.morph, body->morphology.model,
-             morph::count_segments(body->morphology.root), body->model.joints.size(), body->model.motors.size(),
-             body->model.total_mass);
+  // Two masses: the planar one erl2d simulates (slabs of depth sim.planar_depth) and the one a 3D
+  // MJCF solver computes from the same file (morph/solid_mass.h), which MuJoCo confirms
+  // (tests/mujoco).
+  fmt::print("{}: ok: model '{}', {} bodies, {} hinges, {} motors, {:.3f} kg (planar, depth {} m), "
+             "{:.6f} kg as a 3D solid\n",
+             a.morph, body->morphology.model, morph::count_segments(body->morphology.root), body->model.joints.size(),
+             body->model.motors.size(), body->model.total_mass, body->config.sim.planar_depth,
+             morph::solid_mass(body->morphology));
   return 0;
 }
 

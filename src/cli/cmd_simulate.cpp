@@ -6,7 +6,7 @@
 #include "cli/decimal_option.h"
 #include "core/error.h"
 #include "core/hash.h"
-#include "core/json_text.h"
+#include "core/json.h"
 #include "env/walker_env.h"
 #include "exp/scripted_run.h"
 
@@ -28,9 +28,10 @@ int run_simulate(const SimulateArgs& a) {
   const int steps = a.steps > 0 ? a.steps : body->config.env.episode_steps;
   const exp::ScriptedResult r = exp::run_scripted(env, exp::parse_scripted_actions(a.actions), a.seed, steps);
   if (a.json) {
-    // Numbers are the shortest decimal text that reads back to the same bits.
-    fmt::print("{{\"final_x\": {}, \"return\": {}, \"steps\": {}, \"hash\": \"{}\", \"actions\": {}, \"seed\": {}}}\n",
-               r.final_x, r.total_return, r.steps, hex64(r.hash), json_string(a.actions), a.seed);
+    // Numbers are the shortest decimal text that reads back to the same bits (final_x as a float).
+    const Json out = {{"final_x", json_float(r.final_x)}, {"return", r.total_return}, {"steps", r.steps},
+                      {"hash", hex64(r.hash)}, {"actions", a.actions}, {"seed", a.seed}};
+    fmt::print("{}\n", json_text(out));
   } else {
     fmt::print("{}: {} steps of {} actions, seed {}\n", a.morph, r.steps, a.actions, a.seed);
     fmt::print("  final x   {:.4f} m\n  return    {:.4f}\n  hash      {}\n", r.final_x, r.total_return, hex64(r.hash));

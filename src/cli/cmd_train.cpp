@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
-#include "core/json_text.h"
+#include "core/json.h"
 #include "env/walker_env.h"
 #include "exp/train_episode.h"
 
@@ -48,24 +48,24 @@ int run_train(const TrainArgs& a) {
     fmt::print("{}: PPO, {} episodes of {} steps, seed {} (obs {}, act {})\n{:>7} {:>12} {:>10}  {}\n", a.morph,
                a.episodes, body->config.env.episode_steps, a.seed, env.obs_dim(), env.act_dim(), "episode", "return",
                "final_x", "learner hash");
-  std::string json_rows;
+  Json json_rows = Json::array();
   for (int e = 0; e < a.episodes; ++e) {
     Stream reset(a.seed, Purpose::kEnvReset, {0, static_cast<std::uint64_t>(e)});
     const exp::EpisodeRecord r = exp::train_episode(learner, env, reset);
     csv += csv_row(r);
     if (!a.out.empty()) write_file_atomically(csv_path, csv);  // after every episode: a crash loses at most one
     if (a.json) {
-      json_rows += fmt::format("{}{{\"episode\": {}, \"return\": {}, \"final_x\": {}, \"learner_hash\": \"{}\"}}",
-                               e ? ", " : "", r.episode, r.episode_return, r.final_x, hex64(r.learner_hash));
+      json_rows.push_back({{"episode", r.episode}, {"return", r.episode_return}, {"final_x", json_float(r.final_x)},
+                           {"learner_hash", hex64(r.learner_hash)}});
     } else {
       fmt::print("{:>7} {:>12.3f} {:>10.4f}  {}\n", r.episode, r.episode_return, r.final_x, hex64(r.learner_hash));
       std::fflush(stdout);
     }
   }
   if (a.json)
-    fmt::print("{{\"morphology\": {}, \"seed\": {}, \"obs_dim\": {}, \"act_dim\": {}, \"episodes\": [{}], "
-               "\"final_learner_hash\": \"{}\"}}\n",
-               json_string(a.morph), a.seed, env.obs_dim(), env.act_dim(), json_rows, hex64(learner.hash()));
+    fmt::print("{}\n", json_text(Json{{"morphology", a.morph}, {"seed", a.seed}, {"obs_dim", env.obs_dim()},
+                                       {"act_dim", env.act_dim()}, {"episodes", std::move(json_rows)},
+                                       {"final_learner_hash", hex64(learner.hash())}}));
   else if (!a.out.empty())
     fmt::print("wrote {}\n", csv_path);
   return 0;

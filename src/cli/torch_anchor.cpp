@@ -3,22 +3,42 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "core/json.h"
 
 namespace erl2d::cli {
 namespace {
 
-// The number after "key": in the anchor's one-line JSON.
-std::optional<double> json_number(const std::string& s, const std::string& key) {
-  const auto at = s.find("\"" + key + "\": ");
-  if (at == std::string::npos) return std::nullopt;
-  try {
-    return std::stod(s.substr(at + key.size() + 4));
-  } catch (...) {
-    return std::nullopt;
+// The anchor's JSON: the last line of its output that parses as a JSON object (torch may print
+// warnings before it); null when there is none.
+Json anchor_json(const std::string& out) {
+  std::vector<std::string_view> lines;
+  for (std::size_t begin = 0; begin < out.size();) {
+    const std::size_t end = std::min(out.find('\n', begin), out.size());
+    lines.emplace_back(out.data() + begin, end - begin);
+    begin = end + 1;
   }
+  for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+    if (it->empty() || it->front() != '{') continue;
+    try {
+      Json j = parse_json(*it, "the torch anchor's output").value;
+      if (j.is_object()) return j;
+    } catch (const InputError&) {
+    }
+  }
+  return nullptr;
+}
+
+std::optional<double> number(const Json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return j[key].get<double>();
 }
 
 }  // namespace
@@ -48,7 +68,8 @@ std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_d
   std::size_t n;
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
-  const auto upd = json_number(out, "update_samples_per_s"), inf = json_number(out, "infer_steps_per_s");
+  const Json j = anchor_json(out);
+  const auto upd = number(j, "update_samples_per_s"), inf = number(j, "infer_steps_per_s");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !upd || !inf) {
     why = "the anchor failed: " + out;
     return std::nullopt;
@@ -56,8 +77,7 @@ std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_d
   TorchAnchor a;
   a.update_samples_per_s = *upd;
   a.infer_steps_per_s = *inf;
-  const auto v = out.find("\"torch\": \"");
-  if (v != std::string::npos) a.torch_version = out.substr(v + 10, out.find('"', v + 10) - v - 10);
+  if (j.contains("torch") && j["torch"].is_string()) a.torch_version = j["torch"].get<std::string>();
   return a;
 }
 

@@ -10,15 +10,16 @@ if(NOT _git_rc EQUAL 0 OR ERL2D_GIT_COMMIT STREQUAL "")
 endif()
 configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
 
-add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json_text.cpp)
-target_include_directories(erl2d_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(erl2d_core PUBLIC fmt::fmt PRIVATE PkgConfig::SLEEF)
+add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp)
+# Its own headers (core/...) come from cmake/Layering.cmake, like every module's; build_info.h here.
+target_include_directories(erl2d_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(erl2d_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_core)
 
 # The interposer of Box2D's libm imports. An OBJECT library so its definitions always land in
 # the executable itself (an archive member would only be pulled in by a reference).
 add_library(erl2d_libm_interpose OBJECT libm_interpose.cpp)
-target_include_directories(erl2d_libm_interpose PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(erl2d_libm_interpose PRIVATE ${CMAKE_BINARY_DIR}/include/core)  # core's headers only
 target_link_libraries(erl2d_libm_interpose PUBLIC PkgConfig::SLEEF)
 target_compile_options(erl2d_libm_interpose PRIVATE -fno-builtin)
 erl2d_deterministic(erl2d_libm_interpose)

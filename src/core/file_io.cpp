@@ -30,13 +30,33 @@ std::string read_file(const std::string& path, std::size_t max_bytes, const char
   return ss.str();
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  auto fail = [&](const char* step) {
+namespace {
+
+bool is_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+// fsyncs a folder so renames inside it survive a power cut (best effort: some file systems
+// refuse fsync on folders; that is not an error).
+void sync_folder(const std::string& file_in_it) {
+  const std::string dir = std::filesystem::path(file_in_it).parent_path().string();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, std::string_view content, const ReplaceOptions& how) {
+  const std::string tmp = how.temp.empty() ? path + ".tmp" : how.temp;
+  bool moved_aside = false;
+  auto fail = [&](const std::string& step) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw RuntimeError(fmt::format("{}: cannot write ({} failed: {}); any earlier version of the file is intact", path,
-                                   step, std::strerror(err)));
+    if (moved_aside) ::rename(how.keep_previous.c_str(), path.c_str());  // best effort: put the old one back
+    throw RuntimeError(fmt::format("{}: cannot write ({} failed: {}); {}", path, step, std::strerror(err), how.intact));
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("open");
@@ -45,23 +65,27 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int err = errno;
       ::close(fd);
+      errno = err;
       fail("write");
     }
     done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0) {
+    const int err = errno;
     ::close(fd);
+    errno = err;
     fail("fsync");
   }
   if (::close(fd) != 0) fail("close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);  // best effort: some file systems refuse fsync on folders
-    ::close(dfd);
+  if (!how.keep_previous.empty() && is_file(path)) {
+    if (::rename(path.c_str(), how.keep_previous.c_str()) != 0) fail("rename to " + how.keep_previous);
+    moved_aside = true;
+    sync_folder(path);
   }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename of " + tmp);
+  sync_folder(path);
 }
 
 }  // namespace erl2d

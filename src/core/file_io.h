@@ -2,6 +2,7 @@
 // Whole-file reads with a size cap, and crash-safe whole-file writes.
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace erl2d {
 
@@ -11,9 +12,19 @@ namespace erl2d {
 std::string read_file(const std::string& path, std::size_t max_bytes, const char* what = "file",
                       const char* raise = "the limit is fixed");
 
-// Writes `content` to path + ".tmp", flushes and fsyncs it, renames it over `path` and fsyncs
-// the folder, so a crash leaves either the old file or the new one, never a partial file.
-// RuntimeError naming the path on failure (the old file is then untouched).
-void write_file_atomically(const std::string& path, const std::string& content);
+// How write_file_atomically replaces a file.
+struct ReplaceOptions {
+  std::string temp;           // where the new content is written first; "" = path + ".tmp"
+  std::string keep_previous;  // when set, an existing `path` is first renamed to this (replacing it)
+  std::string intact = "any earlier version of the file is intact";  // what a failure message ends with
+};
+
+// Writes `content` to the temporary, flushes and fsyncs it, renames it over `path` and fsyncs
+// the folder, so a crash leaves either the old file or the new one, never a partial file. With
+// keep_previous, the old file is renamed aside first (folder fsynced), so a crash between the
+// two renames leaves the previous version under keep_previous. On failure the temporary is
+// removed, an old file moved aside is put back (best effort), and RuntimeError says
+// "PATH: cannot write (STEP failed: OS ERROR); INTACT". The one crash-safe write of erl2d.
+void write_file_atomically(const std::string& path, std::string_view content, const ReplaceOptions& how = {});
 
 }  // namespace erl2d

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
-#include "core/json_text.h"
+#include "core/json.h"
 #include "evo/generation.h"
 #include "evo/registry.h"
 #include "io/snapshot_file.h"
@@ -39,15 +39,13 @@ std::string csv_field(const std::string& text) {
 std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies/ind_{:04}.xml", id); }
 
 std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
-  return fmt::format(
-      "{{\n  \"erl2d_version\": {},\n  \"git_commit\": {},\n  \"compiler\": {},\n  \"build_type\": {},\n"
-      "  \"flags\": {},\n  \"box2d\": {},\n  \"eigen\": {},\n  \"sleef\": {},\n  \"method\": {},\n"
-      "  \"trial\": {},\n  \"seed\": \"{:016x}\",\n  \"config_hash\": \"{}\",\n  \"generations\": {},\n"
-      "  \"population\": {},\n  \"generations_done\": {},\n  \"complete\": {}\n}}\n",
-      json_string(build::kVersion), json_string(build::kGitCommit), json_string(build::kCompiler),
-      json_string(build::kBuildType), json_string(build::kFlags), json_string(build::kBox2d),
-      json_string(build::kEigen), json_string(build::kSleef), json_string(c.experiment.method), trial, seed,
-      hex64(config_hash(c)), c.experiment.generations, c.experiment.population, generations_done, complete);
+  const Json m = {{"erl2d_version", build::kVersion}, {"git_commit", build::kGitCommit}, {"compiler", build::kCompiler},
+                  {"build_type", build::kBuildType}, {"flags", build::kFlags}, {"box2d", build::kBox2d},
+                  {"eigen", build::kEigen}, {"sleef", build::kSleef}, {"method", c.experiment.method},
+                  {"trial", trial}, {"seed", fmt::format("{:016x}", seed)}, {"config_hash", hex64(config_hash(c))},
+                  {"generations", c.experiment.generations}, {"population", c.experiment.population},
+                  {"generations_done", generations_done}, {"complete", complete}};
+  return json_text(m, {.expanded_levels = 1}) + "\n";
 }
 
 // Best of a generation: highest fitness, NaN lowest, ties to the lower id.

@@ -8,7 +8,6 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "golden/golden_text.h"
-#include "report/flat_json.h"
 #include "report/manifest.h"
 
 namespace erl2d::golden {
@@ -88,10 +87,8 @@ void read_csv(const std::string& path, const std::vector<CsvColumn>& cols, int t
 }
 
 // "compiler; flags" as io::build_fingerprint() writes it, from the manifest's fields.
-std::string manifest_build(const std::string& path) {
-  const auto f = report::parse_flat_json(read_file(path, 1u << 20, "manifest"), path);
-  auto get = [&](const char* k) { auto it = f.find(k); return it == f.end() ? std::string("?") : it->second.text; };
-  return get("compiler") + "; " + get("flags");
+std::string manifest_build(const report::Manifest& m) {
+  return m.compiler.value_or("?") + "; " + m.flags.value_or("?");
 }
 
 void read_trial(const fs::path& dir, GoldenFile& g) {
@@ -104,7 +101,7 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
   if (!parse_cell(m.config_hash, Kind::kHash, hash))
     throw InputError(located(manifest_path, 0, "no config_hash of 16 lower-case hex digits"));
   g.section("trials").add({int_cell(m.trial), text_cell(m.method), seed, hash});
-  if (g.meta_value("build").empty()) g.set_meta("build", manifest_build(manifest_path));
+  if (g.meta_value("build").empty()) g.set_meta("build", manifest_build(m));
   read_csv((dir / "generations.csv").string(),
            {{"generation", 1}, {"individual", 2}, {"parent", 3}, {"age", 4}, {"segments", 5}, {"motors", 6},
             {"fitness", 7}, {"last_return", 8}, {"morphology_file", -1}, {"morphology_hash", 9}, {"learner_hash", 10}},

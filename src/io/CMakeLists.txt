@@ -5,7 +5,6 @@ add_library(erl2d_io STATIC
   trial_snapshot.cpp
   snapshot_payload.cpp
   snapshot_format.cpp
-  durable_write.cpp
   snapshot_file.cpp
   snapshot_json.cpp)
 target_link_libraries(erl2d_io PUBLIC erl2d_evo erl2d_rl erl2d_morph erl2d_core PRIVATE cereal::cereal)

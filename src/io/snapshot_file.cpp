@@ -8,7 +8,6 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "io/durable_write.h"
 #include "io/snapshot_limits.h"
 
 namespace erl2d::io {
@@ -50,29 +49,10 @@ void save_snapshot(const std::string& dir, const TrialSnapshot& s) {
   if (bytes.size() > kMaxSnapshotFileBytes)  // it could not be read back
     fail(fmt::format("it is {} bytes, over the limit of {} bytes a snapshot may have", bytes.size(),
                      kMaxSnapshotFileBytes));
-  try {
-    write_and_sync(temp, bytes);
-  } catch (const RuntimeError& e) {
-    fail(e.what());
-  }
-  const bool had_current = is_file(current);
-  if (had_current) {
-    try {
-      rename_file(current, previous);
-    } catch (const RuntimeError& e) {
-      ::unlink(temp.c_str());
-      fail(e.what());
-    }
-    sync_folder(dir);
-  }
-  try {
-    rename_file(temp, current);
-  } catch (const RuntimeError& e) {
-    if (had_current) ::rename(previous.c_str(), current.c_str());  // best effort: put the last good one back
-    ::unlink(temp.c_str());
-    fail(e.what());
-  }
-  sync_folder(dir);
+  // Steps: write and fsync the temporary; move snapshot.bin to snapshot.prev.bin; rename the
+  // temporary to snapshot.bin; the folder fsynced after each rename (docs/snapshots.md).
+  write_file_atomically(current, bytes,
+                        {.temp = temp, .keep_previous = previous, .intact = "the last good snapshot is intact"});
 }
 
 void write_snapshot_file(const std::string& path, const TrialSnapshot& s) {

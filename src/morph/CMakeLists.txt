@@ -8,6 +8,7 @@ add_library(erl2d_morph STATIC
   mjcf_reader.cpp
   mjcf_writer.cpp
   validate.cpp
-  without_locations.cpp)
+  without_locations.cpp
+  solid_mass.cpp)
 target_link_libraries(erl2d_morph PUBLIC erl2d_core PRIVATE pugixml::pugixml)
 erl2d_deterministic(erl2d_morph)

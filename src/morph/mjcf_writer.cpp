@@ -4,6 +4,7 @@
 
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/xml_text.h"
 #include "morph/trim_space.h"
 
 namespace erl2d::morph {
@@ -15,28 +16,22 @@ std::string num(double v) { return fmt::format("{}", v); }
 
 std::string point(Vec2 p) { return fmt::format("{} 0 {}", num(p.x), num(p.z)); }
 
-std::string escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view s) { return xml_escape(s); }
+
+// What the text is for. kFile is the canonical file. kHash is the text morphology_hash covers:
+// the file's text without the description and without the compiler's autolimits declaration.
+// autolimits="true" only tells MuJoCo before 2.3 to accept a ctrlrange without ctrllimited (2.3
+// made it the default); it changes nothing erl2d models, and leaving it out of the hashed text
+// keeps every morphology hash recorded before the writer emitted it (the goldens' and the runs').
+enum class Form { kFile, kHash };
 
 class Writer {
  public:
-  explicit Writer(const Morphology& m) : m_(m) {}
+  Writer(const Morphology& m, Form form) : m_(m), form_(form) {}
 
   std::string run() {
     // Trimmed as the reader trims it, so that writing is byte-stable for any description.
-    if (const std::string_view d = trim_space(m_.description); !d.empty()) {
+    if (const std::string_view d = trim_space(m_.description); form_ == Form::kFile && !d.empty()) {
       // "--" may not appear inside an XML comment: break every run of dashes apart.
       std::string text;
       for (const char ch : d) {
@@ -48,6 +43,9 @@ class Writer {
     out_ += fmt::format("<mujoco model=\"{}\">\n", escape(m_.model));
     out_ += fmt::format("  <compiler angle=\"{}\"", m_.degrees ? "degree" : "radian");
     if (m_.total_mass > 0) out_ += fmt::format(" settotalmass=\"{}\"", num(m_.total_mass));
+    // Every joint states limited= and every motor has a ctrlrange, so autolimits decides nothing
+    // but whether MuJoCo 2.2 accepts the motors.
+    if (form_ == Form::kFile) out_ += " autolimits=\"true\"";
     out_ += "/>\n";
     out_ += "  <worldbody>\n";
     body(m_.root, 2, true);
@@ -116,22 +114,21 @@ class Writer {
   }
 
   const Morphology& m_;
+  const Form form_;
   std::string out_;
 };
 
 }  // namespace
 
-std::string write_morphology(const Morphology& m) { return Writer(m).run(); }
+std::string write_morphology(const Morphology& m) { return Writer(m, Form::kFile).run(); }
 
 void save_morphology(const Morphology& m, const std::string& path) {
   write_file_atomically(path, write_morphology(m));  // path + ".tmp", fsync, rename
 }
 
 std::uint64_t morphology_hash(const Morphology& m) {
-  Morphology bare = m;
-  bare.description.clear();
   Hasher h;
-  h.str(write_morphology(bare));
+  h.str(Writer(m, Form::kHash).run());
   return h.value();
 }
 

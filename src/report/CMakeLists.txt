@@ -1,7 +1,7 @@
 # report: aggregate finished (or running) trials into the thesis' Table 2.1 (Markdown) and
 # Figure 2.3 (SVG). Reads only the files a run writes (manifest.json, generations.csv); knows
 # nothing of how they were made. Drawing and statistics only: not on a simulated path.
-add_library(erl2d_report STATIC csv_fields.cpp flat_json.cpp manifest.cpp trial_table.cpp trial_folders.cpp sample_stats.cpp
+add_library(erl2d_report STATIC csv_fields.cpp manifest.cpp trial_table.cpp trial_folders.cpp sample_stats.cpp
             aggregate.cpp method_order.cpp markdown_table.cpp report_markdown.cpp nice_ticks.cpp curve_svg.cpp
             course_golden.cpp)
 target_link_libraries(erl2d_report PUBLIC erl2d_core fmt::fmt)

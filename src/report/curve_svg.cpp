@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/xml_text.h"
 #include "report/nice_ticks.h"
 
 namespace erl2d::report {
@@ -23,29 +24,6 @@ const char* colour_of(const std::string& method, std::size_t index) {
   if (method == "rl-only") return "#d62728";
   static const char* const kOthers[] = {"#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
   return kOthers[index % std::size(kOthers)];
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 const MeanStd& value_of(const GenerationStats& g, Quantity q) {

@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <climits>
+#include <optional>
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "report/flat_json.h"
+#include "core/json.h"
 #include "report/hex16.h"
 
 namespace erl2d::report {
@@ -16,24 +16,29 @@ namespace {
 // A manifest is a few hundred bytes; anything near this is not a manifest.
 constexpr std::size_t kMaxManifestBytes = 1 << 20;
 
-using Fields = std::map<std::string, JsonValue>;
-
-const JsonValue& field(const Fields& f, const std::string& path, const char* key, JsonValue::Kind kind,
-                       const char* kind_name) {
-  const auto it = f.find(key);
-  if (it == f.end()) throw InputError(located(path, 0, fmt::format("missing key \"{}\"", key)));
-  if (it->second.kind != kind)
-    throw InputError(located(path, it->second.line, fmt::format("key \"{}\" must be {}", key, kind_name)));
-  return it->second;
+const Json& field(const JsonDocument& d, const char* key, bool (Json::*is_kind)() const noexcept,
+                  const char* kind_name) {
+  const auto it = d.value.find(key);
+  if (it == d.value.end()) throw InputError(located(d.file, 0, fmt::format("missing key \"{}\"", key)));
+  if (!((*it).*is_kind)())
+    throw InputError(d.at(std::string("/") + key, fmt::format("key \"{}\" must be {}", key, kind_name)));
+  return *it;
 }
 
-int int_field(const Fields& f, const std::string& path, const char* key, int min) {
-  const JsonValue& v = field(f, path, key, JsonValue::Kind::kNumber, "an integer");
+int int_field(const JsonDocument& d, const char* key, int min) {
+  const Json& v = field(d, key, &Json::is_number, "an integer");
   long long n = 0;
-  const auto [p, ec] = std::from_chars(v.text.data(), v.text.data() + v.text.size(), n);
-  if (ec != std::errc() || p != v.text.data() + v.text.size() || n < min || n > INT_MAX)
-    throw InputError(
-        located(path, v.line, fmt::format("key \"{}\" must be an integer >= {}, not {}", key, min, v.text)));
+  bool in_range = false;  // an integer that fits an int
+  if (v.is_number_unsigned()) {
+    in_range = v.get<std::uint64_t>() <= INT_MAX;
+    if (in_range) n = static_cast<long long>(v.get<std::uint64_t>());
+  } else if (v.is_number_integer()) {
+    n = v.get<std::int64_t>();
+    in_range = n <= INT_MAX;
+  }
+  if (!in_range || n < min)
+    throw InputError(d.at(std::string("/") + key,
+                          fmt::format("key \"{}\" must be an integer >= {}, not {}", key, min, v.dump())));
   return static_cast<int>(n);
 }
 
@@ -49,25 +54,31 @@ bool valid_method(const std::string& m) {
 }  // namespace
 
 Manifest read_manifest(const std::string& path) {
-  const Fields f = parse_flat_json(read_file(path, kMaxManifestBytes, "manifest"), path);
+  const JsonDocument d = parse_json(read_file(path, kMaxManifestBytes, "manifest"), path);
+  if (!d.value.is_object())
+    throw InputError(d.at("", fmt::format("a manifest is one JSON object, not {}", d.value.type_name())));
   Manifest m;
-  const JsonValue& method = field(f, path, "method", JsonValue::Kind::kString, "a string");
-  m.method = method.text;
+  m.method = field(d, "method", &Json::is_string, "a string").get<std::string>();
   if (!valid_method(m.method))
-    throw InputError(
-        located(path, method.line,
-                fmt::format("method \"{}\" is not a method name (letters, digits, '-', '_', '.')", m.method)));
-  m.trial = int_field(f, path, "trial", 0);
-  const JsonValue& seed = field(f, path, "seed", JsonValue::Kind::kString, "a string of 16 hex digits");
-  if (!is_hex16(seed.text))
-    throw InputError(located(path, seed.line, fmt::format("seed \"{}\" is not 16 hex digits", seed.text)));
-  m.seed = seed.text;
-  m.planned_generations = int_field(f, path, "generations", 0);
-  m.population = int_field(f, path, "population", 1);
-  m.complete = field(f, path, "complete", JsonValue::Kind::kBool, "true or false").text == "true";
-  if (auto it = f.find("config_hash"); it != f.end()) m.config_hash = it->second.text;
-  for (const char* key : {"compiler", "flags"})
-    if (auto it = f.find(key); it != f.end()) m.build += (m.build.empty() ? "" : " ") + it->second.text;
+    throw InputError(d.at("/method", fmt::format("method \"{}\" is not a method name (letters, digits, '-', '_', '.')",
+                                                 m.method)));
+  m.trial = int_field(d, "trial", 0);
+  m.seed = field(d, "seed", &Json::is_string, "a string of 16 hex digits").get<std::string>();
+  if (!is_hex16(m.seed)) throw InputError(d.at("/seed", fmt::format("seed \"{}\" is not 16 hex digits", m.seed)));
+  m.planned_generations = int_field(d, "generations", 0);
+  m.population = int_field(d, "population", 1);
+  m.complete = field(d, "complete", &Json::is_boolean, "true or false").get<bool>();
+  // Optional keys: their text (a string's value, anything else as JSON).
+  auto text = [&](const char* key) -> std::optional<std::string> {
+    const auto it = d.value.find(key);
+    if (it == d.value.end()) return std::nullopt;
+    return it->is_string() ? it->get<std::string>() : it->dump();
+  };
+  m.config_hash = text("config_hash").value_or("");
+  m.compiler = text("compiler");
+  m.flags = text("flags");
+  for (const auto& part : {m.compiler, m.flags})
+    if (part) m.build += (m.build.empty() ? "" : " ") + *part;
   return m;
 }
 

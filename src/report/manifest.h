@@ -1,5 +1,6 @@
 #pragma once
 // The few fields of a trial's manifest.json that a report needs.
+#include <optional>
 #include <string>
 
 namespace erl2d::report {
@@ -13,10 +14,11 @@ struct Manifest {
   bool complete = false;        // the run wrote its last generation and closed the trial
   std::string config_hash;      // hash of the resolved config ("" when the manifest has none)
   std::string build;            // compiler and flags ("" when absent): trials of one build compare
+  std::optional<std::string> compiler, flags;  // as written, when the manifest has them
 };
 
-// Reads and checks `path` (size-capped); InputError "FILE:LINE: ..." naming the missing or
-// wrong key. Keys not listed above (build info, ...) are accepted and ignored.
+// Reads and checks `path` (size-capped, core/json.h); InputError "FILE:LINE: ..." naming the
+// missing or wrong key, or what is malformed. Keys not listed above (build info, ...) are accepted and ignored.
 Manifest read_manifest(const std::string& path);
 
 }  // namespace erl2d::report

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/xml_text.h"
 #include "viz/link_shapes.h"
 
 namespace erl2d::viz {

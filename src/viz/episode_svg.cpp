@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/xml_text.h"
 #include "viz/link_shapes.h"
 
 namespace erl2d::viz {

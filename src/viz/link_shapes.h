@@ -39,7 +39,4 @@ Bounds body_bounds(const sim::Model& model, std::span<const sim::LinkState> pose
 // Every link at its rest origin, angle 0.
 std::vector<sim::LinkState> rest_pose(const sim::Model& model);
 
-// Text made safe for SVG: & < > " escaped.
-std::string xml_escape(const std::string& s);
-
 }  // namespace erl2d::viz

@@ -133,7 +133,7 @@ TEST_CASE("a failed write leaves the last good snapshot intact", "[io][snapshot]
       io::save_snapshot(dir, s);
       FAIL("no error");
     } catch (const RuntimeError& e) {
-      CHECK_THAT(e.what(), Contains(io::snapshot_path(dir) + ": cannot save the snapshot: ") && Contains(what) &&
+      CHECK_THAT(e.what(), Contains(io::snapshot_path(dir) + ": cannot write (") && Contains(what) &&
                                Contains("the last good snapshot is intact"));
     }
   };
@@ -150,7 +150,7 @@ TEST_CASE("a failed write leaves the last good snapshot intact", "[io][snapshot]
     const std::string dir = io_test::scratch_dir("fail_rotate");
     io::save_snapshot(dir, a);
     fs::create_directories(fs::path(io::previous_snapshot_path(dir)) / "occupied");
-    expect_failure(dir, b, "cannot rename to " + io::previous_snapshot_path(dir));
+    expect_failure(dir, b, "rename to " + io::previous_snapshot_path(dir) + " failed: Is a directory");
     CHECK(io::load_latest_snapshot(dir).snapshot == a);
     CHECK_FALSE(fs::exists(fs::path(dir) / io::kSnapshotTempFile));
   }

@@ -26,7 +26,7 @@ TEST_CASE("the JSON dump names counters, individuals and hashes", "[io][snapshot
   CHECK_THAT(json, Contains("\"config_toml\": \"[experiment]\\nmethod = \\\"erl\\\"\\npopulation = 3\\n\""));
   // Fitness exactly; NaN (a failed evaluation) as null with its bits beside it.
   CHECK_THAT(json, Contains("{\"id\": 4, \"parent\": -1, \"age\": 3, \"fitness\": 1.25, \"fitness_bits\": \"3ff4000000000000\""));
-  CHECK_THAT(json, Contains("\"fitness\": -0, \"fitness_bits\": \"8000000000000000\""));
+  CHECK_THAT(json, Contains("\"fitness\": -0.0, \"fitness_bits\": \"8000000000000000\""));
   CHECK_THAT(json, Contains("\"fitness\": null, \"fitness_bits\": \"7ff8000000000000\""));
   CHECK_THAT(json, Contains("\"segments\": 13, \"motors\": 8, \"morphology_hash\": \"" +
                             hex64(morph::morphology_hash(s.population[0].morphology)) + "\""));

@@ -105,13 +105,13 @@ TEST_CASE("read(write(m)) == m for a tree built in code", "[morph][writer]") {
   CHECK_THAT(text, Contains("model=\"bot &amp; &quot;friends&quot;\""));
   CHECK_THAT(text, Contains("axisangle=\"0 1 0 0.30000000000000004\""));
   CHECK_THAT(text, Contains("pos=\"-0.3 0 1e-20\""));
-  CHECK_THAT(text, Contains("<compiler angle=\"radian\" settotalmass=\"7.25\"/>"));
+  CHECK_THAT(text, Contains("<compiler angle=\"radian\" settotalmass=\"7.25\" autolimits=\"true\"/>"));
 }
 
 TEST_CASE("the canonical form is pinned", "[morph][writer]") {
   const Morphology m = parse_morphology(morph_test::kTwoLink, "t.xml");
   const std::string expected = R"(<mujoco model="two_link">
-  <compiler angle="degree"/>
+  <compiler angle="degree" autolimits="true"/>
   <worldbody>
     <body name="torso" pos="0 0 0.5">
       <joint name="rootx" type="slide" axis="1 0 0" limited="false"/>
@@ -162,6 +162,16 @@ TEST_CASE("morphology_hash ignores the description and sees every value", "[morp
   other.source = "elsewhere.xml";
   other.root.line = 99;
   CHECK(morphology_hash(other) == h);
+  // The hashed text is the file's text less the description and the compiler's autolimits
+  // declaration, so the hash is the one recorded before the writer emitted autolimits.
+  std::string text = write_morphology(other);
+  text = text.substr(text.find("<mujoco"));
+  const std::string autolimits = " autolimits=\"true\"";
+  REQUIRE(text.find(autolimits) != std::string::npos);
+  text.erase(text.find(autolimits), autolimits.size());
+  erl2d::Hasher by_text;
+  by_text.str(text);
+  CHECK(by_text.value() == h);
   other = m;
   other.root.children[0].children[0].joint->range_hi = 35.000000000000007;
   CHECK(morphology_hash(other) != h);

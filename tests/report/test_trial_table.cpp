@@ -118,7 +118,9 @@ TEST_CASE("a running trial's partly written last generation is left out with a n
         }).find("g.csv:4: last generation 1 has 1 rows, expected 2") == 0);
 }
 
-TEST_CASE("the manifest reader accepts flat JSON and refuses what is not", "[report]") {
+TEST_CASE("the manifest reader accepts a JSON object and refuses what is not", "[report]") {
+  using Catch::Matchers::Contains;
+  using Catch::Matchers::StartsWith;
   const std::string dir = std::filesystem::temp_directory_path() / "erl2d_test_report_manifest";
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/manifest.json";
@@ -140,10 +142,12 @@ TEST_CASE("the manifest reader accepts flat JSON and refuses what is not", "[rep
   CHECK(read("{\"method\": \"erl\",\n\"trial\": 1.5}") == path + ":2: key \"trial\" must be an integer >= 0, not 1.5");
   CHECK(read("{\"method\": \"e rl\"}").find("is not a method name") != std::string::npos);
   CHECK(read("{\"method\": \"erl\", \"method\": \"erl\"}") == path + ":1: key \"method\" appears twice");
-  CHECK(read("{\"method\": \"erl\"\n\"trial\": 1}") == path + ":2: expected '}' or ',' after a value, found '\"'");
-  CHECK(read("[1]") == path + ":1: expected '{' at the start (a manifest is one JSON object), found '['");
-  CHECK(read("{\"method\": \"erl\"} x") == path + ":1: unexpected 'x' after the object");
-  CHECK(read("{\"trial\": tru}") == path + ":1: 'tru' is not a JSON value");
-  CHECK(read("{\"method\": \"erl") == path + ":1: unexpected end of file");
+  CHECK(read("{\"method\": \"erl\"\n\"trial\": 1}") ==
+        path + ":2: malformed JSON: syntax error while parsing object - unexpected string literal; expected '}'");
+  CHECK(read("[1]") == path + ":1: a manifest is one JSON object, not array");
+  CHECK_THAT(read("{\"method\": \"erl\"} x"), StartsWith(path + ":1: malformed JSON: ") && Contains("expected end of input"));
+  CHECK_THAT(read("{\"trial\": tru}"), StartsWith(path + ":1: malformed JSON: ") && Contains("invalid literal"));
+  CHECK_THAT(read("{\"method\": \"erl\",\n\n  \"trial\": 1e999}"), StartsWith(path + ":3: malformed JSON: number overflow"));
+  CHECK_THAT(read("{\"method\": \"erl"), StartsWith(path + ":1: malformed JSON: ") && Contains("missing closing quote"));
   std::filesystem::remove_all(dir);
 }

@@ -1,10 +1,15 @@
 #pragma once
 // Runs the erl2d executable as a child process for the command-line tests.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <sys/wait.h>
+
+#include "core/error.h"
+#include "core/json.h"
 
 namespace erl2d::test {
 
@@ -50,17 +55,23 @@ inline CliResult run_cli_stderr(const std::string& args) {
   return run_shell("cd '" ERL2D_SOURCE_DIR "' && '" ERL2D_CLI "' " + args + " 2>&1 >/dev/null");
 }
 
-// The value of "key": "..." or "key": number in a one-line JSON object (test use only).
-inline std::string json_field(const std::string& json, const std::string& key) {
-  const std::string k = "\"" + key + "\": ";
-  const auto at = json.find(k);
-  if (at == std::string::npos) return "";
-  auto begin = at + k.size();
-  if (json[begin] == '"') {
-    ++begin;
-    return json.substr(begin, json.find('"', begin) - begin);
+// The value of "key" in the first line of `output` that is a JSON object: a string's text, any
+// other value as JSON ("" when there is no such line or key).
+inline std::string json_field(const std::string& output, const std::string& key) {
+  std::size_t begin = 0;
+  while (begin < output.size()) {
+    const std::size_t end = std::min(output.find('\n', begin), output.size());
+    if (output[begin] == '{') {
+      try {
+        const erl2d::Json j = erl2d::parse_json(std::string_view(output).substr(begin, end - begin), "output").value;
+        if (!j.is_object() || !j.contains(key)) return "";
+        return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+      } catch (const erl2d::InputError&) {
+      }
+    }
+    begin = end + 1;
   }
-  return json.substr(begin, json.find_first_of(",}", begin) - begin);
+  return "";
 }
 
 }  // namespace erl2d::test
