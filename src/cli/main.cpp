@@ -8,12 +8,22 @@
 #include "cli/commands.h"
 #include "core/build_info.h"
 #include "core/error.h"
+#include "nn/isa.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"erl2d: evolution chooses planar bodies, PPO trains their brains, Box2D simulates them; "
                "every run bit-reproducible."};
-  app.set_version_flag("--version", fmt::format("erl2d {} ({}, {})", erl2d::build::kVersion, erl2d::build::kCompiler,
-                                                erl2d::build::kFlags));
+  // The vector path of nn's kernels, chosen once here (CPUID, or ERL2D_ISA; nn/isa.h). Speed
+  // only: every path gives the same bits. A bad ERL2D_ISA is bad input.
+  const char* isa = nullptr;
+  try {
+    isa = erl2d::nn::isa_name(erl2d::nn::active_isa());
+  } catch (const erl2d::InputError& e) {
+    std::fprintf(stderr, "erl2d: error: %s\n", e.what());
+    return 2;
+  }
+  app.set_version_flag("--version", fmt::format("erl2d {} ({}, {}; isa {})", erl2d::build::kVersion,
+                                                erl2d::build::kCompiler, erl2d::build::kFlags, isa));
   app.require_subcommand(1);
   erl2d::cli::Run run;
   for (const erl2d::cli::Command& c : erl2d::cli::command_table()) {

@@ -2,6 +2,9 @@
 // Speed of the real PPO learner (rl::PpoLearner) on the baseline body's shapes: rollout-step
 // inference and the per-episode update, with synthetic observations so that only the learner
 // is timed.
+#include <string>
+#include <vector>
+
 #include "rl/ppo_params.h"
 
 namespace erl2d::exp {
@@ -16,5 +19,16 @@ struct PpoBenchmark {
 };
 
 PpoBenchmark benchmark_ppo(int obs_dim, int act_dim, int steps, const rl::PpoParams& params, int repetitions);
+
+// benchmark_ppo once per vector path this machine runs (nn/isa.h: sse2, avx2, avx512), each with
+// that path active, interleaved repetition by repetition so that load on the machine falls on
+// every path alike; the path in use is restored. The learners of all paths end with the same
+// hash (checked: a difference throws RuntimeError, since it would break the determinism contract).
+struct PpoPathBenchmark {
+  std::string isa;  // nn::isa_name
+  PpoBenchmark b;
+};
+std::vector<PpoPathBenchmark> benchmark_ppo_paths(int obs_dim, int act_dim, int steps, const rl::PpoParams& params,
+                                                  int repetitions);
 
 }  // namespace erl2d::exp

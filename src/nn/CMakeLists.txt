@@ -2,9 +2,14 @@
 # Depends on core only. Float for training, double instantiations for finite-difference checks.
 add_library(erl2d_nn STATIC
   eigen_setup.cpp batched_tanh.cpp affine_kernel.cpp orthogonal_init.cpp mlp.cpp
-  diag_gaussian.cpp gaussian_policy.cpp adam.cpp grad_clip.cpp)
+  diag_gaussian.cpp gaussian_policy.cpp adam.cpp grad_clip.cpp isa.cpp
+  simd/kernels_sse2.cpp simd/kernels_avx2.cpp simd/kernels_avx512.cpp)
 target_link_libraries(erl2d_nn PUBLIC erl2d_core Eigen3::Eigen PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_nn)
+# The vector bodies of the float kernels, one file per width, chosen at run time (nn/isa.h). The
+# only files of erl2d compiled beyond baseline x86-64; cmake/Determinism.cmake states the rule.
+erl2d_isa_kernel(erl2d_nn simd/kernels_avx2.cpp avx2)
+erl2d_isa_kernel(erl2d_nn simd/kernels_avx512.cpp avx512)
 
 # Microbenchmark (not a test): update samples/s and inference steps/s.
 add_executable(erl2d_nn_bench nn_bench.cpp)
@@ -20,6 +25,7 @@ if(ERL2D_BUILD_TESTS)
     file(GLOB ERL2D_NN_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/nn/test_*.cpp)
     add_executable(erl2d_nn_tests EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tests/main.cpp ${ERL2D_NN_TEST_SOURCES})
     target_link_libraries(erl2d_nn_tests PRIVATE erl2d_nn Catch2::Catch2)
+    target_include_directories(erl2d_nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     erl2d_deterministic(erl2d_nn_tests)
   endif()
 endif()

@@ -3,7 +3,7 @@
 #include <cmath>  // std::sqrt only (correctly rounded)
 #include <stdexcept>
 
-#include <emmintrin.h>
+#include "nn/simd/kernel_table.h"
 
 namespace erl2d::nn {
 namespace {
@@ -30,24 +30,11 @@ void adam_update(std::span<float> p, std::span<const float> g, std::span<float> 
   const float b2 = static_cast<float>(k.beta2), omb2 = static_cast<float>(k.one_minus_beta2);
   const float neg_step = static_cast<float>(k.neg_step_size), bc2 = static_cast<float>(k.bias_correction2_sqrt);
   const float eps = static_cast<float>(k.eps);
-  // SSE2, four coefficients at a time: mulps/addps/divps/sqrtps are correctly rounded, so each
-  // lane computes exactly update_one (which also handles the tail). Written out because
-  // std::sqrt's errno handling keeps the compiler from vectorising the plain loop.
-  const __m128 vb1 = _mm_set1_ps(b1), vomb1 = _mm_set1_ps(omb1), vb2 = _mm_set1_ps(b2), vomb2 = _mm_set1_ps(omb2);
-  const __m128 vneg = _mm_set1_ps(neg_step), vbc2 = _mm_set1_ps(bc2), veps = _mm_set1_ps(eps);
-  const std::size_t n = p.size();
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const __m128 gi = _mm_loadu_ps(g.data() + i);
-    const __m128 mi = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(m.data() + i), vb1), _mm_mul_ps(vomb1, gi));
-    const __m128 vi = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(v.data() + i), vb2), _mm_mul_ps(_mm_mul_ps(vomb2, gi), gi));
-    const __m128 denom = _mm_add_ps(_mm_div_ps(_mm_sqrt_ps(vi), vbc2), veps);
-    const __m128 pi = _mm_add_ps(_mm_loadu_ps(p.data() + i), _mm_mul_ps(vneg, _mm_div_ps(mi, denom)));
-    _mm_storeu_ps(m.data() + i, mi);
-    _mm_storeu_ps(v.data() + i, vi);
-    _mm_storeu_ps(p.data() + i, pi);
-  }
-  for (; i < n; ++i) update_one(p[i], g[i], m[i], v[i], b1, omb1, b2, omb2, neg_step, bc2, eps);
+  // Dispatched (src/nn/simd/kernel_bodies.h): mulps/addps/divps/sqrtps are correctly rounded at
+  // every width, so each lane computes exactly update_one. Written out because std::sqrt's errno
+  // handling keeps the compiler from vectorising the plain loop.
+  simd::kernels().adam(p.data(), g.data(), m.data(), v.data(), p.size(),
+                       simd::AdamFloats{b1, omb1, b2, omb2, neg_step, bc2, eps});
 }
 
 void adam_update(std::span<double> p, std::span<const double> g, std::span<double> m, std::span<double> v,

@@ -48,7 +48,8 @@ struct AdamStepScalars {
   double eps;                     // AdamDef::eps
 };
 
-// One tensor's update (SSE2 for float, plain loops for double; the same arithmetic).
+// One tensor's update (float: the dispatched SSE2/AVX2/AVX-512F kernel, nn/isa.h; double: plain
+// loops; the same arithmetic).
 void adam_update(std::span<float> p, std::span<const float> g, std::span<float> m, std::span<float> v,
                  const AdamStepScalars& k);
 void adam_update(std::span<double> p, std::span<const double> g, std::span<double> m, std::span<double> v,

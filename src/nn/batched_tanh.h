@@ -11,8 +11,8 @@ namespace erl2d::nn {
 // tanh(x) ~ x P(x^2) / Q(x^2) with x clamped to +-7.90531110763549805, and x itself for
 // |x| < 0.0004. Coefficients: the minimax fit Eigen 3.4 uses for float tanh (its non-FMA
 // clamp); within 7 ulp of det::tanh over the float range (tests/nn/test_batched_tanh.cpp).
-// NaN propagates. The SSE2 path evaluates four lanes with the same operations in the same
-// order, so it equals this function bit for bit.
+// NaN propagates. The vector paths (SSE2, AVX2, AVX-512F; nn/isa.h) evaluate each lane with the
+// same operations in the same order, so they equal this function bit for bit.
 float rational_tanh(float x);
 
 void tanh_inplace(float* x, std::size_t n);

@@ -2,12 +2,14 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "nn/affine_kernel.h"
 #include "nn/batched_tanh.h"
 #include "nn/eigen_setup.h"
 #include "nn/orthogonal_init.h"
+#include "nn/simd/kernel_table.h"
 
 namespace erl2d::nn {
 namespace {
@@ -56,6 +58,7 @@ MlpWorkspace<T> Mlp<T>::make_workspace(int capacity) const {
     ws.act.push_back(MatrixT<T>::Zero(s, capacity));
     ws.delta.push_back(MatrixT<T>::Zero(s, capacity));
   }
+  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) ws.wt.push_back(MatrixT<T>::Zero(sizes_[l], sizes_[l + 1]));
   return ws;
 }
 
@@ -114,20 +117,53 @@ void Mlp<T>::backward(const MlpParams<T>& p, const Eigen::Ref<const MatrixT<T>>&
   if (g.layers.size() != p.layers.size()) g = zero_params();
   ws.delta[n].leftCols(batch) = dy;
   for (int l = n - 1; l >= 0; --l) {
+    const int in = sizes_[l], out = sizes_[l + 1];
     const auto d = ws.delta[l + 1].leftCols(batch);  // dLoss/dz of this layer's output
     const auto a = ws.act[l].leftCols(batch);        // this layer's input
-    // Eigen GEMMs: their summation order is a function of the shapes alone once init_eigen()
-    // fixed the blocking, and all operands are owning, aligned storage.
-    g.layers[l].weight.noalias() = d * a.transpose();
+    const MatrixT<T>& W = p.layers[l].weight;
+    // The products are Eigen's GEMMs: their summation order is a function of the shapes alone
+    // once init_eigen() fixed the blocking, and all operands are owning, aligned storage. For
+    // float, the dispatched kernel reproduces that order per coefficient at any vector width
+    // (simd/kernel_table.h) wherever Eigen itself would use its GEMM; elsewhere Eigen runs.
+    // Weight gradient, d * a^T (out x in, depth batch): row i of d, column j of a^T.
+    if constexpr (std::is_same_v<T, float>) {
+      if (simd::eigen_gemm_path(out, in, batch)) {
+        g.layers[l].weight.resize(out, in);
+        simd::kernels().product(simd::ProductArgs{d.data(), out, out, in, batch, a.data(), 1, in,
+                                                  g.layers[l].weight.data(), out});
+      } else {
+        g.layers[l].weight.noalias() = d * a.transpose();
+      }
+    } else {
+      g.layers[l].weight.noalias() = d * a.transpose();
+    }
     // Bias gradient: the sum over samples, in sample order (elementwise across rows).
     auto& gb = g.layers[l].bias;
-    gb.setZero(sizes_[l + 1]);
+    gb.setZero(out);
     for (int j = 0; j < batch; ++j) gb += d.col(j);
     if (l == 0 && dx == nullptr) break;
     auto prev = ws.delta[l].leftCols(batch);
-    prev.noalias() = p.layers[l].weight.transpose() * d;
-    // Through tanh: d tanh(z)/dz = 1 - tanh(z)^2, from the stored output.
-    if (l > 0) prev.array() *= (T(1) - a.array().square());
+    // Input gradient, W^T * d (in x batch, depth out), then through tanh: d tanh(z)/dz =
+    // 1 - tanh(z)^2, from the stored output.
+    bool done = false;
+    if constexpr (std::is_same_v<T, float>) {
+      if (simd::eigen_gemm_path(in, batch, out)) {
+        // The kernel reads rows of W^T contiguously: W transposed into the workspace.
+        if (ws.wt.size() != p.layers.size()) ws.wt.resize(p.layers.size());
+        ws.wt[l] = W.transpose();
+        simd::ProductArgs args{ws.wt[l].data(), in, in, batch, out, d.data(), out, 1, prev.data(), in};
+        if (l > 0) {
+          args.dtanh = a.data();
+          args.lddtanh = in;
+        }
+        simd::kernels().product(args);
+        done = true;
+      }
+    }
+    if (!done) {
+      prev.noalias() = W.transpose() * d;
+      if (l > 0) prev.array() *= (T(1) - a.array().square());
+    }
   }
   if (dx != nullptr) *dx = ws.delta[0].leftCols(batch);
 }

@@ -15,6 +15,7 @@ struct MlpWorkspace {
   int capacity = 0;               // columns allocated in every buffer
   std::vector<MatrixT<T>> act;    // act[l]: width sizes[l] x capacity; act[0] the input copy, act[l>0] layer l's output (after tanh when hidden)
   std::vector<MatrixT<T>> delta;  // delta[l]: dLoss/d(pre-activation of act[l]), same shape; delta[0] is dLoss/dinput
+  std::vector<MatrixT<T>> wt;     // wt[l]: layer l's weight transposed (in x out), made by backward for its kernel
 };
 
 // Single-observation buffers: one vector per hidden layer, sized at construction (Mlp::make_scratch).
