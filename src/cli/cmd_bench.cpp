@@ -24,6 +24,7 @@
 #include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
 #include "io/trial_snapshot.h"
+#include "nn/isa.h"
 #include "rl/ppo_learner.h"
 
 namespace erl2d::cli {
@@ -59,6 +60,7 @@ int run_bench(const BenchArgs& a) {
   auto body = load_body(a.morph, a.config);
   Report r;
   r.str("morphology", a.morph);
+  r.str("isa", nn::isa_name(nn::active_isa()));  // the vector path in use (nn/isa.h, ERL2D_ISA)
   if (a.what == "all" || a.what == "env") {
     const exp::EnvBenchmark e = exp::benchmark_env(body->model, body->config.env, a.steps, a.repetitions);
     r.num("raw_step_us", e.raw_step_us, "us  b2World::Step, same world, same actions");
@@ -68,12 +70,21 @@ int run_bench(const BenchArgs& a) {
   if (a.what == "all" || a.what == "ppo") {
     const env::WalkerEnv env(body->model, body->config.env);
     const rl::PpoParams& p = body->config.ppo;
-    const exp::PpoBenchmark b = exp::benchmark_ppo(env.obs_dim(), env.act_dim(), a.steps, p, a.repetitions);
+    // Every vector path this machine runs, side by side; the unsuffixed figures are the path in use.
+    const auto paths = exp::benchmark_ppo_paths(env.obs_dim(), env.act_dim(), a.steps, p, a.repetitions);
+    const std::string isa = nn::isa_name(nn::active_isa());
+    exp::PpoBenchmark b = paths.front().b;
+    for (const auto& q : paths)
+      if (q.isa == isa) b = q.b;
     r.num("obs_dim", b.obs_dim, "", 0);
     r.num("act_dim", b.act_dim, "", 0);
     r.num("update_samples_per_s", b.update_samples_per_s, "sample-gradients/s (fwd, bwd, clip, Adam)", 0);
     r.num("update_s_per_episode", b.update_s_per_episode, "s  per 3000-step episode update");
     r.num("infer_steps_per_s", b.infer_steps_per_s, "rollout steps/s (normalise, act, value, record)", 0);
+    for (const auto& q : paths) {
+      r.num(("update_samples_per_s_" + q.isa).c_str(), q.b.update_samples_per_s, "the same, that path", 0);
+      r.num(("infer_steps_per_s_" + q.isa).c_str(), q.b.infer_steps_per_s, "the same, that path", 0);
+    }
     if (!a.no_torch) {
       std::string why;
       const auto t = run_torch_anchor(a.anchor, b.obs_dim, b.act_dim, p.hidden.front(), a.steps, p.epochs,
@@ -82,8 +93,8 @@ int run_bench(const BenchArgs& a) {
         r.str("torch_version", t->torch_version);
         r.num("torch_update_samples_per_s", t->update_samples_per_s, "", 0);
         r.num("torch_infer_steps_per_s", t->infer_steps_per_s, "", 0);
-        r.num("torch_update_ratio", b.update_samples_per_s / t->update_samples_per_s, "    target >= 10", 2);
-        r.num("torch_infer_ratio", b.infer_steps_per_s / t->infer_steps_per_s, "    target >= 20", 2);
+        r.num("torch_update_ratio", b.update_samples_per_s / t->update_samples_per_s, "    target >= 25", 2);
+        r.num("torch_infer_ratio", b.infer_steps_per_s / t->infer_steps_per_s, "    target >= 40", 2);
       } else {
         r.str("torch_skipped", why);
       }
@@ -111,7 +122,7 @@ int run_bench(const BenchArgs& a) {
                          c.experiment.episodes_per_generation * c.env.episode_steps;
     r.num("end_to_end_steps_per_s", steps / seconds[0], "simulated steps/s incl. learning, 1 thread", 0);
     r.num("end_to_end_steps_per_s_2", steps / seconds[1], "the same on 2 threads", 0);
-    r.num("thread_scaling_2", seconds[0] / seconds[1], "    target >= 1.8", 3);
+    r.num("thread_scaling_2", seconds[0] / seconds[1], "    target >= 1.85", 3);
     // The largest snapshot of a thesis population: every individual with a trained-size learner.
     const env::WalkerEnv env(body->model, c.env);
     io::TrialSnapshot snap;
