@@ -83,7 +83,8 @@ inline __attribute__((always_inline)) void row_scalar(const float* A, Index lda,
   for (int s = 0; s < S; ++s) Z[(s0 + s) * ldz + r] = epi.one(acc[s], r, s0 + s);
 }
 
-// Rows [r_begin, r_end) of samples [s0, s0 + S): blocks of P vectors, single vectors, V4, scalar.
+// Rows [r_begin, r_end) of samples [s0, s0 + S): blocks of P vectors, single vectors, V8 (in the
+// AVX-512 file), V4, scalar.
 template <class W, int S, int P, class Epi>
 void rows_of(const float* A, Index lda, int depth, const float* X, Index sx, Index kx, float* Z, Index ldz,
              Index r_begin, Index r_end, Index s0, const Epi& epi) {
@@ -91,6 +92,10 @@ void rows_of(const float* A, Index lda, int depth, const float* X, Index sx, Ind
   for (; r + P * W::N <= r_end; r += P * W::N) block<W, S, P>(A, lda, depth, X, sx, kx, Z, ldz, r, s0, epi);
   if constexpr (P > 1)
     for (; r + W::N <= r_end; r += W::N) block<W, S, 1>(A, lda, depth, X, sx, kx, Z, ldz, r, s0, epi);
+#if defined(__AVX512F__)
+  if constexpr (W::N > 8)  // 8 rows (a head of 8 actions) in a ymm rather than two xmm
+    for (; r + 8 <= r_end; r += 8) block<V8, S, 1>(A, lda, depth, X, sx, kx, Z, ldz, r, s0, epi);
+#endif
   if constexpr (W::N > 4)
     for (; r + 4 <= r_end; r += 4) block<V4, S, 1>(A, lda, depth, X, sx, kx, Z, ldz, r, s0, epi);
   for (; r < r_end; ++r) row_scalar<S>(A, lda, depth, X, sx, kx, Z, ldz, r, s0, epi);
