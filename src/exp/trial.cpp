@@ -19,6 +19,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
 #include "morph/without_locations.h"
+#include "nn/isa.h"
 
 namespace erl2d::exp {
 namespace {
@@ -41,7 +42,9 @@ std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies
 std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
   const Json m = {{"erl2d_version", build::kVersion}, {"git_commit", build::kGitCommit}, {"compiler", build::kCompiler},
                   {"build_type", build::kBuildType}, {"flags", build::kFlags}, {"box2d", build::kBox2d},
-                  {"eigen", build::kEigen}, {"sleef", build::kSleef}, {"method", c.experiment.method},
+                  {"eigen", build::kEigen}, {"sleef", build::kSleef},
+                  {"isa", nn::isa_name(nn::active_isa())},  // nn's vector path: speed only, in no hash or golden
+                  {"method", c.experiment.method},
                   {"trial", trial}, {"seed", fmt::format("{:016x}", seed)}, {"config_hash", hex64(config_hash(c))},
                   {"generations", c.experiment.generations}, {"population", c.experiment.population},
                   {"generations_done", generations_done}, {"complete", complete}};
