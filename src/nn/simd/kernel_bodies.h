@@ -122,13 +122,28 @@ struct Blocking<V16> {
 };
 #endif
 
+// A lone sample (a rollout step) is a chain of dependent adds per output vector; 64 rows are 4
+// zmm but 8 ymm chains, which measured faster. The AVX-512 file runs it at 8 lanes.
+template <class W>
+struct LoneWidth {
+  using type = W;
+};
+#if defined(__AVX512F__)
+template <>
+struct LoneWidth<V16> {
+  using type = V8;
+};
+#endif
+
 template <class W, class Epi>
 void columns(const float* A, Index lda, Index rows_begin, Index rows_end, int depth, const float* X, Index sx,
              Index kx, float* Z, Index ldz, Index s_begin, Index s_end, const Epi& epi) {
   using B = Blocking<W>;
   Index s = s_begin;
   for (; s + B::S <= s_end; s += B::S) rows_of<W, B::S, B::P>(A, lda, depth, X, sx, kx, Z, ldz, rows_begin, rows_end, s, epi);
-  for (; s < s_end; ++s) rows_of<W, 1, B::P1>(A, lda, depth, X, sx, kx, Z, ldz, rows_begin, rows_end, s, epi);
+  using L = typename LoneWidth<W>::type;
+  for (; s < s_end; ++s)
+    rows_of<L, 1, Blocking<L>::P1>(A, lda, depth, X, sx, kx, Z, ldz, rows_begin, rows_end, s, epi);
 }
 
 template <class W>
