@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iterator>
@@ -57,7 +58,7 @@ std::string pointer_segment(std::string_view key) {
 class LocatingBuilder {
  public:
   LocatingBuilder(std::string_view text, const char** furthest, JsonDocument& doc)
-      : begin_(text.data()), counted_(text.data()), furthest_(furthest), doc_(doc) {}
+      : begin_(text.data()), size_(text.size()), counted_(text.data()), furthest_(furthest), doc_(doc) {}
 
   bool null() { return value(nullptr); }
   bool boolean(bool v) { return value(v); }
@@ -100,6 +101,7 @@ class LocatingBuilder {
  private:
   // The 1-based line of the character at offset `consumed - 1`.
   int line_at(std::size_t consumed) {
+    consumed = std::min(consumed, size_);  // nlohmann counts the end of input as a character read
     const char* last = begin_ + (consumed > 0 ? consumed - 1 : 0);
     if (last < counted_) {  // a position before what was counted: count afresh
       counted_ = begin_;
@@ -156,6 +158,7 @@ class LocatingBuilder {
   }
 
   const char* begin_;
+  std::size_t size_;
   const char* counted_;  // lines are counted up to here
   int line_ = 1;         // the line of *counted_
   const char** furthest_;
