@@ -4,6 +4,7 @@
 // GEMM bit for bit; no FMA instruction is anywhere in erl2d.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -128,9 +129,13 @@ TEST_CASE("backward products: every path equals Eigen's GEMM bit for bit", "[nn]
   const std::vector<int> ms{2, 3, 4, 5, 6, 7, 8, 9, 11, 12, 13, 14, 15, 16, 17, 24, 31, 33, 60, 64, 65, 70};
   const std::vector<int> ns{2, 3, 4, 5, 6, 7, 8, 9, 13, 24, 56, 64, 67};
   const std::vector<int> depths{1, 2, 3, 4, 5, 7, 8, 9, 11, 15, 16, 17, 24, 56, 63, 64, 65, 100};
-  for (std::size_t q = 0; q < ms.size() * ns.size(); ++q) {
-    const int m = ms[q % ms.size()], n = ns[q / ms.size()];
-    const int depth = depths[q % depths.size()];
+  // Large shapes, where Eigen blocks the rows and columns into panels (wide hidden layers).
+  const std::vector<std::array<int, 3>> large{{256, 200, 64}, {130, 300, 300}, {512, 64, 64}, {77, 515, 129}};
+  for (std::size_t q = 0; q < ms.size() * ns.size() + large.size(); ++q) {
+    const bool big = q >= ms.size() * ns.size();
+    const std::size_t b = q - ms.size() * ns.size();
+    const int m = big ? large[b][0] : ms[q % ms.size()], n = big ? large[b][1] : ns[q / ms.size()];
+    const int depth = big ? large[b][2] : depths[q % depths.size()];
     if (!simd::eigen_gemm_path(m, n, depth)) continue;
     ++shapes;
     // Weight-gradient form: A = d (m x depth, contiguous rows), X read as a^T (depth x n) from
