@@ -53,7 +53,7 @@ int run_sheet(const RenderArgs& a) {
     cells.push_back(std::move(c));
   }
   const std::string title = fmt::format("generation {} of {} ({}, {} individuals)", a.generation, dir,
-                                        config.experiment.method, rows.size());
+                                        config_name(config.experiment.method), rows.size());
   write_file_atomically(a.out, viz::render_contact_sheet(cells, title, a.columns));
   fmt::print("wrote {} (generation {}: {} bodies, best #{} with fitness {} m)\n", a.out, a.generation, rows.size(),
              rows[best].individual, rows[best].fitness);

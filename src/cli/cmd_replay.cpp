@@ -107,7 +107,7 @@ int run_replay(const ReplayArgs& a) {
       fmt::format("final x {} m, return {:.1f}: {}", final_x, last.episode_return,
                   same ? "recomputed from the snapshot, equal to generations.csv bit for bit"
                        : "recomputed from the snapshot, DIFFERENT from generations.csv"),
-      fmt::format("{} ({} seed {:016x})", dir, config.experiment.method, s.seed)};
+      fmt::format("{} ({} seed {:016x})", dir, config_name(config.experiment.method), s.seed)};
   write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
 
   fmt::print("replayed generation {} individual {} from {}: {} episodes, the last recorded every {} steps ({} frames)\n",

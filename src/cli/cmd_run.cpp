@@ -58,7 +58,7 @@ int run_run(const RunArgs& a) {
     }
   const exp::ExperimentParams& ex = config.experiment;
   fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {} thread(s), into {}\n",
-             a.config, ex.method, ex.generations, ex.population, ex.episodes_per_generation,
+             a.config, config_name(ex.method), ex.generations, ex.population, ex.episodes_per_generation,
              config.env.episode_steps, a.threads, out);
   const exp::StopRule stop = stop_rule(a.stop);
   exp::ThreadDispatcher dispatcher(a.threads);

@@ -4,6 +4,10 @@
 // key, in the order the resolved config writes them. That list is the only place a key is
 // spelled: exp's config reader, the resolved-config writer, the config hash and the test that
 // docs/configuration.md documents every key (with its default and unit) all walk it.
+#include <array>
+#include <string_view>
+#include <utility>
+
 namespace erl2d {
 
 struct FieldInfo {
@@ -13,5 +17,19 @@ struct FieldInfo {
                                    // default: for keys added after configs were published, so their text
                                    // and config hash (and so their goldens and snapshots) stay as they were
 };
+
+// The names an enumerated key takes in config files: specialise `ConfigNames<E>` with
+// `static constexpr std::array<std::pair<E, const char*>, N> values`, in file order. The config
+// reader refuses any other name (FILE:LINE, listing these), and the writer writes the name, so
+// an enum key's text (and hash) is that of the string it replaced.
+template <class E>
+struct ConfigNames;
+
+template <class E>
+constexpr const char* config_name(E value) {
+  for (const auto& [v, n] : ConfigNames<E>::values)
+    if (v == value) return n;
+  return "?";
+}
 
 }  // namespace erl2d

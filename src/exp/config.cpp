@@ -85,6 +85,22 @@ class Section {
     if (v < 0) throw InputError(at(*find(key), fmt::format("config key {}.{} must be >= 0", name_, key)));
     out = static_cast<std::size_t>(v);
   }
+  // An enumerated key: one of the names ConfigNames<E> lists.
+  template <class E>
+    requires std::is_enum_v<E>
+  void read(const char* key, E& out) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    std::string names;
+    for (const auto& [v, name] : ConfigNames<E>::values) {
+      if (n->value_exact<std::string>() == std::string(name)) {
+        out = v;
+        return;
+      }
+      names += fmt::format("{}\"{}\"", names.empty() ? "" : " or ", name);
+    }
+    throw InputError(at(*n, fmt::format("config key {}.{} must be {}", name_, key, names)));
+  }
   // Every key of the table must have been read.
   void finish() const {
     if (!table_) return;

@@ -49,6 +49,11 @@ std::string toml_value(double v);
 std::string toml_value(bool v);
 std::string toml_value(const std::string& v);
 std::string toml_value(const std::vector<int>& v);
+template <class E>
+  requires std::is_enum_v<E>
+std::string toml_value(E v) {
+  return toml_value(std::string(config_name(v)));
+}
 
 // Reads and validates a config file; throws InputError.
 Config load_config(const std::string& path);

@@ -19,7 +19,6 @@ std::string ExperimentParams::morphology_path() const { return resolve(base_dir,
 std::string ExperimentParams::seeds_path() const { return resolve(base_dir, seeds); }
 
 void validate(const ExperimentParams& p) {
-  require_config(p.method == "erl" || p.method == "rl-only", "experiment.method", "must be \"erl\" or \"rl-only\"");
   require_config(p.generations >= 1 && p.generations <= 100000, "experiment.generations", "must be in [1, 100000]; thesis 50");
   require_config(p.population >= 1 && p.population <= 10000, "experiment.population", "must be in [1, 10000]; thesis 10");
   require_config(p.episodes_per_generation >= 1 && p.episodes_per_generation <= 100000,

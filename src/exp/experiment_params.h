@@ -8,8 +8,23 @@
 
 namespace erl2d::exp {
 
+enum class Method {
+  kErl,     // "erl": evolution of the body, PPO in every evaluation (the thesis' main experiment)
+  kRlOnly,  // "rl-only": PPO on the fixed starting body (the thesis' control)
+};
+
+}  // namespace erl2d::exp
+
+template <>
+struct erl2d::ConfigNames<erl2d::exp::Method> {
+  static constexpr std::array<std::pair<exp::Method, const char*>, 2> values{
+      {{exp::Method::kErl, "erl"}, {exp::Method::kRlOnly, "rl-only"}}};
+};
+
+namespace erl2d::exp {
+
 struct ExperimentParams {
-  std::string method = "erl";             // "erl" (evolution + PPO) or "rl-only" (PPO on the fixed body)
+  Method method = Method::kErl;           // experiment.method: "erl" or "rl-only"
   int generations = 50;                   // ERL generations; RL-only: blocks of episodes_per_generation episodes
   int population = 10;                    // individuals evaluated per generation
   int episodes_per_generation = 10;       // PPO episodes per evaluation (thesis: 10 of 3000 steps)

@@ -9,11 +9,26 @@
 
 namespace erl2d::exp {
 
+enum class SnapshotKeep {
+  kLast,  // "last": snapshot.bin and snapshot.prev.bin only
+  kAll,   // "all": also the state at the start of every generation, snapshots/gen_GGG.bin
+};
+
+}  // namespace erl2d::exp
+
+template <>
+struct erl2d::ConfigNames<erl2d::exp::SnapshotKeep> {
+  static constexpr std::array<std::pair<exp::SnapshotKeep, const char*>, 2> values{
+      {{exp::SnapshotKeep::kLast, "last"}, {exp::SnapshotKeep::kAll, "all"}}};
+};
+
+namespace erl2d::exp {
+
 struct SnapshotParams {
   int every_episodes = 0;       // also snapshot inside a generation after every this many finished episodes
                                 // of the trial (0 = only after generations; typical 20-100)
-  std::string keep = "last";    // "last": snapshot.bin and snapshot.prev.bin; "all": also the state at the
-                                // start of every generation as snapshots/gen_GGG.bin (erl2d replay reads them)
+  SnapshotKeep keep = SnapshotKeep::kLast;  // snapshots.keep: "last", or "all" (erl2d replay reads the
+                                            // snapshots/gen_GGG.bin it keeps)
 };
 
 // The keys of [snapshots], in file order (core/config_field.h).

@@ -44,7 +44,7 @@ std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int ge
                   {"build_type", build::kBuildType}, {"flags", build::kFlags}, {"box2d", build::kBox2d},
                   {"eigen", build::kEigen}, {"sleef", build::kSleef},
                   {"isa", nn::isa_name(nn::active_isa())},  // nn's vector path: speed only, in no hash or golden
-                  {"method", c.experiment.method},
+                  {"method", config_name(c.experiment.method)},
                   {"trial", trial}, {"seed", fmt::format("{:016x}", seed)}, {"config_hash", hex64(config_hash(c))},
                   {"generations", c.experiment.generations}, {"population", c.experiment.population},
                   {"generations_done", generations_done}, {"complete", complete}};
@@ -64,7 +64,7 @@ std::size_t best_index(const std::vector<evo::Individual>& pop) {
 // The trial folder's subfolders (snapshots/ only when the config keeps the history).
 void make_trial_folders(const Config& config, const std::string& dir) {
   for (const char* sub : {"morphologies", "best", "snapshots"}) {
-    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != "all") continue;
+    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != SnapshotKeep::kAll) continue;
     std::error_code ec;
     fs::create_directories(fs::path(dir) / sub, ec);
     if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
@@ -86,7 +86,7 @@ void save_state(const Config& config, const io::TrialSnapshot& state, const std:
   write_results(state, dir);
   io::save_snapshot(dir, state);
   if (state.generation_episodes.empty()) {  // between generations
-    if (config.snapshots.keep == "all")
+    if (config.snapshots.keep == SnapshotKeep::kAll)
       io::write_snapshot_file(path(fmt::format("snapshots/gen_{:03}.bin", state.next_generation)), state);
     write_file_atomically(path("manifest.json"),
                           manifest_json(config, state.trial, state.seed, state.next_generation,
@@ -95,152 +95,197 @@ void save_state(const Config& config, const io::TrialSnapshot& state, const std:
 }
 
 // The generation loop from where `state` stands (between generations or inside one) to the end,
-// or to a stop; state is what the snapshot holds.
-TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, const std::string& dir,
-                             EvaluationDispatcher& dispatcher, const TrialProgressFn& progress,
-                             const StopRule& stop) {
-  const ExperimentParams& ex = config.experiment;
-  const bool erl = ex.method == "erl";
-  const int trial = state.trial;
-  const std::uint64_t seed = state.seed;
-  const int per_individual = ex.episodes_per_generation;
-  auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
-  const auto selection = evo::make_selection(ex.selection);
-  const auto mutation = evo::make_mutation(ex.mutation);
-  std::map<std::uint64_t, rl::LearnerState> learners(state.learners.begin(), state.learners.end());
+// or to a stop; `state` is what the snapshot holds. Each generation is four steps: evaluate
+// (dispatch what is left of every individual's evaluation), record (fitness, the result rows,
+// the best body), select and refill (the next population), persist (results, snapshot,
+// manifest). A pause inside evaluate persists where every individual stands instead.
+class GenerationLoop {
+ public:
+  GenerationLoop(const Config& config, io::TrialSnapshot& state, const std::string& dir,
+                 EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop)
+      : config_(config), ex_(config.experiment), state_(state), dir_(dir), dispatcher_(dispatcher),
+        progress_(progress), stop_(stop), selection_(evo::make_selection(ex_.selection)),
+        mutation_(evo::make_mutation(ex_.mutation)), learners_(state.learners.begin(), state.learners.end()),
+        per_generation_(static_cast<std::size_t>(ex_.population) * ex_.episodes_per_generation),
+        episodes_done_(static_cast<std::size_t>(state.next_generation) * per_generation_ +
+                       io::episodes_in_progress(state, ex_.episodes_per_generation)) {
+    summary_.generations = state.next_generation;
+  }
 
-  const std::size_t per_generation = static_cast<std::size_t>(ex.population) * per_individual;
-  std::atomic<std::size_t> episodes_done{static_cast<std::size_t>(state.next_generation) * per_generation +
-                                         io::episodes_in_progress(state, per_individual)};
-  std::atomic<std::size_t> episodes_this_call{0};
-  const std::size_t episodes_total = static_cast<std::size_t>(ex.generations) * per_generation;
-  TrialSummary summary;
-  summary.generations = state.next_generation;
-  auto stop_requested = [&] {
-    return (stop.requested && stop.requested->load()) ||
-           (stop.after_generations > 0 && summary.ran >= stop.after_generations) ||
-           (stop.after_episodes > 0 && episodes_this_call.load() >= stop.after_episodes);
-  };
-  std::vector<evo::Individual>& pop = state.population;
-  while (state.next_generation < ex.generations) {
-    if (stop_requested()) {
-      summary.stopped = true;
-      break;
+  TrialSummary run() {
+    while (state_.next_generation < ex_.generations) {
+      if (stop_requested()) {
+        summary_.stopped = true;
+        break;
+      }
+      const int g = state_.next_generation;
+      if (!evaluate(g)) {  // paused inside the generation: snapshot where every individual stands
+        persist();
+        if (stop_requested()) {
+          summary_.stopped = true;
+          summary_.episodes_in_generation = io::episodes_in_progress(state_, ex_.episodes_per_generation);
+          break;
+        }
+        continue;
+      }
+      record(g);
+      if (g + 1 < ex_.generations) select_and_refill(g);
+      state_.next_generation = g + 1;
+      persist();
+      summary_.generations = state_.next_generation;
+      ++summary_.ran;
     }
-    const int g = state.next_generation;
-    if (state.generation_episodes.empty()) state.generation_episodes.assign(pop.size(), {});
+    summary_.complete = state_.next_generation == ex_.generations;
+    // Again here: a kill between the last snapshot and its manifest leaves an old manifest.
+    write_file_atomically(path("manifest.json"), manifest_json(config_, state_.trial, state_.seed,
+                                                               state_.next_generation, summary_.complete));
+    return summary_;
+  }
+
+ private:
+  std::string path(const std::string& rel) const { return (fs::path(dir_) / rel).string(); }
+
+  bool stop_requested() const {
+    return (stop_.requested && stop_.requested->load()) ||
+           (stop_.after_generations > 0 && summary_.ran >= stop_.after_generations) ||
+           (stop_.after_episodes > 0 && episodes_this_call_.load() >= stop_.after_episodes);
+  }
+
+  // Runs what is left of generation g's evaluations; their episodes go into the state. False
+  // when the dispatcher paused (a stop, or an every_episodes snapshot) before all finished.
+  bool evaluate(int g) {
+    std::vector<evo::Individual>& pop = state_.population;
+    const int per_individual = ex_.episodes_per_generation;
+    if (state_.generation_episodes.empty()) state_.generation_episodes.assign(pop.size(), {});
     std::vector<EvaluationTask> tasks;
     std::vector<std::size_t> member;  // population index of each task
     int individuals_before = 0;       // individuals of this generation done before this dispatch
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      if (io::evaluation_finished(state, i, per_individual)) {
+      if (io::evaluation_finished(state_, i, per_individual)) {
         ++individuals_before;
         continue;
       }
-      const int left = per_individual - static_cast<int>(state.generation_episodes[i].size());
       EvaluationTask& task = tasks.emplace_back();
-      task.trial_seed = seed;
+      task.trial_seed = state_.seed;
       task.individual = pop[i].id;
       task.morphology = pop[i].morphology;
-      if (auto it = learners.find(pop[i].id); it != learners.end()) task.learner = it->second;
-      task.episodes = left;
+      if (auto it = learners_.find(pop[i].id); it != learners_.end()) task.learner = it->second;
+      task.episodes = per_individual - static_cast<int>(state_.generation_episodes[i].size());
       member.push_back(i);
     }
+    const std::size_t episodes_total = static_cast<std::size_t>(ex_.generations) * per_generation_;
     PauseFlag pause{false};
     std::atomic<int> individuals_done{individuals_before};
-    const auto results = dispatcher.evaluate_all(tasks, config, [&](std::size_t t, int episode, bool failed) {
+    const auto results = dispatcher_.evaluate_all(tasks, config_, [&](std::size_t t, int episode, bool failed) {
       const bool last = failed || episode + 1 == tasks[t].episodes;
       const int inds = last ? ++individuals_done : individuals_done.load();
       // A failed evaluation's remaining episodes count as done: they will never run.
       const std::size_t skipped = failed ? static_cast<std::size_t>(tasks[t].episodes - episode - 1) : 0;
-      const std::size_t done = episodes_done += 1 + skipped;
-      ++episodes_this_call;
-      const auto every = static_cast<std::size_t>(config.snapshots.every_episodes);
+      const std::size_t done = episodes_done_ += 1 + skipped;
+      ++episodes_this_call_;
+      const auto every = static_cast<std::size_t>(config_.snapshots.every_episodes);
       if (stop_requested() || (every > 0 && (done - 1 - skipped) / every != done / every)) pause = true;
-      if (progress) progress(TrialProgress{trial, g, ex.generations, inds, ex.population, done, episodes_total});
+      if (progress_)
+        progress_(TrialProgress{state_.trial, g, ex_.generations, inds, ex_.population, done, episodes_total});
     }, &pause);
 
     bool generation_done = true;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
       const std::size_t i = member[t];
       if (results[t].failed)  // its learner holds the NaN: it is dropped (a survivor starts afresh)
-        learners.erase(pop[i].id);
+        learners_.erase(pop[i].id);
       else if (!results[t].episodes.empty())
-        learners[pop[i].id] = results[t].learner;
+        learners_[pop[i].id] = results[t].learner;
       for (const EpisodeRecord& r : results[t].episodes)
-        state.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
-      if (!io::evaluation_finished(state, i, per_individual)) generation_done = false;
+        state_.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
+      if (!io::evaluation_finished(state_, i, per_individual)) generation_done = false;
     }
-    if (!generation_done) {  // paused inside the generation: snapshot where every individual stands
-      state.learners.assign(learners.begin(), learners.end());
-      save_state(config, state, dir);
-      if (stop_requested()) {
-        summary.stopped = true;
-        summary.episodes_in_generation = io::episodes_in_progress(state, per_individual);
-        break;
-      }
-      continue;
-    }
+    return generation_done;
+  }
 
+  // Generation g evaluated: each individual's fitness, its rows of the result CSVs, and the best
+  // body of the generation.
+  void record(int g) {
+    std::vector<evo::Individual>& pop = state_.population;
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      const std::vector<io::EpisodeDone>& episodes = state.generation_episodes[i];
+      const std::vector<io::EpisodeDone>& episodes = state_.generation_episodes[i];
       const io::EpisodeDone& last = episodes.back();
       // A failed evaluation's fitness is NaN: every selection and report ranks it last.
       pop[i].fitness = last.failure.empty() ? static_cast<double>(last.final_x) : std::nan("");
       if (!last.failure.empty()) {
-        state.failures_csv += fmt::format("{},{},{},{}\n", g, pop[i].id, last.episode, csv_field(last.failure));
-        ++summary.failed;
+        state_.failures_csv += fmt::format("{},{},{},{}\n", g, pop[i].id, last.episode, csv_field(last.failure));
+        ++summary_.failed;
       }
-      state.generations_csv += fmt::format(
+      state_.generations_csv += fmt::format(
           "{},{},{},{},{},{},{},{},{},{},{}\n", g, pop[i].id, pop[i].parent_id, pop[i].age,
           morph::count_segments(pop[i].morphology.root), pop[i].morphology.motors.size(), last.final_x,
           last.episode_return, morphology_file(pop[i].id), hex64(morph::morphology_hash(pop[i].morphology)),
           hex64(last.learner_hash));
       for (const io::EpisodeDone& e : episodes)
-        state.episodes_csv += fmt::format("{},{},{},{},{},{}\n", g, pop[i].id, e.episode, e.final_x, e.episode_return,
-                                          hex64(e.learner_hash));
+        state_.episodes_csv += fmt::format("{},{},{},{},{},{}\n", g, pop[i].id, e.episode, e.final_x,
+                                           e.episode_return, hex64(e.learner_hash));
     }
     const std::size_t b = best_index(pop);
     save_morphology(pop[b].morphology, path(fmt::format("best/gen_{:03}.xml", g)));
-    summary.best_fitness = pop[b].fitness;
-    summary.best_return = state.generation_episodes[b].back().episode_return;
-    summary.best_segments = morph::count_segments(pop[b].morphology.root);
-    state.generation_episodes.clear();
-
-    if (g + 1 < ex.generations) {
-      if (erl) {
-        Stream selection_rng(seed, Purpose::kSelection, {static_cast<std::uint64_t>(g)});
-        const Stream mutation_base(seed, Purpose::kMutation, {static_cast<std::uint64_t>(g)});
-        evo::GenerationStep step = evo::next_generation(pop, pop.size(), *selection, *mutation, selection_rng,
-                                                        mutation_base, state.next_id, config.morph);
-        for (evo::Offspring& o : step.offspring) {
-          o.child.morphology.description =
-              fmt::format("erl2d mutant: individual {} of trial {} (seed {:016x}), made after generation {} from "
-                          "individual {} by {}: {}.",
-                          o.child.id, trial, seed, g, o.child.parent_id, ex.mutation, o.mutation);
-          save_morphology(o.child.morphology, path(morphology_file(o.child.id)));
-        }
-        pop = evo::apply(pop, step);
-        std::erase_if(learners, [&](const auto& kv) {  // the removed individuals' controllers go
-          for (const evo::Individual& ind : pop)
-            if (ind.id == kv.first) return false;
-          return true;
-        });
-      } else {  // RL-only: the same individuals train on; a block is a "generation"
-        for (evo::Individual& ind : pop) ++ind.age;
-      }
-    }
-    state.next_generation = g + 1;
-    state.learners.assign(learners.begin(), learners.end());
-    save_state(config, state, dir);
-    summary.generations = state.next_generation;
-    ++summary.ran;
+    summary_.best_fitness = pop[b].fitness;
+    summary_.best_return = state_.generation_episodes[b].back().episode_return;
+    summary_.best_segments = morph::count_segments(pop[b].morphology.root);
+    state_.generation_episodes.clear();
   }
-  summary.complete = state.next_generation == ex.generations;
-  // Again here: a kill between the last snapshot and its manifest leaves an old manifest.
-  write_file_atomically(path("manifest.json"),
-                        manifest_json(config, trial, seed, state.next_generation, summary.complete));
-  return summary;
+
+  // After generation g: ERL selects survivors and refills with mutants (their bodies written,
+  // the removed individuals' controllers dropped); RL only keeps every individual, one older.
+  void select_and_refill(int g) {
+    std::vector<evo::Individual>& pop = state_.population;
+    if (ex_.method == Method::kRlOnly) {  // the same individuals train on; a block is a "generation"
+      for (evo::Individual& ind : pop) ++ind.age;
+      return;
+    }
+    Stream selection_rng(state_.seed, Purpose::kSelection, {static_cast<std::uint64_t>(g)});
+    const Stream mutation_base(state_.seed, Purpose::kMutation, {static_cast<std::uint64_t>(g)});
+    evo::GenerationStep step = evo::next_generation(pop, pop.size(), *selection_, *mutation_, selection_rng,
+                                                    mutation_base, state_.next_id, config_.morph);
+    for (evo::Offspring& o : step.offspring) {
+      o.child.morphology.description =
+          fmt::format("erl2d mutant: individual {} of trial {} (seed {:016x}), made after generation {} from "
+                      "individual {} by {}: {}.",
+                      o.child.id, state_.trial, state_.seed, g, o.child.parent_id, ex_.mutation, o.mutation);
+      save_morphology(o.child.morphology, path(morphology_file(o.child.id)));
+    }
+    pop = evo::apply(pop, step);
+    std::erase_if(learners_, [&](const auto& kv) {
+      for (const evo::Individual& ind : pop)
+        if (ind.id == kv.first) return false;
+      return true;
+    });
+  }
+
+  // The controllers into the state, then results, snapshot and manifest (save_state).
+  void persist() {
+    state_.learners.assign(learners_.begin(), learners_.end());
+    save_state(config_, state_, dir_);
+  }
+
+  const Config& config_;
+  const ExperimentParams& ex_;
+  io::TrialSnapshot& state_;
+  const std::string& dir_;
+  EvaluationDispatcher& dispatcher_;
+  const TrialProgressFn& progress_;
+  const StopRule& stop_;
+  const std::unique_ptr<evo::Selection> selection_;
+  const std::unique_ptr<evo::Mutation> mutation_;
+  std::map<std::uint64_t, rl::LearnerState> learners_;  // controllers by individual id, kept across generations
+  const std::size_t per_generation_;                    // episodes in one generation
+  std::atomic<std::size_t> episodes_done_;              // episodes of the trial done, in all invocations
+  std::atomic<std::size_t> episodes_this_call_{0};      // episodes done by this invocation
+  TrialSummary summary_;
+};
+
+TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, const std::string& dir,
+                             EvaluationDispatcher& dispatcher, const TrialProgressFn& progress,
+                             const StopRule& stop) {
+  return GenerationLoop(config, state, dir, dispatcher, progress, stop).run();
 }
 
 }  // namespace
