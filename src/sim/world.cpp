@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "core/libm_interpose.h"
+#include "sim/terrain.h"
 
 namespace erl2d::sim {
 namespace {
@@ -35,14 +36,7 @@ World::World(const Model& model) : model_(model), inv_dt_(1.0f / model.params.dt
   world_->SetAllowSleeping(false);  // a sleeping body would freeze a slow gait
   world_->SetContinuousPhysics(true);
 
-  b2BodyDef ground_def;
-  b2Body* ground = world_->CreateBody(&ground_def);
-  b2EdgeShape edge;
-  edge.SetTwoSided(b2Vec2(-p.ground_half_length, 0.0f), b2Vec2(p.ground_half_length, 0.0f));
-  b2FixtureDef ground_fixture;
-  ground_fixture.shape = &edge;
-  ground_fixture.friction = p.ground_friction;
-  ground->CreateFixture(&ground_fixture);
+  build_terrain(*world_, p);  // first body created, as it always was: creation order is part of the bits
 
   for (const LinkModel& lm : model.links) {
     b2BodyDef bd;
