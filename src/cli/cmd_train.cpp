@@ -12,7 +12,7 @@
 #include "core/hash.h"
 #include "core/json.h"
 #include "env/walker_env.h"
-#include "exp/train_episode.h"
+#include "exp/evaluator.h"
 
 namespace erl2d::cli {
 namespace {
@@ -34,9 +34,9 @@ std::string csv_row(const exp::EpisodeRecord& r) {
 
 int run_train(const TrainArgs& a) {
   auto body = load_body(a.morph, a.config);
-  env::WalkerEnv env(body->model, body->config.env);
-  rl::PpoLearner learner(env.obs_dim(), env.act_dim(), body->config.env.episode_steps, body->config.ppo,
-                         exp::learner_seeds(a.seed, {0}));
+  // Individual 0 of "trial" a.seed: the streams a trial's individual 0 would use.
+  exp::Evaluator ev(body->model, body->config, a.seed, 0, std::nullopt);
+  const env::WalkerEnv& env = ev.env();
   std::string csv = "episode,return,final_x,learner_hash,policy_loss,value_loss,approx_kl,clip_fraction,entropy\n";
   if (!a.out.empty()) {
     std::error_code ec;
@@ -50,8 +50,7 @@ int run_train(const TrainArgs& a) {
                "final_x", "learner hash");
   Json json_rows = Json::array();
   for (int e = 0; e < a.episodes; ++e) {
-    Stream reset(a.seed, Purpose::kEnvReset, {0, static_cast<std::uint64_t>(e)});
-    const exp::EpisodeRecord r = exp::train_episode(learner, env, reset);
+    const exp::EpisodeRecord r = ev.run_episode();
     csv += csv_row(r);
     if (!a.out.empty()) write_file_atomically(csv_path, csv);  // after every episode: a crash loses at most one
     if (a.json) {
@@ -65,7 +64,7 @@ int run_train(const TrainArgs& a) {
   if (a.json)
     fmt::print("{}\n", json_text(Json{{"morphology", a.morph}, {"seed", a.seed}, {"obs_dim", env.obs_dim()},
                                        {"act_dim", env.act_dim()}, {"episodes", std::move(json_rows)},
-                                       {"final_learner_hash", hex64(learner.hash())}}));
+                                       {"final_learner_hash", hex64(ev.learner().hash())}}));
   else if (!a.out.empty())
     fmt::print("wrote {}\n", csv_path);
   return 0;

@@ -6,8 +6,7 @@
 #include <thread>
 #include <algorithm>
 
-#include "env/walker_env.h"
-#include "rl/ppo_learner.h"
+#include "exp/evaluator.h"
 #include "sim/model.h"
 #include "sim/world.h"
 
@@ -17,20 +16,11 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
                           const EpisodeProgress& progress, const PauseFlag* pause) {
   EvaluationResult r;
   if (task.episodes < 1 || (pause && pause->load())) return r;
-  const sim::Model model = sim::compile(task.morphology, config.sim);
-  env::WalkerEnv env(model, config.env);
-  const int steps = config.env.episode_steps;
-  rl::PpoLearner learner = task.learner
-                               ? rl::PpoLearner(*task.learner, steps, config.ppo)
-                               : rl::PpoLearner(env.obs_dim(), env.act_dim(), steps, config.ppo,
-                                                learner_seeds(task.trial_seed, {task.individual}));
+  Evaluator ev(sim::compile(task.morphology, config.sim), config, task.trial_seed, task.individual, task.learner);
   r.episodes.reserve(task.episodes);
   for (int e = 0; e < task.episodes; ++e) {
     if (e > 0 && pause && pause->load()) break;
-    // Keyed by the learner's own episode count, so an episode's reset noise is the same
-    // whether the individual's life ran in one process or across a resume.
-    Stream reset(task.trial_seed, Purpose::kEnvReset, {task.individual, learner.episodes()});
-    r.episodes.push_back(train_episode(learner, env, reset));
+    r.episodes.push_back(ev.run_episode());
     const bool failed = !r.episodes.back().failure.empty();
     if (progress) progress(task_index, e, failed);
     if (failed) {  // the learner is unusable: the evaluation ends failed
@@ -38,7 +28,7 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
       return r;
     }
   }
-  r.learner = learner.state();
+  r.learner = ev.learner_state();
   return r;
 }
 

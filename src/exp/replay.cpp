@@ -1,8 +1,7 @@
 #include "exp/replay.h"
 
 #include "core/error.h"
-#include "env/walker_env.h"
-#include "rl/ppo_learner.h"
+#include "exp/evaluator.h"
 
 namespace erl2d::exp {
 
@@ -21,15 +20,11 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
   }
   // The last one as evaluate() runs an episode, from the learner state it had reached (the
   // state is the whole learner: snapshots and resumes rely on that).
-  out.model = sim::compile(task.morphology, config.sim);
-  env::WalkerEnv env(out.model, config.env);
+  Evaluator ev(sim::compile(task.morphology, config.sim), config, task.trial_seed, task.individual, state);
+  out.model = ev.model();
   const int steps = config.env.episode_steps;
-  rl::PpoLearner learner = state ? rl::PpoLearner(*state, steps, config.ppo)
-                                 : rl::PpoLearner(env.obs_dim(), env.act_dim(), steps, config.ppo,
-                                                  learner_seeds(task.trial_seed, {task.individual}));
-  Stream reset(task.trial_seed, Purpose::kEnvReset, {task.individual, learner.episodes()});
   const int links = static_cast<int>(out.model.links.size());
-  out.episodes.push_back(train_episode(learner, env, reset, [&](const env::WalkerEnv& e) {
+  out.episodes.push_back(ev.run_episode([&](const env::WalkerEnv& e) {
     if (e.steps() % every != 0 && e.steps() != steps) return;
     ReplayFrame f{e.steps(), {}};
     f.links.reserve(links);

@@ -1,0 +1,46 @@
+#pragma once
+// One individual's evaluation assembled: its compiled body, the walker environment on it and
+// its PPO learner (fresh or continued), with the stream keys that determinism rests on. Every
+// place that runs PPO episodes on a body (a trial's evaluations, erl2d replay, erl2d train)
+// builds it here, so the keys are written once:
+//   - a fresh learner's streams: learner_seeds(seed, {individual});
+//   - each episode's reset noise: Stream(seed, kEnvReset, {individual, learner.episodes()}),
+//     keyed by the learner's own episode count, so an episode is the same whether the
+//     individual's life ran in one process or across a resume.
+#include <cstdint>
+#include <optional>
+
+#include "env/walker_env.h"
+#include "exp/config.h"
+#include "exp/train_episode.h"
+#include "rl/learner_state.h"
+#include "rl/ppo_learner.h"
+#include "sim/model.h"
+
+namespace erl2d::exp {
+
+class Evaluator {
+ public:
+  // `model` compiled with config.sim; `learner` none = a fresh one for (seed, individual).
+  Evaluator(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
+            const std::optional<rl::LearnerState>& learner);
+  Evaluator(const Evaluator&) = delete;  // env_ refers to model_
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  // One PPO episode (reset, 3000 steps with learning, the update); `observe` as StepObserver.
+  EpisodeRecord run_episode(const StepObserver& observe = {});
+
+  const sim::Model& model() const { return model_; }
+  const env::WalkerEnv& env() const { return env_; }
+  const rl::PpoLearner& learner() const { return learner_; }
+  rl::LearnerState learner_state() const { return learner_.state(); }
+
+ private:
+  sim::Model model_;         // the body, compiled
+  env::WalkerEnv env_;       // on model_
+  rl::PpoLearner learner_;   // the controller
+  std::uint64_t seed_;       // the trial's (or train's) seed: keys every stream
+  std::uint64_t individual_; // the individual's id: keys its streams
+};
+
+}  // namespace erl2d::exp
