@@ -1,12 +1,12 @@
 #include "nn/isa.h"
 
 #include <cpuid.h>
+#include <fmt/format.h>
 
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>
-#include <string>
 
 #include "core/error.h"
 #include "nn/simd/kernel_table.h"
@@ -61,11 +61,10 @@ const simd::KernelTable& choose() {
     Isa isa = widest_supported_isa();
     if (const char* env = std::getenv("ERL2D_ISA"); env != nullptr && *env != '\0') {
       const std::optional<Isa> asked = parse_isa(env);
-      if (!asked)
-        throw InputError(std::string("ERL2D_ISA=") + env + ": not a vector path; use sse2, avx2 or avx512");
+      if (!asked) throw InputError(fmt::format("ERL2D_ISA={}: not a vector path; use sse2, avx2 or avx512", env));
       if (!isa_supported(*asked))
-        throw InputError(std::string("ERL2D_ISA=") + env + ": this CPU or OS cannot run the " + env +
-                         " path (the widest it supports is " + isa_name(widest_supported_isa()) + ")");
+        throw InputError(fmt::format("ERL2D_ISA={}: this CPU or OS cannot run the {} path (the widest it supports is {})",
+                                     env, env, isa_name(widest_supported_isa())));
       isa = *asked;
     }
     const simd::KernelTable* t = simd::kernel_table(isa);
@@ -109,7 +108,7 @@ Isa active_isa() { return simd::kernels().isa; }
 void set_active_isa(Isa isa) {
   choose();  // a bad ERL2D_ISA still reports first
   if (!isa_supported(isa))
-    throw InputError(std::string("the ") + isa_name(isa) + " path needs a CPU and OS this machine does not have");
+    throw InputError(fmt::format("the {} path needs a CPU and OS this machine does not have", isa_name(isa)));
   g_active.store(simd::kernel_table(isa), std::memory_order_release);
 }
 
