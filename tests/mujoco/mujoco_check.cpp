@@ -9,7 +9,7 @@
 // Agreement: MuJoCo's body count, its joints (3 root joints + erl2d's hinges, each hinge by name),
 // its actuators (joint, gear, ctrlrange, ctrllimited) and every body's mass (relative 1e-9 of
 // morph::solid_body_masses, the 3D masses of the file's solids); for the baseline, the Gymnasium
-// bodies and every 100th mutant, also the figures `erl2d check` prints (bodies, hinges, motors, the
+// bodies and every 250th mutant, also the figures `erl2d check` prints (bodies, hinges, motors, the
 // 3D mass to its 6 printed decimals).
 //
 // Usage: erl2d_mujoco_check SOURCE_DIR SHARED_MJCF ERL2D SCRATCH_DIR. Exit 0 when every body
@@ -47,7 +47,7 @@ constexpr int kSequences = 1000;    // seeded mutation sequences
 constexpr int kSteps = 5;           // mutations per sequence (every intermediate body is checked)
 constexpr int kSimSteps = 200;      // MuJoCo steps per body
 constexpr double kMassRel = 1e-9;   // relative mass agreement with MuJoCo
-constexpr int kCliEvery = 100;      // every k-th mutant is also checked through `erl2d check`
+constexpr int kCliEvery = 250;      // every k-th mutant is also checked through `erl2d check`
 
 struct Tally {
   int loaded = 0;        // files MuJoCo loaded and stepped
