@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
 #include "report/manifest.h"
@@ -38,8 +39,6 @@ std::vector<std::string> trial_golden_files_under(const fs::path& dir) {
   std::sort(out.begin(), out.end());
   return out;
 }
-
-std::string hex16(std::uint64_t v) { return fmt::format("{:016x}", v); }
 
 // Ranges of consecutive trial indices: "0-3, 7".
 std::string trial_ranges(std::vector<int> v) {
@@ -113,8 +112,8 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
       report::Manifest m;
       m.trial = static_cast<int>(trow[0].i);
       m.method = trow[1].s;
-      m.seed = hex16(trow[2].u);
-      m.config_hash = hex16(trow[3].u);
+      m.seed = hex64(trow[2].u);
+      m.config_hash = hex64(trow[3].u);
       m.build = g.meta_value("build");
       m.complete = true;  // a golden is written from a finished run
       // generations.csv as the run wrote it (exp/trial.cpp: fitness is a float in shortest
@@ -128,7 +127,7 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
         last_gen = static_cast<int>(r[c_gen].i);
         csv += fmt::format("{},{},{},{},{},{},{},{},morphologies/ind_{:04}.xml,{},{}\n", r[c_gen].i, r[c_ind].i,
                            r[c_par].i, r[c_age].i, r[c_seg].i, r[c_mot].i, static_cast<float>(r[c_fit].f), r[c_ret].f,
-                           r[c_ind].i, hex16(r[c_mh].u), hex16(r[c_lh].u));
+                           r[c_ind].i, hex64(r[c_mh].u), hex64(r[c_lh].u));
       }
       m.planned_generations = last_gen + 1;
       if (m.population == 0)
