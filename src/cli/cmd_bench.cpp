@@ -26,6 +26,7 @@
 #include "io/trial_snapshot.h"
 #include "nn/isa.h"
 #include "rl/ppo_learner.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::cli {
 namespace {
@@ -114,7 +115,7 @@ int run_bench(const BenchArgs& a) {
       fs::remove_all(tmp);
       exp::ThreadDispatcher d(threads);
       const auto t0 = std::chrono::steady_clock::now();
-      exp::run_trial(c, 0, 1, (tmp / "trial_00").string(), d, nullptr);
+      exp::run_trial(c, 0, 1, (tmp / runfolder::trial_folder_name(0)).string(), d, nullptr);
       seconds[threads - 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     fs::remove_all(tmp);
@@ -136,22 +137,19 @@ int run_bench(const BenchArgs& a) {
       rl::PpoLearner l(env.obs_dim(), env.act_dim(), 1, c.ppo, exp::learner_seeds(1, {ind.id}));
       snap.learners.emplace_back(ind.id, l.state());
     }
-    // The results text of a finished trial, rows as long as real ones: 500 in generations.csv,
-    // 5000 in episodes.csv.
-    snap.generations_csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
-                           "morphology_hash,learner_hash\n";
-    snap.episodes_csv = "generation,individual,episode,final_x,episode_return,learner_hash\n";
+    // The results of a finished trial, rows like real ones: 500 in generations.csv, 5000 in
+    // episodes.csv.
     for (int g = 0; g < full_generations; ++g)
       for (int i = 0; i < c.experiment.population; ++i) {
-        snap.generations_csv += fmt::format("{},{},{},{},13,8,{},{},morphologies/ind_{:04}.xml,5ea71189a61a917c,"
-                                            "6cf07233544b4f1b\n", g, 100 + i, 50 + i, g % 7, 169.21234f + g,
-                                            10800.123456789012 + g, 100 + i);
+        const auto id = static_cast<std::uint64_t>(100 + i);
+        snap.generation_rows.push_back({g, id, 50 + i, g % 7, 13, 8, 169.21234f + g, 10800.123456789012 + g,
+                                        runfolder::morphology_file(id), 0x5ea71189a61a917cull, 0x6cf07233544b4f1bull});
         for (int e = 0; e < c.experiment.episodes_per_generation; ++e)
-          snap.episodes_csv += fmt::format("{},{},{},{},{},6cf07233544b4f1b\n", g, 100 + i, 10 * g + e,
-                                           169.21234f + e, 10800.123456789012 + e);
+          snap.episode_rows.push_back({g, id, static_cast<std::uint64_t>(10 * g + e), 169.21234f + e,
+                                       10800.123456789012 + e, 0x6cf07233544b4f1bull});
       }
     r.num("snapshot_bytes", static_cast<double>(io::encode_snapshot(snap).size()),
-          "bytes: population with every learner and a finished trial's CSVs (target <= 2 MiB)", 0);
+          "bytes: population with every learner and a finished trial's result rows (target <= 2 MiB)", 0);
     // Writing it as a trial does: encode, temporary file, fsync, renames, folder fsyncs.
     fs::create_directories(tmp);
     double write_s = 1e9;

@@ -9,7 +9,7 @@
 #include "cli/decimal_option.h"
 #include "core/error.h"
 #include "core/file_io.h"
-#include "report/course_golden.h"
+#include "golden/course_golden.h"
 
 namespace erl2d::cli {
 namespace {
@@ -24,12 +24,12 @@ struct GradeArgs {
 
 int run_grade(const GradeArgs& a) {
   if (!a.write_golden.empty()) {
-    write_file_atomically(a.write_golden, report::course_golden_text(a.dir, a.note));
+    write_file_atomically(a.write_golden, golden::course_golden_text(a.dir, a.note));
     fmt::print("wrote {} from {}\n", a.write_golden, a.dir);
     return 0;
   }
   if (a.golden.empty()) throw InputError("erl2d grade: give --golden FILE (or --write-golden FILE)");
-  const report::GradeResult r = report::grade_against_course_golden(a.dir, a.golden, a.generations);
+  const golden::GradeResult r = golden::grade_against_course_golden(a.dir, a.golden, a.generations);
   fmt::print("{}\n", r.message);
   return r.pass ? 0 : 1;
 }

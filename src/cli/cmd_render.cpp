@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "morph/mjcf_reader.h"
+#include "runfolder/best_of_generation.h"
 #include "viz/body_svg.h"
 #include "viz/contact_sheet.h"
 
@@ -34,12 +35,12 @@ struct RenderArgs {
 int run_sheet(const RenderArgs& a) {
   const std::string dir = resolve_trial_folder(a.morph, a.trial);
   const exp::Config config = trial_config(dir);
-  const std::vector<CsvRow> rows = generation_rows(dir, a.generation);
-  const std::size_t best = best_row(rows);
+  const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
+  const std::size_t best = runfolder::best_of_generation(rows);
   std::vector<std::unique_ptr<sim::Model>> models;
   std::vector<viz::SheetCell> cells;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const CsvRow& r = rows[i];
+    const runfolder::GenerationRow& r = rows[i];
     const std::string file = (fs::path(dir) / r.morphology_file).string();
     models.push_back(std::make_unique<sim::Model>(sim::compile(morph::read_morphology(file, config.morph), config.sim)));
     viz::SheetCell c;
@@ -47,7 +48,7 @@ int run_sheet(const RenderArgs& a) {
     c.lines = {fmt::format("#{}{}", r.individual, i == best ? "  (best)" : ""),
                fmt::format("fitness {} m", r.fitness),
                fmt::format("{} segments, {} motors", r.segments, r.motors),
-               r.parent == "-1" ? fmt::format("age {}, initial body", r.age)
+               r.parent == -1 ? fmt::format("age {}, initial body", r.age)
                                 : fmt::format("age {}, parent #{}", r.age, r.parent)};
     c.highlight = i == best;
     cells.push_back(std::move(c));

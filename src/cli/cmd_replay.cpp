@@ -14,6 +14,8 @@
 #include "core/hash.h"
 #include "exp/replay.h"
 #include "io/snapshot_file.h"
+#include "runfolder/best_of_generation.h"
+#include "runfolder/trial_files.h"
 #include "viz/episode_svg.h"
 
 namespace erl2d::cli {
@@ -55,8 +57,8 @@ io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
 
 int run_replay(const ReplayArgs& a) {
   const std::string dir = resolve_trial_folder(a.dir, a.trial);
-  const std::vector<CsvRow> rows = generation_rows(dir, a.generation);
-  std::size_t which = best_row(rows);
+  const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
+  std::size_t which = runfolder::best_of_generation(rows);
   if (a.individual >= 0) {
     which = rows.size();
     for (std::size_t i = 0; i < rows.size(); ++i)
@@ -64,10 +66,10 @@ int run_replay(const ReplayArgs& a) {
     if (which == rows.size())
       throw InputError(fmt::format("{}: individual {} is not in generation {}", dir, a.individual, a.generation));
   }
-  const CsvRow& row = rows[which];
+  const runfolder::GenerationRow& row = rows[which];
   const io::LoadedSnapshot loaded = snapshot_at_start_of(dir, a.generation);
   const io::TrialSnapshot& s = loaded.snapshot;
-  const exp::Config config = exp::parse_config(s.config_toml, (fs::path(dir) / "config.toml").string());
+  const exp::Config config = exp::parse_config(s.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
 
   exp::EvaluationTask task;
   task.trial_seed = s.seed;
@@ -90,7 +92,10 @@ int run_replay(const ReplayArgs& a) {
   const exp::EpisodeRecord& last = r.episodes.back();
   const std::string final_x = fmt::format("{}", last.final_x), ret = fmt::format("{}", last.episode_return),
                     hash = hex64(last.learner_hash);
-  const bool same = final_x == row.fitness && ret == row.last_return && hash == row.learner_hash;
+  // Shortest round-trip decimals: equal text is equal bits (and any NaN matches "nan").
+  const std::string row_fitness = fmt::format("{}", row.fitness), row_return = fmt::format("{}", row.last_return),
+                    row_hash = hex64(row.learner_hash);
+  const bool same = final_x == row_fitness && ret == row_return && hash == row_hash;
 
   std::vector<std::vector<sim::LinkState>> poses;
   std::vector<int> steps;
@@ -114,7 +119,7 @@ int run_replay(const ReplayArgs& a) {
              a.generation, row.individual, loaded.path, task.episodes, a.every, r.frames.size());
   fmt::print("  final x      {} m (generations.csv {})\n  return       {} (generations.csv {})\n"
              "  learner hash {} (generations.csv {})\n",
-             final_x, row.fitness, ret, row.last_return, hash, row.learner_hash);
+             final_x, row_fitness, ret, row_return, hash, row_hash);
   fmt::print("{}\nwrote {}\n",
              same ? "bit-identical: the recomputed episode equals the trial's record"
                   : "MISMATCH: the recomputed episode differs from the trial's record (another build or machine "

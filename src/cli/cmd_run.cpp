@@ -12,6 +12,7 @@
 #include "exp/seed_list.h"
 #include "exp/trial.h"
 #include "io/snapshot_file.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::cli {
 namespace {
@@ -35,7 +36,7 @@ int run_run(const RunArgs& a) {
   const std::vector<int> trials =
       exp::parse_trial_set(a.trials, static_cast<int>(seeds.size()), config.experiment.seeds_path());
   const std::string out = a.out.empty() ? (fs::path("runs") / fs::path(a.config).stem()).string() : a.out;
-  auto trial_dir = [&](int t) { return (fs::path(out) / fmt::format("trial_{:02}", t)).string(); };
+  auto trial_dir = [&](int t) { return (fs::path(out) / runfolder::trial_folder_name(t)).string(); };
   for (int t : trials) {
     const std::string dir = trial_dir(t);
     std::error_code ec;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <span>
 
 #include "core/build_info.h"
 #include "core/error.h"
@@ -20,63 +21,55 @@
 #include "morph/mjcf_writer.h"
 #include "morph/without_locations.h"
 #include "nn/isa.h"
+#include "runfolder/best_of_generation.h"
+#include "runfolder/csv_table.h"
+#include "runfolder/manifest.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::exp {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kEpisodesCsvHeader = "generation,individual,episode,final_x,episode_return,learner_hash\n";
-
-constexpr const char* kFailuresCsvHeader = "generation,individual,episode,reason\n";
-
-// A CSV field in double quotes (quotes doubled): failure reasons contain commas.
-std::string csv_field(const std::string& text) {
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
-std::string morphology_file(std::uint64_t id) { return fmt::format("morphologies/ind_{:04}.xml", id); }
-
-std::string manifest_json(const Config& c, int trial, std::uint64_t seed, int generations_done, bool complete) {
-  const Json m = {{"erl2d_version", build::kVersion}, {"git_commit", build::kGitCommit}, {"compiler", build::kCompiler},
-                  {"build_type", build::kBuildType}, {"flags", build::kFlags}, {"box2d", build::kBox2d},
-                  {"eigen", build::kEigen}, {"sleef", build::kSleef},
-                  {"isa", nn::isa_name(nn::active_isa())},  // nn's vector path: speed only, in no hash or golden
-                  {"method", config_name(c.experiment.method)},
-                  {"trial", trial}, {"seed", fmt::format("{:016x}", seed)}, {"config_hash", hex64(config_hash(c))},
-                  {"generations", c.experiment.generations}, {"population", c.experiment.population},
-                  {"generations_done", generations_done}, {"complete", complete}};
-  return json_text(m, {.expanded_levels = 1}) + "\n";
-}
-
-// Best of a generation: highest fitness, NaN lowest, ties to the lower id.
-std::size_t best_index(const std::vector<evo::Individual>& pop) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < pop.size(); ++i) {
-    const double f = pop[i].fitness, b = pop[best].fitness;
-    if (std::isnan(b) ? !std::isnan(f) : (f > b || (f == b && pop[i].id < pop[best].id))) best = i;
-  }
-  return best;
+runfolder::Manifest trial_manifest(const Config& c, int trial, std::uint64_t seed, int generations_done,
+                                   bool complete) {
+  runfolder::Manifest m;
+  m.erl2d_version = build::kVersion;
+  m.git_commit = build::kGitCommit;
+  m.compiler = build::kCompiler;
+  m.build_type = build::kBuildType;
+  m.flags = build::kFlags;
+  m.box2d = build::kBox2d;
+  m.eigen = build::kEigen;
+  m.sleef = build::kSleef;
+  m.isa = nn::isa_name(nn::active_isa());  // nn's vector path: speed only, in no hash or golden
+  m.method = config_name(c.experiment.method);
+  m.trial = trial;
+  m.seed = fmt::format("{:016x}", seed);
+  m.config_hash = hex64(config_hash(c));
+  m.planned_generations = c.experiment.generations;
+  m.population = c.experiment.population;
+  m.generations_done = generations_done;
+  m.complete = complete;
+  return m;
 }
 
 // The trial folder's subfolders (snapshots/ only when the config keeps the history).
 void make_trial_folders(const Config& config, const std::string& dir) {
-  for (const char* sub : {"morphologies", "best", "snapshots"}) {
-    if (std::string_view(sub) == "snapshots" && config.snapshots.keep != SnapshotKeep::kAll) continue;
+  for (const char* sub : {runfolder::kMorphologiesFolder, runfolder::kBestFolder, runfolder::kSnapshotHistoryFolder}) {
+    if (sub == runfolder::kSnapshotHistoryFolder && config.snapshots.keep != SnapshotKeep::kAll) continue;
     std::error_code ec;
     fs::create_directories(fs::path(dir) / sub, ec);
     if (ec) throw RuntimeError(fmt::format("{}: cannot create the trial folder: {}", dir, ec.message()));
   }
 }
 
-// The result CSVs as the snapshot state holds them.
+// The result CSVs from the rows the snapshot state holds.
 void write_results(const io::TrialSnapshot& state, const std::string& dir) {
   auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  write_file_atomically(path("generations.csv"), state.generations_csv);
-  write_file_atomically(path("episodes.csv"), state.episodes_csv);
-  write_file_atomically(path("failures.csv"), state.failures_csv);
+  write_file_atomically(path(runfolder::kGenerationsFile), runfolder::table_text(state.generation_rows));
+  write_file_atomically(path(runfolder::kEpisodesFile), runfolder::table_text(state.episode_rows));
+  write_file_atomically(path(runfolder::kFailuresFile), runfolder::table_text(state.failure_rows));
 }
 
 // Results first, then the snapshot that says they are done, then the manifest: after a crash
@@ -87,10 +80,10 @@ void save_state(const Config& config, const io::TrialSnapshot& state, const std:
   io::save_snapshot(dir, state);
   if (state.generation_episodes.empty()) {  // between generations
     if (config.snapshots.keep == SnapshotKeep::kAll)
-      io::write_snapshot_file(path(fmt::format("snapshots/gen_{:03}.bin", state.next_generation)), state);
-    write_file_atomically(path("manifest.json"),
-                          manifest_json(config, state.trial, state.seed, state.next_generation,
-                                        state.next_generation == config.experiment.generations));
+      io::write_snapshot_file(path(runfolder::history_snapshot_file(state.next_generation)), state);
+    write_file_atomically(path(runfolder::kManifestFile),
+                          runfolder::manifest_json(trial_manifest(config, state.trial, state.seed, state.next_generation,
+                                                                  state.next_generation == config.experiment.generations)));
   }
 }
 
@@ -137,8 +130,9 @@ class GenerationLoop {
     }
     summary_.complete = state_.next_generation == ex_.generations;
     // Again here: a kill between the last snapshot and its manifest leaves an old manifest.
-    write_file_atomically(path("manifest.json"), manifest_json(config_, state_.trial, state_.seed,
-                                                               state_.next_generation, summary_.complete));
+    write_file_atomically(path(runfolder::kManifestFile),
+                          runfolder::manifest_json(trial_manifest(config_, state_.trial, state_.seed,
+                                                                  state_.next_generation, summary_.complete)));
     return summary_;
   }
 
@@ -207,26 +201,33 @@ class GenerationLoop {
   // body of the generation.
   void record(int g) {
     std::vector<evo::Individual>& pop = state_.population;
+    const std::size_t first_row = state_.generation_rows.size();
     for (std::size_t i = 0; i < pop.size(); ++i) {
       const std::vector<io::EpisodeDone>& episodes = state_.generation_episodes[i];
       const io::EpisodeDone& last = episodes.back();
       // A failed evaluation's fitness is NaN: every selection and report ranks it last.
       pop[i].fitness = last.failure.empty() ? static_cast<double>(last.final_x) : std::nan("");
       if (!last.failure.empty()) {
-        state_.failures_csv += fmt::format("{},{},{},{}\n", g, pop[i].id, last.episode, csv_field(last.failure));
+        state_.failure_rows.push_back({g, pop[i].id, last.episode, last.failure});
         ++summary_.failed;
       }
-      state_.generations_csv += fmt::format(
-          "{},{},{},{},{},{},{},{},{},{},{}\n", g, pop[i].id, pop[i].parent_id, pop[i].age,
-          morph::count_segments(pop[i].morphology.root), pop[i].morphology.motors.size(), last.final_x,
-          last.episode_return, morphology_file(pop[i].id), hex64(morph::morphology_hash(pop[i].morphology)),
-          hex64(last.learner_hash));
+      state_.generation_rows.push_back({.generation = g,
+                                        .individual = pop[i].id,
+                                        .parent = pop[i].parent_id,
+                                        .age = pop[i].age,
+                                        .segments = morph::count_segments(pop[i].morphology.root),
+                                        .motors = static_cast<int>(pop[i].morphology.motors.size()),
+                                        .fitness = last.final_x,
+                                        .last_return = last.episode_return,
+                                        .morphology_file = runfolder::morphology_file(pop[i].id),
+                                        .morphology_hash = morph::morphology_hash(pop[i].morphology),
+                                        .learner_hash = last.learner_hash});
       for (const io::EpisodeDone& e : episodes)
-        state_.episodes_csv += fmt::format("{},{},{},{},{},{}\n", g, pop[i].id, e.episode, e.final_x,
-                                           e.episode_return, hex64(e.learner_hash));
+        state_.episode_rows.push_back({g, pop[i].id, e.episode, e.final_x, e.episode_return, e.learner_hash});
     }
-    const std::size_t b = best_index(pop);
-    save_morphology(pop[b].morphology, path(fmt::format("best/gen_{:03}.xml", g)));
+    const std::size_t b = runfolder::best_of_generation(
+        std::span<const runfolder::GenerationRow>(state_.generation_rows).subspan(first_row));
+    save_morphology(pop[b].morphology, path(runfolder::best_body_file(g)));
     summary_.best_fitness = pop[b].fitness;
     summary_.best_return = state_.generation_episodes[b].back().episode_return;
     summary_.best_segments = morph::count_segments(pop[b].morphology.root);
@@ -250,7 +251,7 @@ class GenerationLoop {
           fmt::format("erl2d mutant: individual {} of trial {} (seed {:016x}), made after generation {} from "
                       "individual {} by {}: {}.",
                       o.child.id, state_.trial, state_.seed, g, o.child.parent_id, ex_.mutation, o.mutation);
-      save_morphology(o.child.morphology, path(morphology_file(o.child.id)));
+      save_morphology(o.child.morphology, path(runfolder::morphology_file(o.child.id)));
     }
     pop = evo::apply(pop, step);
     std::erase_if(learners_, [&](const auto& kv) {
@@ -309,13 +310,9 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   for (evo::Individual& ind : state.population) {
     ind.id = state.next_id++;
     ind.morphology = base;
-    save_morphology(ind.morphology, path(morphology_file(ind.id)));
+    save_morphology(ind.morphology, path(runfolder::morphology_file(ind.id)));
   }
-  state.generations_csv = "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,"
-                          "morphology_hash,learner_hash\n";
-  state.episodes_csv = kEpisodesCsvHeader;
-  state.failures_csv = kFailuresCsvHeader;
-  write_file_atomically(path("config.toml"), state.config_toml);
+  write_file_atomically(path(runfolder::kConfigFile), state.config_toml);
   save_state(config, state, dir);  // readers see 0 generations
   return run_generations(config, state, dir, dispatcher, progress, stop);
 }
@@ -330,15 +327,13 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
                            warning.empty() ? "" : "; ", loaded.path, loaded.info.fingerprint,
                            io::build_fingerprint());
   io::TrialSnapshot& state = loaded.snapshot;
-  const Config config = parse_config(state.config_toml, (fs::path(dir) / "config.toml").string());
+  const Config config = parse_config(state.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
   if (config_hash(config) != state.config_hash)
     throw InputError(fmt::format("{}: the snapshot's config does not match its recorded hash (written by another "
                                  "erl2d version?); cannot resume it exactly",
                                  loaded.path));
   // The files after the snapshot's generation may be ahead (a crash between writes): rewrite
   // them from the snapshot so the folder matches it before going on.
-  if (state.episodes_csv.empty()) state.episodes_csv = kEpisodesCsvHeader;  // a version-1 snapshot
-  if (state.failures_csv.empty()) state.failures_csv = kFailuresCsvHeader;
   write_results(state, dir);
   make_trial_folders(config, dir);  // [snapshots] keep = "all" may be new to this trial
   return run_generations(config, state, dir, dispatcher, progress, stop);

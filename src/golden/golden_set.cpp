@@ -11,8 +11,9 @@
 #include "core/hash.h"
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
-#include "report/manifest.h"
 #include "report/trial_folders.h"
+#include "runfolder/manifest.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::golden {
 namespace {
@@ -23,10 +24,7 @@ constexpr const char* kTrialGoldenFirstLine = "# erl2d golden: trial";
 
 bool is_run_or_trial_folder(const fs::path& dir) {
   std::error_code ec;
-  if (fs::exists(dir / "manifest.json", ec)) return true;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().filename().string().rfind("trial_", 0) == 0 && it->is_directory(ec)) return true;
-  return false;
+  return fs::exists(dir / runfolder::kManifestFile, ec) || !runfolder::trial_folders_in(dir.string()).empty();
 }
 
 std::vector<std::string> trial_golden_files_under(const fs::path& dir) {
@@ -116,23 +114,33 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
       m.config_hash = hex64(trow[3].u);
       m.build = g.meta_value("build");
       m.complete = true;  // a golden is written from a finished run
-      // generations.csv as the run wrote it (exp/trial.cpp: fitness is a float in shortest
-      // decimal, the return a double in shortest decimal), so a report of the golden and one of
-      // the run folder parse the same text into the same doubles.
-      std::string csv = std::string(report::kGenerationsHeader) + "\n";
+      // The rows the run wrote (fitness is the float generations.csv holds), so a report of the
+      // golden and one of the run folder rank and average the same values.
+      std::vector<report::TrialRow> rows;
+      std::vector<int> lines;
       int last_gen = -1;
-      for (const auto& r : gens.rows) {
+      for (std::size_t i = 0; i < gens.rows.size(); ++i) {
+        const auto& r = gens.rows[i];
         if (r[0].i != trow[0].i) continue;
         if (r[c_gen].i == 0) ++m.population;
         last_gen = static_cast<int>(r[c_gen].i);
-        csv += fmt::format("{},{},{},{},{},{},{},{},morphologies/ind_{:04}.xml,{},{}\n", r[c_gen].i, r[c_ind].i,
-                           r[c_par].i, r[c_age].i, r[c_seg].i, r[c_mot].i, static_cast<float>(r[c_fit].f), r[c_ret].f,
-                           r[c_ind].i, hex64(r[c_mh].u), hex64(r[c_lh].u));
+        rows.push_back({.generation = static_cast<int>(r[c_gen].i),
+                        .individual = static_cast<std::uint64_t>(r[c_ind].i),
+                        .parent = r[c_par].i,
+                        .age = static_cast<int>(r[c_age].i),
+                        .segments = static_cast<int>(r[c_seg].i),
+                        .motors = static_cast<int>(r[c_mot].i),
+                        .fitness = static_cast<float>(r[c_fit].f),
+                        .last_return = r[c_ret].f,
+                        .morphology_file = runfolder::morphology_file(static_cast<std::uint64_t>(r[c_ind].i)),
+                        .morphology_hash = r[c_mh].u,
+                        .learner_hash = r[c_lh].u});
+        lines.push_back(i < gens.lines.size() ? gens.lines[i] : 0);
       }
       m.planned_generations = last_gen + 1;
       if (m.population == 0)
         throw InputError(fmt::format("{}: {} trial {} has no row of generation 0", f, m.method, m.trial));
-      report::TrialTable t = report::parse_generations_csv(csv, fmt::format("{} ({} trial {})", f, m.method, m.trial), m);
+      report::TrialTable t = report::trial_table(std::move(rows), std::move(lines), f, m);
       t.folder = fmt::format("{} ({} trial {})", f, m.method, m.trial);
       out.push_back(std::move(t));
     }
@@ -153,7 +161,7 @@ SetVerifyReport verify_run_against_set(const std::string& run_dir, const std::st
   SetVerifyReport rep;
   std::map<std::pair<std::string, int>, bool> in_run;
   for (const std::string& folder : report::find_trial_folders({run_dir})) {
-    const report::Manifest m = report::read_manifest((fs::path(folder) / "manifest.json").string());
+    const runfolder::Manifest m = runfolder::read_manifest((fs::path(folder) / runfolder::kManifestFile).string());
     SetVerifyLine line{folder, m.method, m.trial, "", {}};
     in_run[{m.method, m.trial}] = true;
     if (auto it = index.find({m.method, m.trial}); it != index.end()) {

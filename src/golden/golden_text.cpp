@@ -18,16 +18,6 @@ constexpr std::string_view kFirstLine = "# erl2d golden: ";
 
 bool is_float(Kind k) { return k == Kind::kF32 || k == Kind::kF64; }
 
-std::string header_line(const Section& s) {
-  std::string h;
-  for (const Column& c : s.columns) {
-    if (!h.empty()) h += ',';
-    h += c.name;
-    if (is_float(c.kind)) h += "," + c.name + "_hex";
-  }
-  return h;
-}
-
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t start = 0;
@@ -51,6 +41,37 @@ bool looks_hex(std::string_view s) {
 }
 
 }  // namespace
+
+std::string header_line(const Section& s) {
+  std::string h;
+  for (const Column& c : s.columns) {
+    if (!h.empty()) h += ',';
+    h += c.name;
+    if (is_float(c.kind)) h += "," + c.name + "_hex";
+  }
+  return h;
+}
+
+std::string row_text(const Section& s, std::size_t r) {
+  std::string line;
+  for (std::size_t c = 0; c < s.columns.size(); ++c) {
+    if (c) line += ',';
+    const Column& col = s.columns[c];
+    const Cell& cell = s.rows[r][c];
+    switch (col.kind) {
+      case Kind::kInt: line += std::to_string(cell.i); break;
+      case Kind::kText: check_text(cell.s, "[" + s.name + "] " + col.name); line += cell.s; break;
+      case Kind::kHash: line += hex64(cell.u); break;
+      case Kind::kF32: {
+        const float v = static_cast<float>(cell.f);
+        line += decimal_text(v) + "," + hex_text(v);
+        break;
+      }
+      case Kind::kF64: line += decimal_text(cell.f) + "," + hex_text(cell.f); break;
+    }
+  }
+  return line;
+}
 
 bool parse_cell(std::string_view text, Kind kind, Cell& out) {
   switch (kind) {
@@ -93,26 +114,7 @@ std::string to_text(const GoldenFile& g) {
   }
   for (const Section& s : g.sections) {
     out += "\n[" + s.name + "]\n" + header_line(s) + "\n";
-    for (const auto& row : s.rows) {
-      std::string line;
-      for (std::size_t c = 0; c < s.columns.size(); ++c) {
-        if (c) line += ',';
-        const Column& col = s.columns[c];
-        const Cell& cell = row[c];
-        switch (col.kind) {
-          case Kind::kInt: line += std::to_string(cell.i); break;
-          case Kind::kText: check_text(cell.s, "[" + s.name + "] " + col.name); line += cell.s; break;
-          case Kind::kHash: line += hex64(cell.u); break;
-          case Kind::kF32: {
-            const float v = static_cast<float>(cell.f);
-            line += decimal_text(v) + "," + hex_text(v);
-            break;
-          }
-          case Kind::kF64: line += decimal_text(cell.f) + "," + hex_text(cell.f); break;
-        }
-      }
-      out += line + "\n";
-    }
+    for (std::size_t r = 0; r < s.rows.size(); ++r) out += row_text(s, r) + "\n";
   }
   return out;
 }

@@ -19,6 +19,11 @@ namespace erl2d::golden {
 
 std::string to_text(const GoldenFile& g);
 
+// A section's header line (a float column is two: NAME,NAME_hex) and row r as the file writes
+// them (no line break).
+std::string header_line(const Section& s);
+std::string row_text(const Section& s, std::size_t r);
+
 // Parses `text` (named `file` in messages) against `shape` (its name, section names and
 // columns; its rows are ignored). InputError "FILE:LINE: ..." on a wrong first line, a missing,
 // repeated or unexpected section, wrong columns, a row of the wrong width, a bad number or hash,

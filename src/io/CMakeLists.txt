@@ -7,7 +7,7 @@ add_library(erl2d_io STATIC
   snapshot_format.cpp
   snapshot_file.cpp
   snapshot_json.cpp)
-target_link_libraries(erl2d_io PUBLIC erl2d_evo erl2d_rl erl2d_morph erl2d_core PRIVATE cereal::cereal)
+target_link_libraries(erl2d_io PUBLIC erl2d_runfolder erl2d_evo erl2d_rl erl2d_morph erl2d_core PRIVATE cereal::cereal)
 # cereal's class-version registry is a process-wide map: lock it, snapshots may be written from
 # several threads (one per trial).
 target_compile_definitions(erl2d_io PRIVATE CEREAL_THREAD_SAFE=1)

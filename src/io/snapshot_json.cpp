@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "core/json.h"
 #include "morph/mjcf_writer.h"
+#include "runfolder/csv_table.h"
 
 namespace erl2d::io {
 namespace {
@@ -37,9 +38,10 @@ Json learner_json(const rl::LearnerState& l) {
 }
 
 // The size of a results CSV the snapshot holds: bytes and data rows (lines after the header).
-Json csv_size(const std::string& csv) {
-  const auto lines = std::count(csv.begin(), csv.end(), '\n');
-  return {{"bytes", csv.size()}, {"rows", lines > 0 ? lines - 1 : 0}};
+// How much of a results file the snapshot holds: its rows, and the bytes they write to.
+template <class Row>
+Json table_size(const std::vector<Row>& rows) {
+  return {{"bytes", runfolder::table_text(rows).size()}, {"rows", rows.size()}};
 }
 
 }  // namespace
@@ -72,9 +74,9 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
   out["population"] = s.population.size();
   out["learners"] = s.learners.size();
   out["generation_in_progress"] = in_progress;
-  out["generations_csv"] = csv_size(s.generations_csv);
-  out["episodes_csv"] = csv_size(s.episodes_csv);
-  out["failures_csv"] = csv_size(s.failures_csv);
+  out["generations_csv"] = table_size(s.generation_rows);
+  out["episodes_csv"] = table_size(s.episode_rows);
+  out["failures_csv"] = table_size(s.failure_rows);
   out["config_toml"] = s.config_toml;
   auto learner_of = [&s](std::uint64_t id) -> const rl::LearnerState* {
     const auto it = std::lower_bound(s.learners.begin(), s.learners.end(), id,

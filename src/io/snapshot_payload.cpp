@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "io/snapshot_limits.h"
+#include "runfolder/csv_table.h"
 
 // Every serialised type is versioned from the first format on, so a later erl2d can read old
 // snapshots (by branching on the version) and an old erl2d refuses new ones clearly.
@@ -32,6 +33,9 @@ CEREAL_CLASS_VERSION(erl2d::nn::PolicyParams, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::AdamState<erl2d::nn::PolicyParams>, 1)
 CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, 1)
 CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 1)
+CEREAL_CLASS_VERSION(erl2d::runfolder::GenerationRow, erl2d::runfolder::kGenerationRowVersion)
+CEREAL_CLASS_VERSION(erl2d::runfolder::EpisodeRow, erl2d::runfolder::kEpisodeRowVersion)
+CEREAL_CLASS_VERSION(erl2d::runfolder::FailureRow, erl2d::runfolder::kFailureRowVersion)
 CEREAL_CLASS_VERSION(erl2d::io::TrialSnapshot, erl2d::io::kTrialSnapshotClassVersion)
 
 namespace erl2d::io {
@@ -174,7 +178,37 @@ void get_matrix(InArchive& ar, M& m, const char* what) {
 
 // Minimum payload bytes of one element, for the count checks (smaller than the true sizes).
 constexpr std::uint64_t kMinGeomBytes = 64, kMinMotorBytes = 24, kMinBodyBytes = 32, kMinIndividualBytes = 64,
-                        kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 36, kMinEpisodeListBytes = 8;
+                        kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 36, kMinEpisodeListBytes = 8,
+                        kMinGenerationRowBytes = 60, kMinEpisodeRowBytes = 36, kMinFailureRowBytes = 24;
+
+// A results row, column by column in the order of its column list (runfolder/*_row.h). A
+// column a later row version added is read only from files of that version on.
+template <class Row>
+void save_row(OutArchive& ar, const Row& r) {
+  visit_columns(r, [&](const runfolder::Column&, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, int>) put_int(ar, v);
+    else if constexpr (std::is_same_v<T, std::string>) put_string(ar, v);
+    else ar(v);
+  });
+}
+template <class Row>
+void load_row(InArchive& ar, Row& r, std::uint32_t version, const char* type, std::uint32_t newest) {
+  check_version(version, type, newest);
+  visit_columns(r, [&](const runfolder::Column& c, auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if (static_cast<std::uint32_t>(c.since) > version) return;
+    if constexpr (std::is_same_v<T, int>) v = get_int(ar);
+    else if constexpr (std::is_same_v<T, std::string>) v = get_string(ar, "a results cell");
+    else ar(v);
+  });
+}
+
+// The rows of a CSV file as snapshots before version 3 held it (the file's text).
+template <class Row>
+std::vector<Row> rows_of_text(const std::string& text, const char* file) {
+  return runfolder::parse_table<Row>(text, fmt::format("{} ({} in the snapshot)", *t_load->source, file)).rows;
+}
 
 // A learner whose parts disagree in shape would fail deep inside nn later; refuse it here.
 void check_mlp(const nn::MlpParams<float>& p, int in, int out, const char* what) {
@@ -454,6 +488,20 @@ void load(InArchive& ar, io::EpisodeDone& e, std::uint32_t version) {
   e.failure = io::get_string(ar, "an episode's failure text");
 }
 
+namespace rf = erl2d::runfolder;
+void save(OutArchive& ar, const rf::GenerationRow& r, std::uint32_t) { io::save_row(ar, r); }
+void load(InArchive& ar, rf::GenerationRow& r, std::uint32_t version) {
+  io::load_row(ar, r, version, "GenerationRow", rf::kGenerationRowVersion);
+}
+void save(OutArchive& ar, const rf::EpisodeRow& r, std::uint32_t) { io::save_row(ar, r); }
+void load(InArchive& ar, rf::EpisodeRow& r, std::uint32_t version) {
+  io::load_row(ar, r, version, "EpisodeRow", rf::kEpisodeRowVersion);
+}
+void save(OutArchive& ar, const rf::FailureRow& r, std::uint32_t) { io::save_row(ar, r); }
+void load(InArchive& ar, rf::FailureRow& r, std::uint32_t version) {
+  io::load_row(ar, r, version, "FailureRow", rf::kFailureRowVersion);
+}
+
 void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   io::put_string(ar, s.config_toml);
   ar(s.config_hash);
@@ -464,10 +512,10 @@ void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   io::put_vector(ar, s.population);
   ar(static_cast<std::uint64_t>(s.learners.size()));
   for (const auto& [id, learner] : s.learners) ar(id, learner);
-  io::put_string(ar, s.generations_csv);
-  // Version 2 on.
-  io::put_string(ar, s.episodes_csv);
-  io::put_string(ar, s.failures_csv);
+  // Version 3: the results as rows (versions 1 and 2 held the CSV files' text).
+  io::put_vector(ar, s.generation_rows);
+  io::put_vector(ar, s.episode_rows);
+  io::put_vector(ar, s.failure_rows);
   ar(static_cast<std::uint64_t>(s.generation_episodes.size()));
   for (const auto& done : s.generation_episodes) io::put_vector(ar, done);
 }
@@ -489,13 +537,20 @@ void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
     if (i > 0 && id <= s.learners[i - 1].first)
       io::corrupt(fmt::format("learner ids are not ascending ({} after {})", id, s.learners[i - 1].first));
   }
-  s.generations_csv = io::get_string(ar, "the generations CSV");
-  s.episodes_csv.clear();
-  s.failures_csv.clear();
+  s.generation_rows.clear();
+  s.episode_rows.clear();
+  s.failure_rows.clear();
   s.generation_episodes.clear();
-  if (version < 2) return;  // written between generations, before episodes.csv existed
-  s.episodes_csv = io::get_string(ar, "the episodes CSV");
-  s.failures_csv = io::get_string(ar, "the failures CSV");
+  if (version >= 3) {
+    io::get_vector(ar, s.generation_rows, "the generations rows", io::kMaxVectorCount, io::kMinGenerationRowBytes);
+    io::get_vector(ar, s.episode_rows, "the episodes rows", io::kMaxVectorCount, io::kMinEpisodeRowBytes);
+    io::get_vector(ar, s.failure_rows, "the failures rows", io::kMaxVectorCount, io::kMinFailureRowBytes);
+  } else {
+    s.generation_rows = io::rows_of_text<rf::GenerationRow>(io::get_string(ar, "the generations CSV"), "generations.csv");
+    if (version < 2) return;  // written between generations, before episodes.csv existed
+    s.episode_rows = io::rows_of_text<rf::EpisodeRow>(io::get_string(ar, "the episodes CSV"), "episodes.csv");
+    s.failure_rows = io::rows_of_text<rf::FailureRow>(io::get_string(ar, "the failures CSV"), "failures.csv");
+  }
   const std::uint64_t listed =
       io::get_count(ar, "the generation in progress", io::kMaxVectorCount, io::kMinEpisodeListBytes);
   if (listed != 0 && listed != s.population.size())

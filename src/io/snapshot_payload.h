@@ -14,8 +14,10 @@ namespace erl2d::io {
 // refused.
 inline constexpr std::uint32_t kPayloadClassVersion = 1;
 // TrialSnapshot's version: 2 added episodes.csv and the generation in progress (snapshots inside a
-// generation). Version 1 files are still read (as snapshots between generations).
-inline constexpr std::uint32_t kTrialSnapshotClassVersion = 2;
+// generation); 3 holds the results as rows (runfolder's row structs) instead of the CSV files'
+// text, so the output format is no longer part of the checkpoint format. Versions 1 and 2 are
+// still read: their CSV text is parsed into rows (the rows write back to the same text).
+inline constexpr std::uint32_t kTrialSnapshotClassVersion = 3;
 
 // The payload bytes; the same snapshot always gives the same bytes. std::invalid_argument when
 // the learners are not in strictly ascending id order (a snapshot must have one order only).

@@ -2,8 +2,12 @@
 
 #include <bit>
 
+#include "runfolder/csv_table.h"
+
 namespace erl2d::io {
 namespace {
+
+using runfolder::same_rows;
 
 bool same_individual(const evo::Individual& a, const evo::Individual& b) {
   return a.id == b.id && a.parent_id == b.parent_id && a.age == b.age && a.morphology == b.morphology &&
@@ -33,8 +37,9 @@ std::size_t episodes_in_progress(const TrialSnapshot& s, int per_individual) {
 
 bool operator==(const TrialSnapshot& a, const TrialSnapshot& b) {
   if (a.config_toml != b.config_toml || a.config_hash != b.config_hash || a.trial != b.trial || a.seed != b.seed ||
-      a.next_generation != b.next_generation || a.next_id != b.next_id || a.generations_csv != b.generations_csv ||
-      a.episodes_csv != b.episodes_csv || a.failures_csv != b.failures_csv || a.generation_episodes.size() != b.generation_episodes.size() ||
+      a.next_generation != b.next_generation || a.next_id != b.next_id || !same_rows(a.generation_rows, b.generation_rows) ||
+      !same_rows(a.episode_rows, b.episode_rows) || !same_rows(a.failure_rows, b.failure_rows) ||
+      a.generation_episodes.size() != b.generation_episodes.size() ||
       a.population.size() != b.population.size() || a.learners.size() != b.learners.size())
     return false;
   for (std::size_t i = 0; i < a.population.size(); ++i)

@@ -10,6 +10,9 @@
 
 #include "evo/individual.h"
 #include "rl/learner_state.h"
+#include "runfolder/episode_row.h"
+#include "runfolder/failure_row.h"
+#include "runfolder/generation_row.h"
 
 namespace erl2d::io {
 
@@ -33,9 +36,9 @@ struct TrialSnapshot {
   std::vector<evo::Individual> population;   // the individuals of the next generation, in order
   std::vector<std::pair<std::uint64_t, rl::LearnerState>> learners;  // controllers by individual id, ascending ids
                                              // (inside a generation: after the episodes each has done)
-  std::string generations_csv;               // generations.csv as written so far (header included)
-  std::string episodes_csv;                  // episodes.csv as written so far (header included)
-  std::string failures_csv;                  // failures.csv as written so far (header included)
+  std::vector<runfolder::GenerationRow> generation_rows;  // generations.csv's rows so far
+  std::vector<runfolder::EpisodeRow> episode_rows;        // episodes.csv's rows so far
+  std::vector<runfolder::FailureRow> failure_rows;        // failures.csv's rows so far
   // Inside generation next_generation: per population index, the episodes finished so far
   // (empty when the snapshot lies between generations).
   std::vector<std::vector<EpisodeDone>> generation_episodes;

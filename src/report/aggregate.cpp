@@ -8,16 +8,14 @@
 
 #include "core/error.h"
 #include "report/method_order.h"
+#include "runfolder/best_of_generation.h"
 
 namespace erl2d::report {
 namespace {
 
-// Does row r beat the current best b (the thesis' "highest fitness"; NaN lowest; lower id on ties)?
+// Does row r beat the current best b (runfolder's best-of-generation rule)?
 bool beats(const TrialRow& r, const TrialRow& b) {
-  const bool rn = std::isnan(r.fitness), bn = std::isnan(b.fitness);
-  if (rn != bn) return bn;
-  if (!rn && r.fitness != b.fitness) return r.fitness > b.fitness;
-  return r.individual < b.individual;
+  return runfolder::fitter(r.fitness, r.individual, b.fitness, b.individual);
 }
 
 std::string join_ints(const std::vector<int>& v) {
@@ -32,7 +30,9 @@ std::vector<BestAgent> best_per_generation(const TrialTable& trial) {
   std::vector<BestAgent> out;
   const TrialRow* best = nullptr;
   auto flush = [&] {
-    if (best) out.push_back({best->generation, best->individual, best->segments, best->fitness, best->last_return});
+    if (best)
+      out.push_back({best->generation, static_cast<int>(best->individual), best->segments, best->fitness,
+                     best->last_return});
   };
   for (const TrialRow& r : trial.rows) {
     if (best && r.generation != best->generation) {

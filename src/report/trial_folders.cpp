@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <filesystem>
 
 #include "core/error.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::report {
 
@@ -15,22 +15,16 @@ std::vector<std::string> find_trial_folders(const std::vector<std::string>& dirs
   for (const std::string& d : dirs) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw InputError(fmt::format("{}: no such folder", d));
-    if (fs::exists(fs::path(d) / "manifest.json", ec)) {
+    if (fs::exists(fs::path(d) / runfolder::kManifestFile, ec)) {
       out.push_back(d);
       continue;
     }
-    // Names sorted byte-wise, so the order never depends on the file system's listing order.
-    std::vector<std::string> names;
-    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.rfind("trial_", 0) == 0 && it->is_directory(ec)) names.push_back(name);
-    }
-    if (ec) throw InputError(fmt::format("{}: cannot list the folder: {}", d, ec.message()));
-    if (names.empty())
+    // In trial-index order, so the order never depends on the file system's listing order.
+    const std::vector<std::string> trials = runfolder::trial_folders_in(d);
+    if (trials.empty())
       throw InputError(
-          fmt::format("{}: neither a trial folder (no manifest.json) nor a run folder (no trial_* subfolders)", d));
-    std::sort(names.begin(), names.end());
-    for (const std::string& n : names) out.push_back((fs::path(d) / n).string());
+          fmt::format("{}: neither a trial folder (no manifest.json) nor a run folder (no trial_KK subfolders)", d));
+    out.insert(out.end(), trials.begin(), trials.end());
   }
   return out;
 }

@@ -178,3 +178,22 @@ TEST_CASE("[snapshots] every_episodes snapshots inside generations without chang
   CHECK(start1.output.find("\"generation_in_progress\": null") != std::string::npos);
   fs::remove_all(base);
 }
+
+TEST_CASE("a version-2 snapshot (results as CSV text, erl2d before the row schema) resumes to the golden",
+          "[cli][run][snapshot]") {
+  // tests/data/snapshot/v2_smoke_trial0_gen1: `erl2d run configs/smoke.toml --trials 0 --stop-after 1`
+  // by the erl2d of commit 506c3dc (TrialSnapshot class version 2).
+  const fs::path d = fresh_dir("resume_v2");
+  const fs::path trial = d / "trial_00";
+  fs::create_directories(trial);
+  for (const char* f : {"snapshot.bin", "config.toml"})
+    fs::copy_file(fs::path(ERL2D_SOURCE_DIR) / "tests/data/snapshot/v2_smoke_trial0_gen1" / f, trial / f);
+  const auto resumed = run_cli("resume " + trial.string());
+  INFO(resumed.output);
+  REQUIRE(resumed.code == 0);
+  const auto verified = run_cli("verify " + trial.string() + " --golden golden/trial-smoke-erl.csv");
+  INFO(verified.output);
+  CHECK(verified.code == 0);
+  CHECK_THAT(verified.output, Catch::Contains("identical"));
+  fs::remove_all(d);
+}

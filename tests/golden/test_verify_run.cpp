@@ -130,7 +130,7 @@ TEST_CASE("verify refuses bad input with exit 2 naming the file and line", "[gol
   spit(dir / "run" / "trial_00" / "episodes.csv", "generation,individual,episode,final_x,episode_return\n");
   r = run_cli("verify " + (dir / "run").string() + " --golden " + kGoldenErl);
   CHECK(r.code == 2);
-  CHECK(r.output.find("trial_00/episodes.csv:1: wrong columns") != std::string::npos);
+  CHECK(r.output.find("trial_00/episodes.csv:1: header is") != std::string::npos);
   // Neither --golden nor --write-golden.
   CHECK(run_cli("verify " + dir.string()).code == 2);
   fs::remove_all(dir);

@@ -64,10 +64,13 @@ inline io::TrialSnapshot make_snapshot() {
   s.learners.emplace_back(4, trained_learner(11));
   s.learners.emplace_back(5, fresh_learner(12));
   s.learners.emplace_back(6, fresh_learner(13));
-  s.generations_csv = "generation,individual\n0,0\n0,1\n";
-  s.episodes_csv = "generation,individual,episode\n0,0,0\n";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.generation_rows = {{0, 4, -1, 0, 13, 8, 1.25f, -0.0, "morphologies/ind_0004.xml", 0x5ea71189a61a917cull, 0x1234},
+                       {0, 5, 4, 0, 10, 6, std::numeric_limits<float>::quiet_NaN(), nan, "morphologies/ind_0005.xml",
+                        1, 2}};
+  s.episode_rows = {{0, 4, 0, 0.75f, 12.5, 0x1234}, {0, 5, 0, -0.0f, -nan, 9}};
+  s.failure_rows = {{0, 5, 0, "physics: the \"torso\" x, not finite"}};
   // Inside a generation: individual 4 has done two episodes, 5 one, 6 none yet.
-  s.failures_csv = "generation,individual,episode,reason\n";
   s.generation_episodes = {{{3, 12.5, 0.75f, 0x1234, ""}, {4, -3.0, -0.0f, 0x5678, ""}}, {{0, 1e300, 2.5f, 9, "physics: x"}}, {}};
   return s;
 }

@@ -12,6 +12,7 @@
 #include "io/snapshot_limits.h"
 #include "io/snapshot_payload.h"
 #include "io/io_test_support.h"
+#include "runfolder/csv_table.h"
 
 using namespace erl2d;
 using Catch::Contains;
@@ -98,15 +99,17 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
     w = std::bit_cast<float>(std::bit_cast<std::uint32_t>(w) ^ 1u);
   }));
   CHECK(changed([](io::TrialSnapshot& t) { t.learners[2].second.minibatch_stream.counter += 1; }));
-  CHECK(changed([](io::TrialSnapshot& t) { t.generations_csv += "1,4\n"; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows.push_back({.generation = 1, .individual = 4}); }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[0].last_return = 0.0; }));  // was -0.0
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[1].morphology_file += "x"; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.next_id += 1; }));
-  CHECK(changed([](io::TrialSnapshot& t) { t.episodes_csv += "1,4,0\n"; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.episode_rows[1].final_x = 0.0f; }));  // was -0.0
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[1][0].final_x = 2.5000002f; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[0][1].final_x = 0.0f; }));  // was -0.0
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[2].push_back({}); }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes.clear(); }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_episodes[1][0].failure = "physics: y"; }));
-  CHECK(changed([](io::TrialSnapshot& t) { t.failures_csv += "0,5,0,physics\n"; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.failure_rows[0].reason = "physics"; }));
 }
 
 TEST_CASE("empty and truncated snapshots are refused", "[io][snapshot][corrupt]") {
@@ -152,28 +155,71 @@ TEST_CASE("a file that is not a snapshot, or is from a newer format, is refused"
 TEST_CASE("a class version newer than this build knows is refused", "[io][snapshot][corrupt]") {
   const io::TrialSnapshot s = io_test::make_snapshot();
   std::string payload = io::encode_payload(s);
-  REQUIRE(payload.substr(1, 4) == std::string("\x02\x00\x00\x00", 4));  // TrialSnapshot's class version
-  payload[1] = 3;
+  REQUIRE(payload.substr(1, 4) == std::string("\x03\x00\x00\x00", 4));  // TrialSnapshot's class version
+  payload[1] = 4;
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash)),
-             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 3, this "
-                                "build reads up to version 2)"));
+             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 4, this "
+                                "build reads up to version 3)"));
 }
+
+namespace {
+
+// A u64 length and the bytes: how payloads before version 3 held each CSV file's text.
+std::string length_prefixed(const std::string& text) {
+  std::string out(8, '\0');
+  const std::uint64_t n = text.size();
+  std::memcpy(out.data(), &n, 8);  // little-endian on every host erl2d runs on (checked by the format tests)
+  return out + text;
+}
+
+// The payload of `s` up to its results, as every version writes it: version 3 with no rows and
+// no generation in progress, less its tail (three empty row lists and the empty list of the
+// generation in progress: four u64 counts).
+std::string payload_before_results(io::TrialSnapshot s) {
+  s.generation_rows.clear();
+  s.episode_rows.clear();
+  s.failure_rows.clear();
+  s.generation_episodes.clear();
+  std::string p = io::encode_payload(s);
+  p.resize(p.size() - 4 * 8);
+  return p;
+}
+
+}  // namespace
 
 TEST_CASE("a version-1 snapshot (before episodes.csv) is still read, as one between generations",
           "[io][snapshot]") {
   io::TrialSnapshot s = io_test::make_snapshot();
-  const std::string v2 = io::encode_payload(s);
-  // Version 1 is version 2 without its last two fields: cut them off and mark the version.
-  s.episodes_csv.clear();
-  s.failures_csv.clear();
+  s.episode_rows.clear();
+  s.failure_rows.clear();
   s.generation_episodes.clear();
-  std::string v1 = io::encode_payload(s);
-  const std::size_t v2_tail = 8 + 8 + 8;  // empty episodes and failures CSVs (u64 length 0), empty list (u64 count 0)
-  v1.resize(v1.size() - v2_tail);
+  // Version 1 ends in generations.csv's text.
+  std::string v1 = payload_before_results(s) + length_prefixed(runfolder::table_text(s.generation_rows));
   v1[1] = 1;
-  REQUIRE(v1.size() < v2.size());
   const io::TrialSnapshot read = io::decode_payload(v1, kSource);
   CHECK(read == s);
+}
+
+TEST_CASE("a version-2 snapshot (results as CSV text) is read into the same rows", "[io][snapshot]") {
+  const io::TrialSnapshot s = io_test::make_snapshot();
+  std::string v2 = payload_before_results(s) + length_prefixed(runfolder::table_text(s.generation_rows)) +
+                   length_prefixed(runfolder::table_text(s.episode_rows)) +
+                   length_prefixed(runfolder::table_text(s.failure_rows));
+  // The generation in progress, as version 3 writes it: the last part of the payload.
+  const std::string v3 = io::encode_payload(s);
+  io::TrialSnapshot no_progress = s;
+  no_progress.generation_episodes.clear();
+  const std::string v3_no_progress = io::encode_payload(no_progress);
+  v2 += v3.substr(v3_no_progress.size() - 8);
+  v2[1] = 2;
+  const io::TrialSnapshot read = io::decode_payload(v2, kSource);
+  CHECK(read == s);  // NaN signs and -0 included: the text says them
+  CHECK(io::encode_payload(read) == v3);
+  // A bad row in the old text is refused naming the file it stood for.
+  std::string bad = payload_before_results(s) + length_prefixed("generation,individual\n0,0\n");
+  bad[1] = 1;
+  CHECK_THAT(input_error([&] { io::decode_payload(bad, kSource); }),
+             Contains(kSource + " (generations.csv in the snapshot):1: header is 'generation,individual'"));
 }
 
 TEST_CASE("absurd lengths are refused before anything is allocated", "[io][snapshot][corrupt]") {

@@ -2,11 +2,14 @@
 
 #include <bit>
 
+#include <fmt/format.h>
+
 #include "core/hash.h"
 #include "io/io_test_support.h"
 #include "io/snapshot_format.h"
 #include "io/snapshot_json.h"
 #include "morph/mjcf_writer.h"
+#include "runfolder/csv_table.h"
 
 using namespace erl2d;
 using Catch::Contains;
@@ -22,7 +25,9 @@ TEST_CASE("the JSON dump names counters, individuals and hashes", "[io][snapshot
   CHECK_THAT(json, Contains("\"same_build_as_this_erl2d\": true"));
   CHECK_THAT(json, Contains("\"trial\": 2,\n  \"seed\": \"feedfacecafebeef\",\n  \"config_hash\": \"0123456789abcdef\""));
   CHECK_THAT(json, Contains("\"next_generation\": 4,\n  \"next_id\": 7,\n  \"population\": 3,\n  \"learners\": 3"));
-  CHECK_THAT(json, Contains("\"generations_csv\": {\"bytes\": 30, \"rows\": 2}"));
+  CHECK_THAT(json, Contains(fmt::format("\"generations_csv\": {{\"bytes\": {}, \"rows\": 2}}",
+                                         runfolder::table_text(s.generation_rows).size())));
+  CHECK_THAT(json, Contains("\"failures_csv\": {\"bytes\": 82, \"rows\": 1}"));
   CHECK_THAT(json, Contains("\"config_toml\": \"[experiment]\\nmethod = \\\"erl\\\"\\npopulation = 3\\n\""));
   // Fitness exactly; NaN (a failed evaluation) as null with its bits beside it.
   CHECK_THAT(json, Contains("{\"id\": 4, \"parent\": -1, \"age\": 3, \"fitness\": 1.25, \"fitness_bits\": \"3ff4000000000000\""));

@@ -4,7 +4,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "report/manifest.h"
+#include "runfolder/csv_table.h"
+#include "runfolder/manifest.h"
 #include "report/trial_table.h"
 #include "report_fixtures.h"
 
@@ -45,8 +46,8 @@ TEST_CASE("a trial folder reads into manifest and rows", "[report]") {
   CHECK(r.fitness == 2.5);
   CHECK(r.last_return == 30.0);
   CHECK(r.morphology_file == "morphologies/ind_0004.xml");
-  CHECK(r.morphology_hash == "4444444444444444");
-  CHECK(r.line == 5);
+  CHECK(r.morphology_hash == 0x4444444444444444ull);
+  CHECK(t.lines[3] == 5);
   CHECK(std::isnan(t.rows[5].fitness));
   CHECK(std::isnan(t.rows[5].last_return));
 }
@@ -74,7 +75,7 @@ TEST_CASE("rows are checked column by column", "[report]") {
   m.method = "erl";
   m.population = 1;
   m.complete = true;
-  const std::string h = std::string(report::kGenerationsHeader) + "\n";
+  const std::string h = erl2d::runfolder::header_line<report::TrialRow>() + "\n";
   const auto msg = [&](const std::string& row) {
     return input_error([&] { report::parse_generations_csv(h + row + "\n", "g.csv", m); });
   };
@@ -101,7 +102,7 @@ TEST_CASE("a running trial's partly written last generation is left out with a n
   report::Manifest m;
   m.method = "erl";
   m.population = 2;
-  const std::string h = std::string(report::kGenerationsHeader) + "\n";
+  const std::string h = erl2d::runfolder::header_line<report::TrialRow>() + "\n";
   const std::string rows =
       "0,0,-1,0,13,8,1,1,m/a.xml,0123456789abcdef,fedcba9876543210\n"
       "0,1,-1,0,13,8,2,2,m/b.xml,0123456789abcdef,fedcba9876543210\n"
@@ -126,12 +127,12 @@ TEST_CASE("the manifest reader accepts a JSON object and refuses what is not", "
   const std::string path = dir + "/manifest.json";
   const auto read = [&](const std::string& text) {
     erl2d::write_file_atomically(path, text);
-    return input_error([&] { report::read_manifest(path); });
+    return input_error([&] { erl2d::runfolder::read_manifest(path); });
   };
   const std::string good = R"({"method": "rl-only", "trial": 12, "seed": "ABCDEF0123456789", "generations": 50,
     "population": 10, "complete": false, "flags": "a \"quoted\" \\ flag \u00e9", "build": {"x": [1, "}"]}})";
   CHECK(read(good).empty());
-  const report::Manifest m = report::read_manifest(path);
+  const erl2d::runfolder::Manifest m = erl2d::runfolder::read_manifest(path);
   CHECK(m.method == "rl-only");
   CHECK(m.trial == 12);
   CHECK(m.planned_generations == 50);

@@ -1,4 +1,4 @@
-#include "report/manifest.h"
+#include "runfolder/manifest.h"
 
 #include <fmt/format.h>
 
@@ -8,9 +8,9 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json.h"
-#include "report/hex16.h"
+#include "runfolder/csv_cell.h"
 
-namespace erl2d::report {
+namespace erl2d::runfolder {
 namespace {
 
 // A manifest is a few hundred bytes; anything near this is not a manifest.
@@ -53,6 +53,16 @@ bool valid_method(const std::string& m) {
 
 }  // namespace
 
+std::string manifest_json(const Manifest& m) {
+  const Json j = {{"erl2d_version", m.erl2d_version}, {"git_commit", m.git_commit},
+                  {"compiler", m.compiler.value_or("")}, {"build_type", m.build_type}, {"flags", m.flags.value_or("")},
+                  {"box2d", m.box2d}, {"eigen", m.eigen}, {"sleef", m.sleef}, {"isa", m.isa},
+                  {"method", m.method}, {"trial", m.trial}, {"seed", m.seed}, {"config_hash", m.config_hash},
+                  {"generations", m.planned_generations}, {"population", m.population},
+                  {"generations_done", m.generations_done}, {"complete", m.complete}};
+  return json_text(j, {.expanded_levels = 1}) + "\n";
+}
+
 Manifest read_manifest(const std::string& path) {
   const JsonDocument d = parse_json(read_file(path, kMaxManifestBytes, "manifest"), path);
   if (!d.value.is_object())
@@ -77,9 +87,17 @@ Manifest read_manifest(const std::string& path) {
   m.config_hash = text("config_hash").value_or("");
   m.compiler = text("compiler");
   m.flags = text("flags");
+  m.erl2d_version = text("erl2d_version").value_or("");
+  m.git_commit = text("git_commit").value_or("");
+  m.build_type = text("build_type").value_or("");
+  m.box2d = text("box2d").value_or("");
+  m.eigen = text("eigen").value_or("");
+  m.sleef = text("sleef").value_or("");
+  m.isa = text("isa").value_or("");
+  if (const auto it = d.value.find("generations_done"); it != d.value.end()) m.generations_done = int_field(d, "generations_done", 0);
   for (const auto& part : {m.compiler, m.flags})
     if (part) m.build += (m.build.empty() ? "" : " ") + *part;
   return m;
 }
 
-}  // namespace erl2d::report
+}  // namespace erl2d::runfolder

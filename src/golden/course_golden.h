@@ -2,7 +2,9 @@
 // The course's golden trajectory (docs/course/assignment.md): a trial's generations.csv with its
 // floats also written in hex, and the comparison that `tools/grade` prints for a student.
 //
-// Kept in this one file so that the general `erl2d verify` (src/golden) can replace it later.
+// It is the [generations] section of the trial golden (trial_golden.h) for one trial, without
+// the trial column, in a layout of its own (below) because the course golden was published in
+// it: the same rows, cells and comparison as every trial golden.
 //
 // Golden file: two comment lines ("# ..."; the second is "# config_hash <16 hex digits>"), then
 //   generation,individual,parent,age,segments,motors,fitness,fitness_hex,last_return,
@@ -11,7 +13,7 @@
 // last_return the double (shortest decimal and hex).
 #include <string>
 
-namespace erl2d::report {
+namespace erl2d::golden {
 
 // The golden text of trial folder `dir` (its generations.csv and manifest.json); `note` becomes
 // the first comment line. InputError naming the file when either is missing or malformed.
@@ -26,4 +28,4 @@ struct GradeResult {
 // all the golden has). InputError when a file is missing or malformed.
 GradeResult grade_against_course_golden(const std::string& dir, const std::string& golden_path, int generations);
 
-}  // namespace erl2d::report
+}  // namespace erl2d::golden

@@ -1,0 +1,49 @@
+#include "runfolder/trial_files.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+
+namespace erl2d::runfolder {
+
+namespace fs = std::filesystem;
+
+std::string trial_folder_name(int k) { return fmt::format("trial_{:02}", k); }
+
+std::optional<int> trial_index_of(std::string_view name) {
+  constexpr std::string_view kPrefix = "trial_";
+  if (name.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
+  const std::string_view digits = name.substr(kPrefix.size());
+  int k = 0;
+  const auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+  if (digits.size() < 2 || ec != std::errc() || p != digits.data() + digits.size() || k < 0) return std::nullopt;
+  return k;
+}
+
+std::string morphology_file(std::uint64_t id) { return fmt::format("{}/ind_{:04}.xml", kMorphologiesFolder, id); }
+
+std::string best_body_file(int g) { return fmt::format("{}/gen_{:03}.xml", kBestFolder, g); }
+
+std::string history_snapshot_file(int g) { return fmt::format("{}/gen_{:03}.bin", kSnapshotHistoryFolder, g); }
+
+bool is_trial_folder(const std::string& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(dir) / kGenerationsFile, ec);
+}
+
+std::vector<std::string> trial_folders_in(const std::string& run_dir) {
+  std::vector<std::pair<int, std::string>> found;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(run_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::optional<int> k = trial_index_of(it->path().filename().string());
+    if (k && it->is_directory(ec)) found.emplace_back(*k, it->path().string());
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> out;
+  for (auto& [k, path] : found) out.push_back(std::move(path));
+  return out;
+}
+
+}  // namespace erl2d::runfolder

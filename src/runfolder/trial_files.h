@@ -1,0 +1,52 @@
+#pragma once
+// The names inside a run folder (docs/experiments.md):
+//
+//   RUN/trial_KK/                   one folder per trial, KK its index (two digits or more)
+//   trial_KK/config.toml            the resolved config
+//   trial_KK/manifest.json          build, seed, config hash, progress (manifest.h)
+//   trial_KK/generations.csv        GenerationRow per individual per generation
+//   trial_KK/episodes.csv           EpisodeRow per episode
+//   trial_KK/failures.csv           FailureRow per failed evaluation
+//   trial_KK/morphologies/ind_NNNN.xml  every individual's body, written when it is created
+//   trial_KK/best/gen_GGG.xml       the best body of each generation
+//   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state before generation GGG
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace erl2d::runfolder {
+
+inline constexpr const char* kConfigFile = "config.toml";
+inline constexpr const char* kManifestFile = "manifest.json";
+inline constexpr const char* kGenerationsFile = "generations.csv";
+inline constexpr const char* kEpisodesFile = "episodes.csv";
+inline constexpr const char* kFailuresFile = "failures.csv";
+inline constexpr const char* kMorphologiesFolder = "morphologies";
+inline constexpr const char* kBestFolder = "best";
+inline constexpr const char* kSnapshotHistoryFolder = "snapshots";
+
+// "trial_07": the folder of trial k in a run folder.
+std::string trial_folder_name(int k);
+
+// The trial index a folder name stands for ("trial_07" -> 7), nullopt for any other name.
+std::optional<int> trial_index_of(std::string_view folder_name);
+
+// "morphologies/ind_0012.xml": individual `id`'s body, relative to the trial folder.
+std::string morphology_file(std::uint64_t id);
+
+// "best/gen_004.xml": the best body of generation g.
+std::string best_body_file(int g);
+
+// "snapshots/gen_004.bin": the state at the start of generation g ([snapshots] keep = "all").
+std::string history_snapshot_file(int g);
+
+// True when `dir` holds a trial's generations.csv.
+bool is_trial_folder(const std::string& dir);
+
+// The trial folders directly inside `run_dir` (names trial_KK), in index order; empty when
+// there are none or run_dir is not a folder.
+std::vector<std::string> trial_folders_in(const std::string& run_dir);
+
+}  // namespace erl2d::runfolder
