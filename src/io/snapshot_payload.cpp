@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 
 #include "core/error.h"
 #include "io/snapshot_limits.h"
+#include "io/value_codec.h"
 #include "runfolder/csv_table.h"
 
 // Every serialised type is versioned from the first format on, so a later erl2d can read old
@@ -599,6 +601,105 @@ TrialSnapshot decode_payload(std::string_view payload, const std::string& source
   if (bytes.remaining() != 0)
     corrupt(fmt::format("the payload goes on for {} bytes after the snapshot's end", bytes.remaining()));
   return s;
+}
+
+}  // namespace erl2d::io
+
+// io/value_codec.h: the same archive and the same per-type functions, one value at a time.
+namespace erl2d::io {
+
+struct ValueWriter::Impl {
+  std::ostringstream out{std::ios::binary};
+  std::optional<OutArchive> ar;
+  Impl() { ar.emplace(out, OutArchive::Options::LittleEndian()); }
+};
+
+ValueWriter::ValueWriter() : impl_(std::make_unique<Impl>()) {}
+ValueWriter::~ValueWriter() = default;
+void ValueWriter::u64(std::uint64_t v) { (*impl_->ar)(v); }
+void ValueWriter::i64(std::int64_t v) { (*impl_->ar)(v); }
+void ValueWriter::i32(int v) { put_int(*impl_->ar, v); }
+void ValueWriter::boolean(bool v) { put_bool(*impl_->ar, v); }
+void ValueWriter::f32(float v) { (*impl_->ar)(v); }
+void ValueWriter::f64(double v) { (*impl_->ar)(v); }
+void ValueWriter::text(const std::string& v) { put_string(*impl_->ar, v); }
+void ValueWriter::morphology(const morph::Morphology& v) { (*impl_->ar)(v); }
+void ValueWriter::learner(const rl::LearnerState& v) { (*impl_->ar)(v); }
+void ValueWriter::individual(const evo::Individual& v) { (*impl_->ar)(v); }
+void ValueWriter::episode(const EpisodeDone& v) { (*impl_->ar)(v); }
+std::string ValueWriter::bytes() {
+  impl_->ar.reset();  // flushes
+  return std::move(impl_->out).str();
+}
+
+struct ValueReader::Impl {
+  std::string source;
+  ByteView bytes;
+  std::istream in;
+  std::optional<InArchive> ar;
+  LoadContext context;
+  Impl(std::string_view b, std::string s) : source(std::move(s)), bytes(b), in(&bytes) {
+    context.source = &source;
+    context.bytes = &bytes;
+  }
+};
+
+namespace {
+
+// Runs f with t_load pointing at this reader's context, cereal's errors as corrupt data.
+template <class F>
+auto reading(ValueReader::Impl& impl, F f) {
+  struct Scope {
+    LoadContext* previous;
+    ~Scope() { t_load = previous; }
+  } scope{t_load};
+  t_load = &impl.context;
+  try {
+    return f(*impl.ar);
+  } catch (const cereal::Exception& e) {
+    corrupt(fmt::format("the value ends early ({})", e.what()));
+  }
+}
+
+}  // namespace
+
+ValueReader::ValueReader(std::string_view bytes, std::string source)
+    : impl_(std::make_unique<Impl>(bytes, std::move(source))) {
+  if (bytes.empty() || bytes[0] != 1)
+    throw InputError(fmt::format("{}: corrupt value: it does not start with the little-endian portable-binary flag",
+                                 impl_->source));
+  impl_->ar.emplace(impl_->in);
+}
+ValueReader::~ValueReader() = default;
+
+std::uint64_t ValueReader::u64() { return reading(*impl_, [](InArchive& ar) { return get<std::uint64_t>(ar); }); }
+std::int64_t ValueReader::i64() { return reading(*impl_, [](InArchive& ar) { return get<std::int64_t>(ar); }); }
+int ValueReader::i32() { return reading(*impl_, [](InArchive& ar) { return get_int(ar); }); }
+bool ValueReader::boolean(const char* what) {
+  return reading(*impl_, [what](InArchive& ar) { return get_bool(ar, what); });
+}
+float ValueReader::f32() { return reading(*impl_, [](InArchive& ar) { return get<float>(ar); }); }
+double ValueReader::f64() { return reading(*impl_, [](InArchive& ar) { return get<double>(ar); }); }
+std::string ValueReader::text(const char* what) {
+  return reading(*impl_, [what](InArchive& ar) { return get_string(ar, what); });
+}
+morph::Morphology ValueReader::morphology() {
+  return reading(*impl_, [](InArchive& ar) { return get<morph::Morphology>(ar); });
+}
+rl::LearnerState ValueReader::learner() {
+  return reading(*impl_, [](InArchive& ar) { return get<rl::LearnerState>(ar); });
+}
+evo::Individual ValueReader::individual() {
+  return reading(*impl_, [](InArchive& ar) { return get<evo::Individual>(ar); });
+}
+EpisodeDone ValueReader::episode() { return reading(*impl_, [](InArchive& ar) { return get<EpisodeDone>(ar); }); }
+std::uint64_t ValueReader::count(const char* what, std::uint64_t min_bytes) {
+  return reading(*impl_, [&](InArchive& ar) { return get_count(ar, what, kMaxVectorCount, min_bytes); });
+}
+void ValueReader::finish() {
+  if (impl_->bytes.remaining() != 0)
+    throw InputError(fmt::format("{}: corrupt value: {} bytes left after the last value", impl_->source,
+                                 impl_->bytes.remaining()));
 }
 
 }  // namespace erl2d::io

@@ -1,0 +1,95 @@
+#include "exp/evaluation_codec.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "io/value_codec.h"
+
+namespace erl2d::exp {
+namespace {
+
+constexpr std::uint32_t kTaskVersion = 1;    // layout of a task's bytes; bump on any change
+constexpr std::uint32_t kResultVersion = 1;  // layout of a result's bytes
+constexpr std::uint64_t kMinEpisodeRecordBytes = 80;  // smaller than any encoded EpisodeRecord
+
+void check_version(io::ValueReader& r, std::uint32_t newest, const char* what, const std::string& source) {
+  const auto v = r.u64();
+  if (v == 0 || v > newest)
+    throw InputError(fmt::format("{}: {} of layout version {}, this build reads versions 1 to {}", source, what, v,
+                                 newest));
+}
+
+}  // namespace
+
+std::string encode_task(const EvaluationTask& task) {
+  io::ValueWriter w;
+  w.u64(kTaskVersion);
+  w.u64(task.trial_seed);
+  w.u64(task.individual);
+  w.morphology(task.morphology);
+  w.boolean(task.learner.has_value());
+  if (task.learner) w.learner(*task.learner);
+  w.i32(task.episodes);
+  return w.bytes();
+}
+
+EvaluationTask decode_task(std::string_view bytes, const std::string& source) {
+  io::ValueReader r(bytes, source);
+  check_version(r, kTaskVersion, "an evaluation task", source);
+  EvaluationTask t;
+  t.trial_seed = r.u64();
+  t.individual = r.u64();
+  t.morphology = r.morphology();
+  if (r.boolean("a task's has-learner flag")) t.learner = r.learner();
+  t.episodes = r.i32();
+  r.finish();
+  return t;
+}
+
+std::string encode_result(const EvaluationResult& result) {
+  io::ValueWriter w;
+  w.u64(kResultVersion);
+  const bool has_learner = result.learner.obs_dim > 0;  // unset when no episode ran or the last failed
+  w.boolean(has_learner);
+  if (has_learner) w.learner(result.learner);
+  w.u64(result.episodes.size());
+  for (const EpisodeRecord& e : result.episodes) {
+    w.u64(e.episode);
+    w.f64(e.episode_return);
+    w.f32(e.final_x);
+    w.u64(e.learner_hash);
+    const rl::UpdateStats& u = e.update;
+    for (double v : {u.policy_loss, u.value_loss, u.entropy, u.approx_kl, u.clip_fraction, u.grad_norm}) w.f64(v);
+    w.i32(u.minibatches);
+    w.text(u.fault);
+    w.text(e.failure);
+  }
+  w.boolean(result.failed);
+  return w.bytes();
+}
+
+EvaluationResult decode_result(std::string_view bytes, const std::string& source) {
+  io::ValueReader r(bytes, source);
+  check_version(r, kResultVersion, "an evaluation result", source);
+  EvaluationResult res;
+  if (r.boolean("a result's has-learner flag")) res.learner = r.learner();
+  const std::uint64_t n = r.count("a result's episode list", kMinEpisodeRecordBytes);
+  res.episodes.resize(static_cast<std::size_t>(n));
+  for (EpisodeRecord& e : res.episodes) {
+    e.episode = r.u64();
+    e.episode_return = r.f64();
+    e.final_x = r.f32();
+    e.learner_hash = r.u64();
+    rl::UpdateStats& u = e.update;
+    for (double* v : {&u.policy_loss, &u.value_loss, &u.entropy, &u.approx_kl, &u.clip_fraction, &u.grad_norm})
+      *v = r.f64();
+    u.minibatches = r.i32();
+    u.fault = r.text("an update's fault text");
+    e.failure = r.text("an episode's failure text");
+  }
+  res.failed = r.boolean("a result's failed flag");
+  r.finish();
+  return res;
+}
+
+}  // namespace erl2d::exp
