@@ -15,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/hash.h"
 #include "evo/registry.h"
+#include "exp/learner_registry.h"
 #include "io/snapshot_limits.h"
 
 namespace erl2d::exp {
@@ -183,6 +184,7 @@ Config parse_config(std::string_view text, const std::string& source) {
     // is made for a config that cannot run.
     evo::make_selection(c.experiment.selection);
     evo::make_mutation(c.experiment.mutation);
+    check_learner_name(c.experiment.learner);
     sim::validate(c.sim);
     env::validate(c.env);
     rl::validate(c.ppo);

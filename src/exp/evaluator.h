@@ -1,6 +1,7 @@
 #pragma once
 // One individual's evaluation assembled: its compiled body, the walker environment on it and
-// its PPO learner (fresh or continued), with the stream keys that determinism rests on. Every
+// its learner (experiment.learner's algorithm, exp/learner_registry.h; fresh or continued),
+// with the stream keys that determinism rests on. Every
 // place that runs PPO episodes on a body (a trial's evaluations, erl2d replay, erl2d train)
 // builds it here, so the keys are written once:
 //   - a fresh learner's streams: learner_seeds(seed, {individual});
@@ -8,13 +9,14 @@
 //     keyed by the learner's own episode count, so an episode is the same whether the
 //     individual's life ran in one process or across a resume.
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "env/walker_env.h"
 #include "exp/config.h"
 #include "exp/train_episode.h"
 #include "rl/learner_state.h"
-#include "rl/ppo_learner.h"
+#include "rl/learner.h"
 #include "sim/model.h"
 
 namespace erl2d::exp {
@@ -27,18 +29,18 @@ class Evaluator {
   Evaluator(const Evaluator&) = delete;  // env_ refers to model_
   Evaluator& operator=(const Evaluator&) = delete;
 
-  // One PPO episode (reset, 3000 steps with learning, the update); `observe` as StepObserver.
+  // One episode (reset, env.episode_steps steps with learning, the update); `observe` as StepObserver.
   EpisodeRecord run_episode(const StepObserver& observe = {});
 
   const sim::Model& model() const { return model_; }
   const env::WalkerEnv& env() const { return env_; }
-  const rl::PpoLearner& learner() const { return learner_; }
-  rl::LearnerState learner_state() const { return learner_.state(); }
+  const rl::Learner& learner() const { return *learner_; }
+  rl::LearnerState learner_state() const { return learner_->state(); }
 
  private:
   sim::Model model_;         // the body, compiled
   env::WalkerEnv env_;       // on model_
-  rl::PpoLearner learner_;   // the controller
+  std::unique_ptr<rl::Learner> learner_;  // the controller
   std::uint64_t seed_;       // the trial's (or train's) seed: keys every stream
   std::uint64_t individual_; // the individual's id: keys its streams
 };

@@ -32,6 +32,7 @@ struct ExperimentParams {
   std::string seeds = "../seeds/thesis.txt";                 // trial seeds, one per line, relative to the config file
   std::string selection = "afpo";         // selection operator by name (evo registry)
   std::string mutation = "add-remove-segment";  // mutation operator by name (evo registry)
+  std::string learner = "ppo";            // controller algorithm by name (exp/learner_registry.h)
   std::string base_dir;                   // folder of the config file: where relative paths start (not a key)
 
   std::string morphology_path() const;    // morphology resolved against base_dir
@@ -50,6 +51,7 @@ void visit_fields(P& p, V&& v) {
   v(FieldInfo{"seeds", "path"}, p.seeds);
   v(FieldInfo{"selection"}, p.selection);
   v(FieldInfo{"mutation"}, p.mutation);
+  v(FieldInfo{"learner", "", true}, p.learner);  // came after published configs: written when not "ppo"
 }
 
 // Throws InputError naming the config key of the first value out of range.

@@ -18,11 +18,11 @@ bool all_finite(std::span<const float> v) {
 
 }  // namespace
 
-EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng) {
+EpisodeRecord train_episode(rl::Learner& learner, env::WalkerEnv& env, Stream& reset_rng) {
   return train_episode(learner, env, reset_rng, StepObserver{});
 }
 
-EpisodeRecord train_episode(rl::PpoLearner& learner, env::WalkerEnv& env, Stream& reset_rng,
+EpisodeRecord train_episode(rl::Learner& learner, env::WalkerEnv& env, Stream& reset_rng,
                             const StepObserver& observe) {
   require_default_fp_env("PPO episode");
   EpisodeRecord rec;

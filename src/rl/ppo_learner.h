@@ -1,17 +1,13 @@
 #pragma once
-// PPO on one body: collects an episode step by step, then updates the policy (one update per
-// episode, docs/ppo.md's reference). The environment loop lives with the caller (exp), so
-// rl depends on nn and core only:
-//
-//   env.Reset(rng); learner.begin_episode();
-//   while (!done) { a = learner.act(env.observation()); r = env.Step(a); learner.record(r.reward); }
-//   stats = learner.end_episode(env.observation());
+// PPO on one body (rl/learner.h's interface, registered as "ppo"): collects an episode step by
+// step, then updates the policy (one update per episode, docs/ppo.md's reference).
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "nn/gaussian_policy.h"
+#include "rl/learner.h"
 #include "rl/learner_state.h"
 #include "rl/ppo_loss.h"
 #include "rl/ppo_params.h"
@@ -27,19 +23,7 @@ struct LearnerSeeds {
   Stream minibatch;  // minibatch permutations (Purpose::kMinibatch)
 };
 
-// What one update did (averages over its minibatches, in order).
-struct UpdateStats {
-  double policy_loss = 0;   // clipped surrogate loss
-  double value_loss = 0;    // 0.5 * mean squared error of the value
-  double entropy = 0;       // policy entropy
-  double approx_kl = 0;     // mean of (ratio - 1) - log ratio
-  double clip_fraction = 0; // fraction of samples whose ratio was clipped
-  double grad_norm = 0;     // global gradient norm before clipping
-  int minibatches = 0;      // gradient steps taken
-  std::string fault;        // non-empty: a NaN or infinity arose (what and where); the learner is then unusable
-};
-
-class PpoLearner {
+class PpoLearner final : public Learner {
  public:
   // A freshly initialised learner sized to the body (obs_dim, act_dim), for episodes of at
   // most `max_steps` steps.
@@ -47,25 +31,24 @@ class PpoLearner {
   // A learner continuing from a saved state.
   PpoLearner(const LearnerState& state, int max_steps, const PpoParams& params);
 
-  int obs_dim() const { return policy_.obs_dim(); }
-  int act_dim() const { return policy_.act_dim(); }
+  int obs_dim() const override { return policy_.obs_dim(); }
+  int act_dim() const override { return policy_.act_dim(); }
 
-  void begin_episode();
+  void begin_episode() override;
   // Normalises obs (updating the running statistics), samples the action (raw; the environment clips), records the step.
-  std::span<const float> act(std::span<const float> obs);
+  std::span<const float> act(std::span<const float> obs) override;
   // The reward of the last act()'s step (scaled and recorded).
-  void record(float reward);
+  void record(float reward) override;
   // Bootstraps from the observation after the last step (time-limit truncation), computes
   // GAE and runs the PPO update.
-  UpdateStats end_episode(std::span<const float> final_obs);
+  UpdateStats end_episode(std::span<const float> final_obs) override;
 
   // The deterministic action (the Gaussian mean) for evaluation and replays; no recording,
   // no normaliser update.
-  std::span<const float> act_deterministic(std::span<const float> obs);
+  std::span<const float> act_deterministic(std::span<const float> obs) override;
 
-  std::uint64_t episodes() const { return episodes_; }  // completed episodes (updates)
-  LearnerState state() const;
-  std::uint64_t hash() const { return hash_learner_state(state()); }
+  std::uint64_t episodes() const override { return episodes_; }  // completed episodes (updates)
+  LearnerState state() const override;
   const nn::GaussianPolicy& policy() const { return policy_; }
 
  private:

@@ -1,0 +1,28 @@
+#pragma once
+// Controllers by name: config key experiment.learner picks the algorithm every evaluation,
+// replay and `erl2d train` uses ("ppo", the thesis' PPO, is the only one today). Each
+// algorithm implements rl::Learner in its own files and has one line in learner_registry.cpp.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exp/config.h"
+#include "rl/learner.h"
+
+namespace erl2d::exp {
+
+// A learner for a body with these widths: continuing from `state`, or fresh with the streams
+// of (seed, individual) (exp/train_episode.h's learner_seeds). InputError naming
+// experiment.learner when config names no registered algorithm.
+std::unique_ptr<rl::Learner> make_learner(const Config& config, int obs_dim, int act_dim, std::uint64_t seed,
+                                          std::uint64_t individual, const std::optional<rl::LearnerState>& state);
+
+// The registered names, in registration order.
+std::vector<std::string> learner_names();
+
+// InputError naming experiment.learner and the known names unless `name` is registered.
+void check_learner_name(const std::string& name);
+
+}  // namespace erl2d::exp
