@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "exp/run_plan.h"
 #include "exp/seed_list.h"
 #include "golden/golden_set.h"
 #include "report/aggregate.h"
@@ -21,6 +23,62 @@
 namespace erl2d::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
+// The plan of a run folder (DIR/run.json), none for a trial folder or a run folder without one.
+std::optional<exp::RunPlan> run_folder_plan(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / "manifest.json", ec) || !exp::has_run_plan(dir)) return std::nullopt;
+  return exp::read_run_plan(dir);
+}
+
+std::string trial_dir(const std::string& dir, int trial) {
+  return (fs::path(dir) / fmt::format("trial_{:02}", trial)).string();
+}
+
+// Planned trials whose folder has a manifest, i.e. that have started.
+int planned_present(const exp::RunPlan& plan, const std::string& dir) {
+  std::error_code ec;
+  return static_cast<int>(std::count_if(plan.trials.begin(), plan.trials.end(), [&](const exp::PlannedTrial& t) {
+    return fs::exists(fs::path(trial_dir(dir, t.trial)) / "manifest.json", ec);
+  }));
+}
+
+// Trial indices as "0, 2, 5-7".
+std::string index_ranges(const std::vector<int>& v) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size();) {
+    std::size_t j = i;
+    while (j + 1 < v.size() && v[j + 1] == v[j] + 1) ++j;
+    out += fmt::format("{}{}", out.empty() ? "" : ", ", i == j ? fmt::format("{}", v[i]) : fmt::format("{}-{}", v[i], v[j]));
+    i = j + 1;
+  }
+  return out;
+}
+
+// "RUN: 12 of 20 planned trials present (9 complete); not started: 12-19", from the plan and
+// the trials read from RUN (trials[first..]).
+std::string planned_line(const exp::RunPlan& plan, const std::string& dir, const std::vector<report::TrialTable>& trials,
+                         std::size_t first) {
+  std::vector<int> missing;
+  int present = 0, complete = 0;
+  for (const exp::PlannedTrial& t : plan.trials) {
+    const auto it = std::find_if(trials.begin() + static_cast<std::ptrdiff_t>(first), trials.end(),
+                                 [&](const report::TrialTable& r) { return r.manifest.trial == t.trial; });
+    if (it == trials.end()) {
+      missing.push_back(t.trial);
+      continue;
+    }
+    ++present;
+    complete += it->manifest.complete ? 1 : 0;
+  }
+  std::string line = fmt::format("{}: {} of {} planned trials present ({} complete)", dir, present, plan.trials.size(),
+                                 complete);
+  if (!missing.empty())
+    line += fmt::format("; not started: {} (`erl2d resume {}` starts them)", index_ranges(missing), dir);
+  return line;
+}
+
 struct ReportArgs {
   std::vector<std::string> dirs;  // trial or run folders
   std::string out;                // output folder; empty = the first of dirs
@@ -28,12 +86,20 @@ struct ReportArgs {
 };
 
 int run_report(const ReportArgs& a) {
-  namespace fs = std::filesystem;
   std::vector<report::TrialTable> trials;
-  int sources = 0;  // trial folders and golden trials read
+  int sources = 0;                 // trial folders and golden trials read
+  std::vector<std::string> plans;  // for each run folder with a run.json: how many planned trials it holds
   for (const std::string& d : a.dirs) {
     if (golden::is_golden_set(d)) {
       for (report::TrialTable& t : golden::golden_trial_tables(d)) trials.push_back(std::move(t));
+    } else if (const std::optional<exp::RunPlan> plan = run_folder_plan(d)) {
+      if (planned_present(*plan, d) == 0)
+        throw InputError(fmt::format("{}: 0 of {} planned trials present ({} plans them; none has started): "
+                                     "`erl2d resume {}` starts them",
+                                     d, plan->trials.size(), exp::run_plan_path(d), d));
+      const std::size_t first = trials.size();
+      for (const std::string& f : report::find_trial_folders({d})) trials.push_back(report::read_trial(f));
+      plans.push_back(planned_line(*plan, d, trials, first));
     } else {
       for (const std::string& f : report::find_trial_folders({d})) trials.push_back(report::read_trial(f));
     }
@@ -66,6 +132,8 @@ int run_report(const ReportArgs& a) {
   fmt::print("{}", report::final_table_markdown(summary));
   if (!summary.comparisons.empty()) fmt::print("\n{}", report::comparison_table_markdown(summary));
   for (const std::string& n : summary.notes) fmt::print("note: {}\n", n);
+  // On the terminal only: report.md stays what the same trials give from a golden set.
+  for (const std::string& p : plans) fmt::print("{}\n", p);
   fmt::print("wrote {}, {}, {} ({} trials)\n", md, ret, fit, sources);
   return 0;
 }

@@ -1,4 +1,8 @@
-// erl2d resume DIR [--threads N] [--stop-after G] [--stop-after-episodes E]: continue trials from their newest good snapshot.
+// erl2d resume DIR [--threads N] [--stop-after G] [--stop-after-episodes E] [--stop-after-seconds S]:
+// continue a trial folder from its newest good snapshot, or every planned trial of a run folder
+// (DIR/run.json, exp/run_plan.h): those with a snapshot from it, those never started from
+// generation 0 with the seed the plan records, as `erl2d run` would have. Exit 75 when a stop
+// leaves one unfinished.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,44 +13,126 @@
 #include "cli/decimal_option.h"
 #include "cli/trial_runner.h"
 #include "core/error.h"
+#include "core/hash.h"
+#include "exp/config.h"
 #include "exp/evaluation.h"
+#include "exp/run_plan.h"
 #include "exp/trial.h"
 #include "io/snapshot_file.h"
 
 namespace erl2d::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ResumeArgs {
   std::string dir;
   int threads = 1;
+  const CLI::Option* threads_option = nullptr;  // given on the command line: the resume command repeats it
   StopOptions stop;
 };
 
-int run_resume(const ResumeArgs& a) {
-  namespace fs = std::filesystem;
-  // DIR is a trial folder, or a run folder whose trial_* folders are resumed in name order.
+// One trial to continue.
+struct Work {
+  int trial = 0;           // trial index
+  std::string dir;         // its folder
+  bool start = false;      // no snapshot yet: start it from generation 0
+  std::uint64_t seed = 0;  // with start: the planned seed
+};
+
+int trial_index(const std::string& dir) {
+  const std::string name = fs::path(dir).filename().string();
+  return name.rfind("trial_", 0) == 0 ? std::atoi(name.c_str() + 6) : 0;
+}
+
+// The trial_* subfolders of `dir` that hold a snapshot, in name order.
+std::vector<std::string> snapshot_folders(const std::string& dir) {
   std::vector<std::string> dirs;
-  if (io::has_snapshot(a.dir)) {
-    dirs.push_back(a.dir);
-  } else {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(a.dir, ec))
-      if (e.is_directory() && e.path().filename().string().rfind("trial_", 0) == 0 && io::has_snapshot(e.path().string()))
-        dirs.push_back(e.path().string());
-    if (ec) throw InputError(fmt::format("{}: cannot read the folder: {}", a.dir, ec.message()));
-    std::sort(dirs.begin(), dirs.end());
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory() && e.path().filename().string().rfind("trial_", 0) == 0 && io::has_snapshot(e.path().string()))
+      dirs.push_back(e.path().string());
+  if (ec) throw InputError(fmt::format("{}: cannot read the folder: {}", dir, ec.message()));
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+// Every planned trial of the run folder; trial folders with a snapshot that the plan does not
+// name are left alone, with a note.
+std::vector<Work> planned_work(const std::string& dir, const exp::RunPlan& plan) {
+  std::vector<Work> work;
+  for (const exp::PlannedTrial& t : plan.trials) {
+    const std::string trial_dir = (fs::path(dir) / fmt::format("trial_{:02}", t.trial)).string();
+    work.push_back({t.trial, trial_dir, !io::has_snapshot(trial_dir), t.seed});
   }
-  if (dirs.empty())
-    throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or trial_* folders with one)",
-                                 a.dir, io::kSnapshotFile));
+  for (const std::string& d : snapshot_folders(dir))
+    if (std::none_of(work.begin(), work.end(), [&](const Work& w) { return fs::path(w.dir) == fs::path(d); }))
+      fmt::print("note: {} holds a snapshot but is not a trial {} plans: left alone (resume it by its folder)\n", d,
+                 exp::run_plan_path(dir));
+  return work;
+}
+
+// The config that trials never started begin from: the planned file, unchanged since.
+exp::Config planned_config(const std::string& dir, const exp::RunPlan& plan, const std::vector<Work>& work) {
+  std::string never;  // the trials it is needed for, for messages
+  for (const Work& w : work)
+    if (w.start) never += fmt::format("{}{}", never.empty() ? "" : ", ", w.trial);
+  const std::string file = exp::run_plan_path(dir);
+  exp::Config config;
+  try {
+    config = exp::load_config(plan.config);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: trial(s) {} never started and start from the planned config, which cannot be "
+                                 "read: {}",
+                                 file, never, e.what()));
+  }
+  if (exp::config_hash(config) != plan.config_hash)
+    throw InputError(fmt::format("{}: trial(s) {} never started and start from {}, whose config hash is now {}, not "
+                                 "the planned {} (edited since `erl2d run`?); restore the file to continue the run "
+                                 "exactly",
+                                 file, never, plan.config, hex64(exp::config_hash(config)), hex64(plan.config_hash)));
+  return config;
+}
+
+int run_resume(const ResumeArgs& a) {
+  std::vector<Work> work;
+  exp::Config config;  // for the trials to start (only read when there are some)
+  if (io::has_snapshot(a.dir)) {  // one trial folder
+    work.push_back({trial_index(a.dir), a.dir});
+  } else if (exp::has_run_plan(a.dir)) {
+    const exp::RunPlan plan = exp::read_run_plan(a.dir);
+    work = planned_work(a.dir, plan);
+    if (std::any_of(work.begin(), work.end(), [](const Work& w) { return w.start; }))
+      config = planned_config(a.dir, plan, work);
+  } else {
+    for (const std::string& d : snapshot_folders(a.dir)) work.push_back({trial_index(d), d});
+    if (work.empty())
+      throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or {} or trial_* folders "
+                                   "with a snapshot in a run folder)",
+                                   a.dir, io::kSnapshotFile, exp::kRunPlanFile));
+    fmt::print("note: {} has no {} (a run folder of an erl2d before run plans): resuming its trial folders that hold a "
+               "snapshot; trials that never started are not known here\n",
+               a.dir, exp::kRunPlanFile);
+  }
   const exp::StopRule stop = stop_rule(a.stop);
   exp::ThreadDispatcher dispatcher(a.threads);
-  for (const std::string& dir : dirs) {
-    if (stop.requested->load()) break;
-    const std::string name = fs::path(dir).filename().string();
-    const int trial = name.rfind("trial_", 0) == 0 ? std::atoi(name.c_str() + 6) : 0;
-    resume_displayed(trial, dir, dispatcher, stop, a.threads);
+  int complete = 0;
+  for (const Work& w : work) {
+    if (stop.interrupted()) break;  // a signal or the deadline: the trials not reached stay as they are
+    exp::TrialSummary s;
+    if (w.start) {
+      fmt::print("trial {:2}: planned, not started yet: starting it from generation 0\n", w.trial);
+      s = run_displayed(w.trial, w.dir, [&](const exp::TrialProgressFn& show) {
+        return exp::run_trial(config, w.trial, w.seed, w.dir, dispatcher, show, stop);
+      });
+    } else {
+      s = resume_displayed(w.trial, w.dir, dispatcher, stop);
+    }
+    complete += s.complete ? 1 : 0;
   }
+  if (complete < static_cast<int>(work.size()))
+    throw_stopped(complete, static_cast<int>(work.size()),
+                  resume_command(a.dir, a.threads, a.threads_option->count() > 0));
   return 0;
 }
 
@@ -54,8 +140,12 @@ int run_resume(const ResumeArgs& a) {
 
 Run setup_resume(CLI::App& sub) {
   auto a = std::make_shared<ResumeArgs>();
-  sub.add_option("dir", a->dir, "A trial folder with snapshot.bin, or a run folder of trial_* folders")->required();
-  add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
+  sub.add_option("dir", a->dir,
+                 "A trial folder with snapshot.bin, or a run folder: every trial its run.json plans (those never "
+                 "started too), or without run.json its trial_* folders with a snapshot")
+      ->required();
+  a->threads_option =
+      add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
   add_stop_options(sub, a->stop);
   return [a] { return run_resume(*a); };
 }

@@ -1,6 +1,10 @@
-// erl2d run CONFIG [--trials 0-19] [--threads N] [--parallel-trials K] [--out DIR] [--resume | --force] [--stop-after G] [--stop-after-episodes E]
+// erl2d run CONFIG [--trials 0-19] [--threads N] [--parallel-trials K] [--out DIR] [--resume | --force]
+//           [--stop-after G] [--stop-after-episodes E] [--stop-after-seconds S]
+// Records the planned trials in DIR/run.json (exp/run_plan.h) before any starts; exit 75 when a
+// stop leaves one of them unfinished.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli/commands.h"
@@ -9,6 +13,7 @@
 #include "core/error.h"
 #include "exp/config.h"
 #include "exp/evaluation.h"
+#include "exp/run_plan.h"
 #include "exp/seed_list.h"
 #include "exp/trial.h"
 #include "io/snapshot_file.h"
@@ -21,6 +26,7 @@ struct RunArgs {
   std::string trials = "0";
   std::string out;
   int threads = 1;
+  const CLI::Option* threads_option = nullptr;  // given on the command line: the resume command repeats it
   StopOptions stop;
   bool force = false;
   bool resume = false;
@@ -50,6 +56,8 @@ int run_run(const RunArgs& a) {
                                        "them and run again",
                                        dir));
   }
+  // The plan before --force deletes anything: it refuses a folder planned with another config.
+  exp::record_run_plan(out, exp::make_run_plan(config, a.config, trials, seeds), a.force);
   if (a.force)
     for (int t : trials) {
       std::error_code ec;
@@ -67,20 +75,25 @@ int run_run(const RunArgs& a) {
                                                                        static_cast<int>(trials.size()));
   if (parallel > 1)
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel, a.threads);
+  std::vector<char> complete(trials.size(), 0);  // per trial of this command: complete at its end
   run_concurrently(static_cast<int>(trials.size()), parallel, [&](int k) {
     const int t = trials[static_cast<std::size_t>(k)];
-    if (stop.requested->load()) return;
+    if (stop.interrupted()) return;  // a signal or the deadline: the trials not started stay so
     const std::string dir = trial_dir(t);
-    if (a.resume && io::has_snapshot(dir))
-      resume_displayed(t, dir, dispatcher, stop, a.threads, parallel == 1);
-    else
-      run_displayed(
-          t, dir, a.threads,
-          [&](const exp::TrialProgressFn& show) {
-            return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
-          },
-          parallel == 1);
+    const exp::TrialSummary s =
+        a.resume && io::has_snapshot(dir)
+            ? resume_displayed(t, dir, dispatcher, stop, parallel == 1)
+            : run_displayed(
+                  t, dir,
+                  [&](const exp::TrialProgressFn& show) {
+                    return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
+                  },
+                  parallel == 1);
+    complete[static_cast<std::size_t>(k)] = s.complete;
   });
+  const int done = static_cast<int>(std::count(complete.begin(), complete.end(), 1));
+  if (done < static_cast<int>(trials.size()))
+    throw_stopped(done, static_cast<int>(trials.size()), resume_command(out, a.threads, a.threads_option->count() > 0));
   return 0;
 }
 
@@ -91,10 +104,13 @@ Run setup_run(CLI::App& sub) {
   sub.add_option("config", a->config, "Experiment config (TOML), e.g. configs/smoke.toml")->required();
   sub.add_option("--trials", a->trials,
                  "Trials to run: 3, 0-19, 0,2,5-7 (trial k uses the k-th seed of the seed list, from 0)");
-  add_decimal_option(sub, "--threads", a->threads, "Worker threads evaluating individuals; never changes results", 1,
-                     1024);
-  sub.add_option("--out", a->out, "Run folder (default runs/<config name>); trial k goes to trial_KK/");
-  sub.add_flag("--force", a->force, "Delete the chosen trials' folders if they hold results, then run");
+  a->threads_option = add_decimal_option(sub, "--threads", a->threads,
+                                         "Worker threads evaluating individuals; never changes results", 1, 1024);
+  sub.add_option("--out", a->out,
+                 "Run folder (default runs/<config name>); trial k goes to trial_KK/, the planned trials to run.json");
+  sub.add_flag("--force", a->force,
+               "Delete the chosen trials' folders if they hold results, then run (a run folder planned with another "
+               "config is planned anew)");
   sub.add_flag("--resume", a->resume, "Continue trials whose folders hold a snapshot; start the others");
   add_decimal_option(sub, "--parallel-trials", a->parallel_trials,
                      "Trials run at the same time, sharing the worker threads (default: 1 when the threads divide the "

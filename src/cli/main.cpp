@@ -1,11 +1,14 @@
 // erl2d: the command-line entry point. The only place that turns errors into exit codes:
-// 0 success, 2 bad input or usage, 1 runtime failure.
+// 0 success, 2 bad input or usage, 1 runtime failure, 75 stopped before the end with the
+// snapshots written (EX_TEMPFAIL of sysexits.h: a scheduler requeues on it; `erl2d resume`
+// continues).
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <exception>
 
 #include "cli/commands.h"
+#include "cli/stopped.h"
 #include "core/build_info.h"
 #include "core/error.h"
 #include "nn/isa.h"
@@ -37,8 +40,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help or the usage error
     return code == 0 ? 0 : 2;
   }
+  constexpr int kStoppedResumable = 75;  // EX_TEMPFAIL
   try {
     return run ? run() : 2;
+  } catch (const erl2d::cli::Stopped& e) {
+    std::fflush(stdout);  // the trials' summaries first
+    std::fprintf(stderr, "erl2d: stopped: %s\n", e.what());
+    return kStoppedResumable;
   } catch (const erl2d::InputError& e) {
     std::fprintf(stderr, "erl2d: error: %s\n", e.what());
     return 2;

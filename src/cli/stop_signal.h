@@ -1,6 +1,7 @@
 #pragma once
 // SIGINT and SIGTERM ask a run to stop: every individual being evaluated finishes its current
-// episode, the snapshot is written, the command says how to resume and exits 0. A second signal ends the process at once.
+// episode, the snapshots are written, trials not started yet stay so, the command prints how to
+// resume the whole run and exits 75 (cli/stopped.h). A second signal ends the process at once.
 #include <atomic>
 
 namespace erl2d::cli {

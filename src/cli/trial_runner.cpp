@@ -2,11 +2,14 @@
 
 #include "cli/decimal_option.h"
 #include "cli/stop_signal.h"
+#include "cli/stopped.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <atomic>
 #include <exception>
 #include <thread>
@@ -48,8 +51,7 @@ void ProgressDisplay::end_line() {
   if (tty_) fmt::print("\n");
 }
 
-void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds,
-                         int threads) {
+void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds) {
   if (s.ran > 0)
     fmt::print("trial {:2}: {} generation(s) in {:.1f} s; generation {} best fitness {:.3f} m, its last-episode "
                "return {:.1f}, {} segments -> {}\n",
@@ -60,17 +62,14 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
   if (s.complete)
     fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
   else if (s.stopped && s.episodes_in_generation > 0)
-    fmt::print("trial {:2}: stopped inside generation {} ({} of its episodes done) with its snapshot written; "
-               "resume with:\n  erl2d resume {} --threads {}\n",
-               trial, s.generations + 1, s.episodes_in_generation, dir, threads);
+    fmt::print("trial {:2}: stopped inside generation {} ({} of its episodes done) with its snapshot written\n",
+               trial, s.generations + 1, s.episodes_in_generation);
   else if (s.stopped)
-    fmt::print("trial {:2}: stopped after generation {} with its snapshot written; resume with:\n"
-               "  erl2d resume {} --threads {}\n",
-               trial, s.generations, dir, threads);
+    fmt::print("trial {:2}: stopped after generation {} with its snapshot written\n", trial, s.generations);
   std::fflush(stdout);
 }
 
-exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
+exp::TrialSummary run_displayed(int trial, const std::string& dir,
                                 const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
                                 bool in_place) {
   ProgressDisplay display(in_place);
@@ -78,15 +77,14 @@ exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
   const auto t0 = std::chrono::steady_clock::now();
   const exp::TrialSummary s = body([&](const exp::TrialProgress& p) { display.update(p); });
   display.end_line();
-  print_trial_summary(trial, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                      threads);
+  print_trial_summary(trial, dir, s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return s;
 }
 
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, int threads, bool in_place) {
+                                   const exp::StopRule& stop, bool in_place) {
   return run_displayed(
-      trial, dir, threads,
+      trial, dir,
       [&](const exp::TrialProgressFn& show) {
         std::string warning;
         const exp::TrialSummary s = exp::resume_trial(dir, dispatcher, show, stop, warning);
@@ -94,6 +92,22 @@ exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::Evalu
         return s;
       },
       in_place);
+}
+
+std::string resume_command(const std::string& dir, int threads, bool threads_given) {
+  const bool plain = !dir.empty() && std::all_of(dir.begin(), dir.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+,:=@%").find(c) != std::string_view::npos;
+  });
+  std::string quoted = "'";  // for the shell: a quote inside becomes '\''
+  for (char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  quoted += "'";
+  return fmt::format("erl2d resume {}{}", plain ? dir : quoted, threads_given ? fmt::format(" --threads {}", threads) : "");
+}
+
+void throw_stopped(int complete, int total, const std::string& command) {
+  throw Stopped(fmt::format("{} of {} trial(s) complete, the others resumable from their snapshots (or not started "
+                            "yet); continue the whole run with:\n  {}",
+                            complete, total, command));
 }
 
 int default_parallel_trials(int threads, int population, int trials) {
@@ -127,16 +141,23 @@ void run_concurrently(int count, int parallel, const std::function<void(int)>& j
 
 void add_stop_options(CLI::App& sub, StopOptions& stop) {
   add_decimal_option(sub, "--stop-after", stop.generations,
-                     "Stop each trial after this many generations of this invocation, snapshot written (0 = run on)",
+                     "Stop each trial after this many generations of this invocation, snapshot written; exit 75 "
+                     "unless every trial is then complete (0 = run on)",
                      0, 1000000);
   add_decimal_option(sub, "--stop-after-episodes", stop.episodes,
-                     "Stop once this many episodes of this invocation are done, inside a generation if need be, "
-                     "snapshot written (0 = run on)",
+                     "Stop each trial once this many of its episodes of this invocation are done, inside a generation "
+                     "if need be, snapshot written; exit 75 unless every trial is then complete (0 = run on)",
                      0, 1000000000);
+  add_decimal_option(sub, "--stop-after-seconds", stop.seconds,
+                     "Stop every trial at the first episode boundary after this many seconds of this invocation, "
+                     "snapshots written, exit 75 (time-limited jobs: leave time for the longest episode; 0 = run on)",
+                     0, 100000000);
 }
 
 exp::StopRule stop_rule(const StopOptions& stop) {
-  return exp::StopRule{&install_stop_signal_handlers(), stop.generations, static_cast<std::size_t>(stop.episodes)};
+  exp::StopRule rule{&install_stop_signal_handlers(), stop.generations, static_cast<std::size_t>(stop.episodes)};
+  if (stop.seconds > 0) rule.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(stop.seconds);
+  return rule;
 }
 
 }  // namespace erl2d::cli

@@ -28,19 +28,27 @@ class ProgressDisplay {
   std::chrono::steady_clock::time_point start_;
 };
 
-// Prints what a trial did, and how to resume it when it stopped early.
-void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds,
-                         int threads);
+// Prints what a trial did, and where it stopped when it stopped early (the command that
+// resumes is the caller's: it resumes the whole run, not one trial).
+void print_trial_summary(int trial, const std::string& dir, const exp::TrialSummary& s, double seconds);
 
 // Runs one trial through `body` (a run_trial or resume_trial call given the progress callback)
 // with a progress line, then prints its summary.
-exp::TrialSummary run_displayed(int trial, const std::string& dir, int threads,
+exp::TrialSummary run_displayed(int trial, const std::string& dir,
                                 const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
                                 bool in_place = true);
 
 // resume_trial on `dir` through run_displayed, printing the snapshot warning if there is one.
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, int threads, bool in_place = true);
+                                   const exp::StopRule& stop, bool in_place = true);
+
+// `erl2d resume DIR`, with `--threads N` when the user gave --threads: the command a stopped
+// run or resume prints (DIR quoted for the shell when it needs to be).
+std::string resume_command(const std::string& dir, int threads, bool threads_given);
+
+// The cli::Stopped that run and resume throw when `complete` of their `total` trials are
+// complete and the others stopped or were never reached.
+[[noreturn]] void throw_stopped(int complete, int total, const std::string& command);
 
 // How many trials `run` runs at once by default: 1 when `threads` divides the population (every
 // worker is busy to the end of each generation), else enough that the waiting tasks of other
@@ -51,13 +59,15 @@ int default_parallel_trials(int threads, int population, int trials);
 // trials share one dispatcher's workers; the first exception (by k) is rethrown after all end.
 void run_concurrently(int count, int parallel, const std::function<void(int)>& job);
 
-// The --stop-after and --stop-after-episodes options that run and resume share.
+// The --stop-after, --stop-after-episodes and --stop-after-seconds options that run and resume share.
 struct StopOptions {
   int generations = 0;  // --stop-after G: stop each trial after G generations of this invocation
   int episodes = 0;     // --stop-after-episodes E: stop inside a generation once E episodes are done
+  int seconds = 0;      // --stop-after-seconds S: stop every trial at the first episode boundary after S s
 };
 void add_stop_options(CLI::App& sub, StopOptions& stop);
-// The StopRule for those options and the SIGINT/SIGTERM handlers (installed here).
+// The StopRule for those options (the deadline counts from this call) and the SIGINT/SIGTERM
+// handlers (installed here).
 exp::StopRule stop_rule(const StopOptions& stop);
 
 }  // namespace erl2d::cli

@@ -146,7 +146,7 @@ class GenerationLoop {
   std::string path(const std::string& rel) const { return (fs::path(dir_) / rel).string(); }
 
   bool stop_requested() const {
-    return (stop_.requested && stop_.requested->load()) ||
+    return stop_.interrupted() ||
            (stop_.after_generations > 0 && summary_.ran >= stop_.after_generations) ||
            (stop_.after_episodes > 0 && episodes_this_call_.load() >= stop_.after_episodes);
   }

@@ -16,6 +16,7 @@
 // so far), so an interrupted trial resumes from its last snapshot with the same bits as a run
 // that was never stopped.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -41,7 +42,7 @@ struct TrialSummary {
   int generations = 0;           // generations completed (in all invocations)
   int ran = 0;                   // generations run by this call
   bool complete = false;         // every planned generation is done
-  bool stopped = false;          // stopped early (a stop request or stop_after) after a snapshot
+  bool stopped = false;          // stopped early (a stop request, the deadline or stop_after) after a snapshot
   std::size_t episodes_in_generation = 0;  // stopped inside a generation: its episodes finished so far
   int failed = 0;                // evaluations of this call that failed (NaN or infinity; failures.csv)
   double best_fitness = 0;       // best fitness of the last generation, m
@@ -50,11 +51,19 @@ struct TrialSummary {
 };
 
 // When to stop early, always with a snapshot on disk: at the next episode boundary of every
-// individual being evaluated (requested, after_episodes) or after a generation.
+// individual being evaluated (requested, deadline, after_episodes) or after a generation.
 struct StopRule {
   const std::atomic<bool>* requested = nullptr;  // set by a signal handler (SIGINT, SIGTERM)
   int after_generations = 0;                     // > 0: stop after this many generations of this call
   std::size_t after_episodes = 0;                // > 0: stop once this many episodes of this call are done
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();  // time-limited jobs
+
+  // A signal or the deadline: they stop every trial of a command (those not started stay so),
+  // where after_generations and after_episodes count per trial.
+  bool interrupted() const {
+    return (requested && requested->load()) ||
+           (deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= deadline);
+  }
 };
 
 // Runs trial `trial` (seed = seeds[trial]) into folder `dir` (created) from generation 0.

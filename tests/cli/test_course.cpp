@@ -50,7 +50,7 @@ TEST_CASE("replay recomputes an episode bit for bit from the snapshot; render dr
   const fs::path d = fresh_dir("replay");
   const auto run = run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after 2 --out " + d.string());
   INFO(run.output);
-  REQUIRE(run.code == 0);
+  REQUIRE(run.code == 75);  // two of three generations: stopped, resumable
   const fs::path trial = d / "trial_00";
   // snapshot.prev.bin is the start of generation 1: every individual of generation 1 replays.
   for (const char* who : {"", " --individual 1", " --individual 5"}) {

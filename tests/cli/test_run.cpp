@@ -63,8 +63,8 @@ TEST_CASE("a trial stopped after a snapshot and resumed on other threads equals 
   REQUIRE(run_cli("run configs/smoke.toml --trials 0-1 --threads 1 --out " + straight.string()).code == 0);
   const auto first = run_cli("run configs/smoke.toml --trials 0-1 --threads 1 --stop-after 1 --out " + stopped.string());
   INFO(first.output);
-  REQUIRE(first.code == 0);
-  CHECK(first.output.find("erl2d resume") != std::string::npos);
+  REQUIRE(first.code == 75);  // stopped before the end, resumable
+  CHECK(first.output.find("erl2d resume " + stopped.string() + " --threads 1\n") != std::string::npos);
   // run refuses a folder holding a snapshot unless told --resume or --force.
   const auto refused = run_cli("run configs/smoke.toml --trials 0 --out " + stopped.string());
   CHECK(refused.code == 2);
@@ -90,27 +90,28 @@ TEST_CASE("a trial stopped after a snapshot and resumed on other threads equals 
   fs::remove_all(stopped);
 }
 
-TEST_CASE("SIGINT finishes the current episodes, writes the snapshot, says how to resume and exits 0 at once",
+TEST_CASE("SIGINT finishes the current episodes, writes the snapshot, says how to resume and exits 75 at once",
           "[cli][run][signal]") {
   const fs::path dir = fresh_dir("sigint");
   // The time from the signal to the exit is measured in the shell: it must be a few seconds at
   // most (an episode of course.toml is 1500 steps, a tenth of a second).
   const std::string cmd = "sh -c '" ERL2D_CLI " run configs/course.toml --out " + dir.string() +
-                          " & pid=$!; sleep 2; kill -INT $pid; t0=$(date +%s%N); wait $pid; rc=$?; "
+                          " 2>&1 & pid=$!; sleep 2; kill -INT $pid; t0=$(date +%s%N); wait $pid; rc=$?; "
                           "echo exit=$rc ms=$(( ($(date +%s%N) - t0) / 1000000 ))'";
   const auto r = run_cli("", cmd + " #");
   INFO(r.output);
-  CHECK(r.output.find("exit=0") != std::string::npos);
+  CHECK(r.output.find("exit=75") != std::string::npos);
   const auto ms_at = r.output.find("ms=");
   REQUIRE(ms_at != std::string::npos);
   CHECK(std::stol(r.output.substr(ms_at + 3)) < 5000);
   CHECK((r.output.find("stopped inside generation") != std::string::npos ||
          r.output.find("stopped after generation") != std::string::npos));
-  CHECK(r.output.find("erl2d resume") != std::string::npos);
+  CHECK(r.output.find("erl2d resume " + dir.string() + "\n") != std::string::npos);  // the run, not one trial
   CHECK(fs::exists(dir / "trial_00" / "snapshot.bin"));
   const auto more = run_cli("resume " + (dir / "trial_00").string() + " --stop-after 1");
   INFO(more.output);
-  CHECK(more.code == 0);
+  CHECK(more.code == 75);  // 19 generations are left
+  CHECK(more.output.find("erl2d resume " + (dir / "trial_00").string() + "\n") != std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -122,15 +123,17 @@ TEST_CASE("trials stopped inside generations and resumed on other threads equal 
   const auto first =
       run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after-episodes 3 --out " + stopped.string());
   INFO(first.output);
-  REQUIRE(first.code == 0);
+  REQUIRE(first.code == 75);
   CHECK(first.output.find("stopped inside generation 1") != std::string::npos);
   const fs::path trial = stopped / "trial_00";
   const auto inspect = run_cli("inspect " + (trial / "snapshot.bin").string());
   CHECK(inspect.output.find("\"generation_in_progress\": {\"generation\": 0") != std::string::npos);
-  for (const char* args : {" --threads 3 --stop-after-episodes 7", " --threads 1 --stop-after-episodes 2", " --threads 2"}) {
+  // Exit 75 while a stop leaves the trial unfinished, 0 once it completes.
+  for (const auto& [args, code] : {std::pair{" --threads 3 --stop-after-episodes 7", 75},
+                                   std::pair{" --threads 1 --stop-after-episodes 2", 75}, std::pair{" --threads 2", 0}}) {
     const auto more = run_cli("resume " + trial.string() + args);
     INFO(args << "\n" << more.output);
-    REQUIRE(more.code == 0);
+    REQUIRE(more.code == code);
   }
   std::size_t files = 0;
   for (const auto& e : fs::recursive_directory_iterator(straight / "trial_00")) {

@@ -8,7 +8,10 @@ src=$1 erl2d=$2 work=$3
 command -v chromium >/dev/null || { echo "screenshot_test: chromium not installed; skipped"; exit 3; }
 rm -rf "$work" && mkdir -p "$work"
 cd "$src"
-"$erl2d" run configs/smoke.toml --trials 0 --threads 2 --stop-after 2 --out "$work/run" >/dev/null
+# Two of the three generations: the run stops on purpose, exit 75 (stopped, resumable).
+rc=0
+"$erl2d" run configs/smoke.toml --trials 0 --threads 2 --stop-after 2 --out "$work/run" >/dev/null 2>&1 || rc=$?
+[ $rc -eq 75 ] || { echo "screenshot_test: erl2d run --stop-after 2 exited $rc, expected 75"; exit 1; }
 "$erl2d" render "$work/run" --generation 1 -o "$work/sheet.svg"
 "$erl2d" replay "$work/run" --generation 1 -o "$work/episode.svg"
 tools/screenshot "$work/sheet.svg" "$work/sheet.png"

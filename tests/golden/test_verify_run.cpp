@@ -126,7 +126,7 @@ TEST_CASE("verify refuses bad input with exit 2 naming the file and line", "[gol
   CHECK(r.output.find(": wrong columns in [generations]") != std::string::npos);
   // A run folder whose trial has a truncated episodes.csv.
   const auto run = run_cli("run configs/smoke.toml --trials 0 --out " + (dir / "run").string() + " --stop-after 1");
-  REQUIRE(run.code == 0);
+  REQUIRE(run.code == 75);  // stopped after one of three generations
   spit(dir / "run" / "trial_00" / "episodes.csv", "generation,individual,episode,final_x,episode_return\n");
   r = run_cli("verify " + (dir / "run").string() + " --golden " + kGoldenErl);
   CHECK(r.code == 2);
@@ -140,7 +140,7 @@ TEST_CASE("an unfinished run diverges where it ends", "[golden][trials]") {
   const fs::path dir = fresh_dir("short");
   const auto run = run_cli("run configs/smoke.toml --trials 0-1 --stop-after 1 --out " + dir.string());
   INFO(run.output);
-  REQUIRE(run.code == 0);
+  REQUIRE(run.code == 75);  // stopped after one of three generations
   const auto v = run_cli("verify " + dir.string() + " --golden " + kGoldenErl);
   INFO(v.output);
   CHECK(v.code == 1);

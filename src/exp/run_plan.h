@@ -1,0 +1,57 @@
+#pragma once
+// The run folder's plan, RUN_DIR/run.json: which config and which trials (with their seeds) a
+// run is made of. `erl2d run` writes it before its trials start, so that `erl2d resume RUN_DIR`
+// can continue every unfinished planned trial, those never started included (a scheduler may
+// stop a job before it reaches them), and `erl2d report` can say how many are present.
+//
+//   {"format": "erl2d run plan", "version": 1, "erl2d_version": "...",
+//    "config": "/abs/configs/course.toml", "config_hash": "16 hex digits",
+//    "method": "erl", "generations": 20,
+//    "trials": [{"trial": 0, "seed": "16 hex digits"}, ...]}
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "exp/config.h"
+
+namespace erl2d::exp {
+
+inline constexpr const char* kRunPlanFile = "run.json";
+
+struct PlannedTrial {
+  int trial = 0;           // index into the config's seed list
+  std::uint64_t seed = 0;  // that seed, as `erl2d run` read it
+};
+
+struct RunPlan {
+  std::string config;                // absolute path of the config file: resume starts unstarted trials from it
+  std::uint64_t config_hash = 0;     // its config_hash: a config edited since is refused
+  std::string method;                // for people: the config's experiment.method
+  int generations = 0;               // for people: the config's experiment.generations
+  std::vector<PlannedTrial> trials;  // ascending trial index, each once
+};
+
+// RUN_DIR/run.json.
+std::string run_plan_path(const std::string& run_dir);
+bool has_run_plan(const std::string& run_dir);
+
+// Reads and checks RUN_DIR/run.json (size-capped); InputError "FILE:LINE: ..." naming the key
+// that is missing or wrong, a repeated trial, a newer format version, or malformed JSON.
+RunPlan read_run_plan(const std::string& run_dir);
+// The text of run.json (parse_run_plan(run_plan_text(p)) == p).
+std::string run_plan_text(const RunPlan& plan);
+RunPlan parse_run_plan(const std::string& text, const std::string& file);
+
+// The plan of `erl2d run CONFIG --trials ...` for `trials` (seeds[t] each), config the
+// absolute path of the file `config` was loaded from.
+RunPlan make_run_plan(const Config& config, const std::string& config_file, const std::vector<int>& trials,
+                      const std::vector<std::uint64_t>& seeds);
+
+// Records `plan` in RUN_DIR/run.json (created with the folder when absent): an existing plan
+// of the same config gains the new trials (runs of other trials into one folder add up); one of
+// another config is an InputError naming both, unless `replace` (run --force) replaces it.
+// Holds an exclusive lock on the folder while it reads and writes, so concurrent runs into
+// one folder (a job array) never lose each other's trials. Returns the plan written.
+RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool replace);
+
+}  // namespace erl2d::exp
