@@ -40,7 +40,7 @@ int require_same_trials(const fs::path& straight, const fs::path& other, int tri
 
 }  // namespace
 
-TEST_CASE("SIGTERM stops a three-trial run with exit 75; resume RUN_DIR completes all three byte-identical",
+TEST_CASE("SIGTERM stops a three-trial run with exit 75 and resume RUN_DIR completes all three byte-identical",
           "[cli][stops][signal][determinism]") {
   const fs::path straight = fresh_dir("stops_straight"), stopped = fresh_dir("stops_sigterm");
   const auto s = run_cli("run configs/smoke.toml --trials 0-2 --out " + straight.string());
@@ -74,7 +74,7 @@ TEST_CASE("SIGTERM stops a three-trial run with exit 75; resume RUN_DIR complete
   fs::remove_all(stopped);
 }
 
-TEST_CASE("resume RUN_DIR starts planned trials that never started, as run would; stops exit 75",
+TEST_CASE("resume RUN_DIR starts planned trials that never started as run would and stops exit 75",
           "[cli][stops][resume][determinism]") {
   const fs::path straight = fresh_dir("stops_never_straight"), run = fresh_dir("stops_never");
   REQUIRE(run_cli("run configs/smoke.toml --trials 0-2 --out " + straight.string()).code == 0);
@@ -112,7 +112,7 @@ TEST_CASE("resume RUN_DIR starts planned trials that never started, as run would
   fs::remove_all(run);
 }
 
-TEST_CASE("--stop-after-seconds stops every trial at an episode boundary with exit 75", "[cli][stops]") {
+TEST_CASE("a deadline from --stop-after-seconds stops every trial at an episode boundary with exit 75", "[cli][stops]") {
   const fs::path dir = fresh_dir("stops_deadline");
   // course.toml: 20 generations of 50 episodes of 1500 steps, far more than a second.
   const auto r = run_cli("run configs/course.toml --trials 0-1 --stop-after-seconds 1 --threads 2 --out " + dir.string());
@@ -130,7 +130,7 @@ TEST_CASE("--stop-after-seconds stops every trial at an episode boundary with ex
   fs::remove_all(dir);
 }
 
-TEST_CASE("report says how many planned trials are present; bad run.json files are refused naming them",
+TEST_CASE("report says how many planned trials are present and bad run.json files are refused naming them",
           "[cli][stops][report]") {
   const fs::path tmp = fresh_dir("stops_report");
   fs::copy(fs::path(ERL2D_SOURCE_DIR) / "tests/data/report/run_erl", tmp / "run", fs::copy_options::recursive);
