@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <thread>
 
@@ -121,4 +122,19 @@ TEST_CASE("ThreadDispatcher: results by task index on any thread count, concurre
   const auto paused = four.evaluate_all(tasks, config, {}, &pause);
   REQUIRE(paused.size() == tasks.size());
   for (const auto& r : paused) CHECK(r.episodes.empty());
+}
+
+TEST_CASE("StopRule::interrupted: a request or a deadline passed", "[exp][trial]") {
+  std::atomic<bool> flag{false};
+  exp::StopRule r;
+  CHECK_FALSE(r.interrupted());
+  r.requested = &flag;
+  CHECK_FALSE(r.interrupted());
+  r.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  CHECK_FALSE(r.interrupted());
+  flag = true;
+  CHECK(r.interrupted());
+  flag = false;
+  r.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  CHECK(r.interrupted());
 }
