@@ -54,6 +54,10 @@ void check_learner_name(const std::string& name) {
 
 std::unique_ptr<rl::Learner> make_learner(const Config& config, int obs_dim, int act_dim, std::uint64_t seed,
                                           std::uint64_t individual, const std::optional<rl::LearnerState>& state) {
+  if (state && state->algorithm != config.experiment.learner)
+    throw InputError(fmt::format("a learner state made by learner '{}' cannot continue as experiment.learner '{}' "
+                                 "(the config of a run cannot change its algorithm)",
+                                 state->algorithm, config.experiment.learner));
   for (const Entry& e : kLearners)
     if (config.experiment.learner == e.name) return e.make({config, obs_dim, act_dim, seed, individual, state});
   check_learner_name(config.experiment.learner);  // throws

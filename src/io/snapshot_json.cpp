@@ -24,7 +24,8 @@ std::size_t parameter_count(const nn::PolicyParams& p) {
 }
 
 Json learner_json(const rl::LearnerState& l) {
-  return {{"hash", hex64(rl::hash_learner_state(l))},
+  return {{"algorithm", l.algorithm},
+          {"hash", hex64(rl::hash_learner_state(l))},
           {"episodes", l.episodes},
           {"obs_dim", l.obs_dim},
           {"act_dim", l.act_dim},

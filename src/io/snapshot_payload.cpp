@@ -33,7 +33,7 @@ CEREAL_CLASS_VERSION(erl2d::nn::Linear<float>, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::MlpParams<float>, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::PolicyParams, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::AdamState<erl2d::nn::PolicyParams>, 1)
-CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, 1)
+CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, erl2d::io::kLearnerStateClassVersion)
 CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 1)
 CEREAL_CLASS_VERSION(erl2d::runfolder::GenerationRow, erl2d::runfolder::kGenerationRowVersion)
 CEREAL_CLASS_VERSION(erl2d::runfolder::EpisodeRow, erl2d::runfolder::kEpisodeRowVersion)
@@ -470,13 +470,15 @@ void save(OutArchive& ar, const erl2d::rl::LearnerState& s, std::uint32_t) {
   io::put_int(ar, s.act_dim);
   ar(s.policy, s.adam, s.obs_stats, s.return_stats, s.discounted_return, s.action_stream, s.minibatch_stream,
      s.episodes);
+  io::put_string(ar, s.algorithm);  // version 2 on
 }
 void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
-  io::check_version(version, "LearnerState");
+  io::check_version(version, "LearnerState", io::kLearnerStateClassVersion);
   s.obs_dim = io::get_int(ar);
   s.act_dim = io::get_int(ar);
   ar(s.policy, s.adam, s.obs_stats, s.return_stats, s.discounted_return, s.action_stream, s.minibatch_stream,
      s.episodes);
+  s.algorithm = version >= 2 ? io::get_string(ar, "a learner's algorithm") : "ppo";  // version 1: PPO was the only one
   io::check_learner(s);
 }
 

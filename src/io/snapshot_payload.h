@@ -18,6 +18,8 @@ inline constexpr std::uint32_t kPayloadClassVersion = 1;
 // text, so the output format is no longer part of the checkpoint format. Versions 1 and 2 are
 // still read: their CSV text is parsed into rows (the rows write back to the same text).
 inline constexpr std::uint32_t kTrialSnapshotClassVersion = 3;
+// LearnerState's version: 2 added the algorithm's name (version 1 states are PPO's).
+inline constexpr std::uint32_t kLearnerStateClassVersion = 2;
 
 // The payload bytes; the same snapshot always gives the same bytes. std::invalid_argument when
 // the learners are not in strictly ascending id order (a snapshot must have one order only).

@@ -36,7 +36,7 @@ bool same_bits(const nn::PolicyParams& a, const nn::PolicyParams& b) {
 }  // namespace
 
 bool operator==(const LearnerState& a, const LearnerState& b) {
-  return a.obs_dim == b.obs_dim && a.act_dim == b.act_dim && same_bits(a.policy, b.policy) &&
+  return a.algorithm == b.algorithm && a.obs_dim == b.obs_dim && a.act_dim == b.act_dim && same_bits(a.policy, b.policy) &&
          same_bits(a.adam.m, b.adam.m) && same_bits(a.adam.v, b.adam.v) && a.adam.step == b.adam.step &&
          a.adam.beta1_power == b.adam.beta1_power && a.adam.beta2_power == b.adam.beta2_power &&
          a.obs_stats == b.obs_stats && a.return_stats == b.return_stats &&

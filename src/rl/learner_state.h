@@ -1,7 +1,10 @@
 #pragma once
 // The complete state of one individual's learner: everything the next episode reads. A plain
-// value type (== compares every bit of it) that snapshots serialise member by member.
+// value type (== compares every bit of it) that snapshots serialise member by member, tagged
+// with the algorithm that made it. Its parts (a Gaussian MLP policy and critic, Adam, the
+// normalisers, two streams) are PPO's; an algorithm whose state has other parts extends it.
 #include <cstdint>
+#include <string>
 
 #include "core/rng.h"
 #include "nn/adam.h"
@@ -11,6 +14,8 @@
 namespace erl2d::rl {
 
 struct LearnerState {
+  std::string algorithm = "ppo";             // the learner that made it, by its registry name (exp/learner_registry.h);
+                                             // in no hash: the config, whose hash every result carries, names it
   int obs_dim = 0;                           // observation width the learner was made for
   int act_dim = 0;                           // action width
   nn::PolicyParams policy;                   // actor and critic weights and biases, log_std

@@ -1,5 +1,7 @@
 #include "rl/ppo_learner.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,6 +60,8 @@ PpoLearner::PpoLearner(int obs_dim, int act_dim, int max_steps, const PpoParams&
 PpoLearner::PpoLearner(const LearnerState& s, int max_steps, const PpoParams& params)
     : PpoLearner(s.obs_dim, s.act_dim, max_steps, params,
                  LearnerSeeds{Stream(0, Purpose::kPolicyInit), Stream(s.action_stream), Stream(s.minibatch_stream)}) {
+  if (s.algorithm != kAlgorithm)
+    throw std::invalid_argument("rl::PpoLearner: a state made by learner '" + s.algorithm + "', not ppo");
   policy_.params() = s.policy;
   adam_ = s.adam;
   obs_norm_.stats() = s.obs_stats;
@@ -68,6 +72,7 @@ PpoLearner::PpoLearner(const LearnerState& s, int max_steps, const PpoParams& pa
 
 LearnerState PpoLearner::state() const {
   LearnerState s;
+  s.algorithm = kAlgorithm;
   s.obs_dim = obs_dim();
   s.act_dim = act_dim();
   s.policy = policy_.params();

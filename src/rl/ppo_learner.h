@@ -25,6 +25,8 @@ struct LearnerSeeds {
 
 class PpoLearner final : public Learner {
  public:
+  static constexpr const char* kAlgorithm = "ppo";  // its registry name, in every state it writes
+
   // A freshly initialised learner sized to the body (obs_dim, act_dim), for episodes of at
   // most `max_steps` steps.
   PpoLearner(int obs_dim, int act_dim, int max_steps, const PpoParams& params, LearnerSeeds seeds);

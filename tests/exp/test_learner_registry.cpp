@@ -37,3 +37,19 @@ TEST_CASE("an unknown learner is refused naming the file, the key and the known 
                              Contains("known learners: ppo"));
   }
 }
+
+TEST_CASE("a learner state carries its algorithm, and only that algorithm continues it", "[exp][learner]") {
+  const exp::Config c = exp::parse_config("[experiment]\nmethod = \"erl\"\n", "a.toml");
+  rl::LearnerState s = exp::make_learner(c, 5, 2, 1, 2, std::nullopt)->state();
+  CHECK(s.algorithm == "ppo");
+  const std::uint64_t hash = rl::hash_learner_state(s);
+  s.algorithm = "other";
+  CHECK(rl::hash_learner_state(s) == hash);  // in no hash: the config names the algorithm
+  CHECK_FALSE(s == exp::make_learner(c, 5, 2, 1, 2, std::nullopt)->state());
+  try {
+    exp::make_learner(c, 5, 2, 1, 2, s);
+    FAIL("no error for a state of another algorithm");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("made by learner 'other'") && Contains("experiment.learner 'ppo'"));
+  }
+}

@@ -36,7 +36,7 @@ TEST_CASE("the JSON dump names counters, individuals and hashes", "[io][snapshot
   CHECK_THAT(json, Contains("\"segments\": 13, \"motors\": 8, \"morphology_hash\": \"" +
                             hex64(morph::morphology_hash(s.population[0].morphology)) + "\""));
   const rl::LearnerState& l = s.learners[0].second;
-  CHECK_THAT(json, Contains("\"learner\": {\"hash\": \"" + hex64(rl::hash_learner_state(l)) + "\", \"episodes\": 1, " +
+  CHECK_THAT(json, Contains("\"learner\": {\"algorithm\": \"ppo\", \"hash\": \"" + hex64(rl::hash_learner_state(l)) + "\", \"episodes\": 1, " +
                             "\"obs_dim\": 24, \"act_dim\": 8"));
   CHECK_THAT(json, Contains("\"learners_without_individual\": []\n}\n"));
   CHECK(json.size() < 10000);  // sizes and hashes, no weight arrays
