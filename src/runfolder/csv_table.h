@@ -7,6 +7,8 @@
 // order; each row is one line of cells (csv_cell.h); every line ends in '\n'.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,13 +18,33 @@
 
 namespace erl2d::runfolder {
 
-// The header line (no line break).
+// The newest `since` of the row's columns: the version files are written in.
 template <class Row>
-std::string header_line() {
+int newest_version() {
+  int v = 1;
+  Row r{};
+  visit_columns(r, [&](const Column& c, const auto&) { v = std::max(v, c.since); });
+  return v;
+}
+
+// The header line (no line break) of files of `version` (the columns it had); the newest by default.
+template <class Row>
+std::string header_line(int version = std::numeric_limits<int>::max()) {
   std::string out;
   Row r{};
-  visit_columns(r, [&](const Column& c, const auto&) { out += (out.empty() ? "" : ",") + std::string(c.name); });
+  visit_columns(r, [&](const Column& c, const auto&) {
+    if (c.since <= version) out += (out.empty() ? "" : ",") + std::string(c.name);
+  });
   return out;
+}
+
+// The version whose header `line` is (newest first), 0 when it is none: files written before a
+// column was added stay readable, their rows get that column's default.
+template <class Row>
+int header_version(std::string_view line) {
+  for (int v = newest_version<Row>(); v >= 1; --v)
+    if (line == header_line<Row>(v)) return v;
+  return 0;
 }
 
 // Appends one row's line, '\n' included.
@@ -45,19 +67,22 @@ std::string table_text(const std::vector<Row>& rows) {
   return out;
 }
 
-// One line (without its '\n') read back; InputError "FILE:LINE: ..." for a wrong number of
-// fields or a bad cell.
+// One line (without its '\n') of a file of `version` read back; InputError "FILE:LINE: ..." for
+// a wrong number of fields or a bad cell.
 template <class Row>
-Row parse_line(std::string_view line, const std::string& file, int line_no) {
+Row parse_line(std::string_view line, const std::string& file, int line_no,
+               int version = std::numeric_limits<int>::max()) {
   const std::vector<std::string> fields = split_csv_line(line);
   Row r{};
   std::size_t n = 0;
-  visit_columns(r, [&](const Column&, auto&) { ++n; });
+  visit_columns(r, [&](const Column& c, auto&) { n += c.since <= version ? 1 : 0; });
   if (fields.size() != n)
     throw InputError(located(file, line_no, fmt::format("{} columns, expected {} (as the header)", fields.size(), n)));
   std::size_t i = 0;
   const CellSource at{file, line_no};
-  visit_columns(r, [&](const Column& c, auto& v) { parse_cell(fields[i++], c, at, v); });
+  visit_columns(r, [&](const Column& c, auto& v) {
+    if (c.since <= version) parse_cell(fields[i++], c, at, v);
+  });
   return r;
 }
 
@@ -66,11 +91,12 @@ template <class Row>
 struct ParsedTable {
   std::vector<Row> rows;   // in file order
   std::vector<int> lines;  // lines[i] is the line of rows[i]
+  int version = 0;         // the version the header says the file was written in
 };
 
-// A whole file (`file` names it in messages): the header exactly, then rows. CRLF line ends and
-// blank lines at the end are accepted; InputError for an empty file, a wrong header, a blank
-// line between rows, or a bad row.
+// A whole file (`file` names it in messages): the header of this or an older version exactly,
+// then rows. CRLF line ends and blank lines at the end are accepted; InputError for an empty
+// file, a wrong header, a blank line between rows, or a bad row.
 template <class Row>
 ParsedTable<Row> parse_table(std::string_view text, const std::string& file) {
   ParsedTable<Row> t;
@@ -84,7 +110,8 @@ ParsedTable<Row> parse_table(std::string_view text, const std::string& file) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (!header_seen) {
-      if (line != header)
+      t.version = header_version<Row>(line);
+      if (t.version == 0)
         throw InputError(located(file, line_no, fmt::format("header is '{}', expected '{}'", line, header)));
       header_seen = true;
       continue;
@@ -93,7 +120,7 @@ ParsedTable<Row> parse_table(std::string_view text, const std::string& file) {
       if (text.find_first_not_of("\r\n") == std::string_view::npos) break;  // blank lines at the end
       throw InputError(located(file, line_no, "empty line"));
     }
-    t.rows.push_back(parse_line<Row>(line, file, line_no));
+    t.rows.push_back(parse_line<Row>(line, file, line_no, t.version));
     t.lines.push_back(line_no);
   }
   if (!header_seen) throw InputError(located(file, 1, fmt::format("empty file, expected the header '{}'", header)));

@@ -75,7 +75,7 @@ TEST_CASE("rows are checked column by column", "[report]") {
   m.method = "erl";
   m.population = 1;
   m.complete = true;
-  const std::string h = erl2d::runfolder::header_line<report::TrialRow>() + "\n";
+  const std::string h = erl2d::runfolder::header_line<report::TrialRow>(1) + "\n";  // files as erl2d 0.1 writes them
   const auto msg = [&](const std::string& row) {
     return input_error([&] { report::parse_generations_csv(h + row + "\n", "g.csv", m); });
   };
@@ -102,7 +102,7 @@ TEST_CASE("a running trial's partly written last generation is left out with a n
   report::Manifest m;
   m.method = "erl";
   m.population = 2;
-  const std::string h = erl2d::runfolder::header_line<report::TrialRow>() + "\n";
+  const std::string h = erl2d::runfolder::header_line<report::TrialRow>(1) + "\n";  // files as erl2d 0.1 writes them
   const std::string rows =
       "0,0,-1,0,13,8,1,1,m/a.xml,0123456789abcdef,fedcba9876543210\n"
       "0,1,-1,0,13,8,2,2,m/b.xml,0123456789abcdef,fedcba9876543210\n"

@@ -37,12 +37,55 @@ std::string input_error(F f) {
 
 }  // namespace
 
+namespace erl2d::runfolder::test_rows {
+
+// A row type whose second column came in version 2 (as a new column of generations.csv would).
+struct Grown {
+  int a = 0;
+  int b = -7;  // the default rows of version-1 files get
+};
+
+template <class Row, class Visit>
+  requires std::same_as<std::remove_const_t<Row>, Grown>
+void visit_columns(Row& r, Visit&& v) {
+  v(Column{.name = "a"}, r.a);
+  v(Column{.name = "b", .since = 2}, r.b);
+}
+
+}  // namespace erl2d::runfolder::test_rows
+
+TEST_CASE("a file written before a column was added still reads, the column at its default", "[runfolder]") {
+  using test_rows::Grown;
+  CHECK(newest_version<Grown>() == 2);
+  CHECK(header_line<Grown>() == "a,b");
+  CHECK(header_line<Grown>(1) == "a");
+  const ParsedTable<Grown> old = parse_table<Grown>("a\n4\n5\n", "old.csv");
+  CHECK(old.version == 1);
+  REQUIRE(old.rows.size() == 2);
+  CHECK(old.rows[1].a == 5);
+  CHECK(old.rows[1].b == -7);
+  const ParsedTable<Grown> now = parse_table<Grown>("a,b\n4,9\n", "new.csv");
+  CHECK(now.version == 2);
+  CHECK(now.rows.at(0).b == 9);
+  CHECK(table_text(old.rows) == "a,b\n4,-7\n5,-7\n");  // written back in the newest version
+  CHECK(input_error([] { parse_table<Grown>("a\n4,9\n", "old.csv"); }) == "old.csv:2: 2 columns, expected 1 (as the header)");
+  CHECK(input_error([] { parse_table<Grown>("b,a\n", "x.csv"); }) == "x.csv:1: header is 'b,a', expected 'a,b'");
+}
+
+TEST_CASE("each row's class version is the newest version of its columns", "[runfolder]") {
+  CHECK(kGenerationRowVersion == newest_version<GenerationRow>());
+  CHECK(kEpisodeRowVersion == newest_version<EpisodeRow>());
+  CHECK(kFailureRowVersion == newest_version<FailureRow>());
+}
+
+// Version 1 of each file is what every run so far wrote: its header is pinned here for good (a
+// new column changes the newest header only; files of version 1 stay readable).
 TEST_CASE("the results files' headers are the published ones", "[runfolder]") {
-  CHECK(header_line<GenerationRow>() ==
+  CHECK(header_line<GenerationRow>(1) ==
         "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,morphology_hash,"
         "learner_hash");
-  CHECK(header_line<EpisodeRow>() == "generation,individual,episode,final_x,episode_return,learner_hash");
-  CHECK(header_line<FailureRow>() == "generation,individual,episode,reason");
+  CHECK(header_line<EpisodeRow>(1) == "generation,individual,episode,final_x,episode_return,learner_hash");
+  CHECK(header_line<FailureRow>(1) == "generation,individual,episode,reason");
 }
 
 TEST_CASE("rows write as erl2d always wrote them and read back to the same bits", "[runfolder]") {
@@ -79,7 +122,7 @@ TEST_CASE("rows write as erl2d always wrote them and read back to the same bits"
 }
 
 TEST_CASE("bad results files are refused naming FILE:LINE and the column", "[runfolder]") {
-  const std::string h = header_line<GenerationRow>() + "\n";
+  const std::string h = header_line<GenerationRow>(1) + "\n";
   auto msg = [&](const std::string& row) { return input_error([&] { parse_table<GenerationRow>(h + row + "\n", "g.csv"); }); };
   CHECK(msg("0,0,-1,0,13,8,1,1,m.xml,0123456789abcdef") == "g.csv:2: 10 columns, expected 11 (as the header)");
   CHECK(msg("0,0,-2,0,13,8,1,1,m.xml,0123456789abcdef,0123456789abcdef") == "g.csv:2: column parent: -2 is below -1");
