@@ -36,7 +36,7 @@ struct ReplayArgs {
 // history ([snapshots] keep = "all"), else snapshot.prev.bin or snapshot.bin if one of them is
 // that state (the snapshot after generation g-1, as a run stopped with --stop-after leaves).
 io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
-  const std::string candidates[] = {(fs::path(dir) / "snapshots" / fmt::format("gen_{:03}.bin", g)).string(),
+  const std::string candidates[] = {(fs::path(dir) / runfolder::history_snapshot_file(g)).string(),
                                     io::previous_snapshot_path(dir), io::snapshot_path(dir)};
   std::string seen;
   for (const std::string& path : candidates) {
