@@ -144,7 +144,7 @@ int run_report(const ReportArgs& a) {
 Run setup_report(CLI::App& sub) {
   auto a = std::make_shared<ReportArgs>();
   sub.add_option("dirs", a->dirs,
-                 "Trial folders (with manifest.json), run folders (with trial_* subfolders) or golden sets (a trial "
+                 "Trial folders (with manifest.json), run folders (with trial_KK subfolders) or golden sets (a trial "
                  "golden file, or a folder of them such as golden/thesis)")
       ->required();
   sub.add_option("--trials", a->trials, "Only these trial indices, of every method: 3, 0-19, 0,2,5-7 (default: all)");

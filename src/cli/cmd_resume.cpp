@@ -104,7 +104,7 @@ int run_resume(const ResumeArgs& a) {
   } else {
     for (const std::string& d : snapshot_folders(a.dir)) work.push_back({trial_index(d), d});
     if (work.empty())
-      throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or {} or trial_* folders "
+      throw InputError(fmt::format("{}: no snapshot here (expected {} in a trial folder, or {} or trial_KK folders "
                                    "with a snapshot in a run folder)",
                                    a.dir, io::kSnapshotFile, runfolder::kRunPlanFile));
     fmt::print("note: {} has no {} (a run folder of an erl2d before run plans): resuming its trial folders that hold a "
@@ -139,7 +139,7 @@ Run setup_resume(CLI::App& sub) {
   auto a = std::make_shared<ResumeArgs>();
   sub.add_option("dir", a->dir,
                  "A trial folder with snapshot.bin, or a run folder: every trial its run.json plans (those never "
-                 "started too), or without run.json its trial_* folders with a snapshot")
+                 "started too), or without run.json its trial_KK folders with a snapshot")
       ->required();
   a->threads_option =
       add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);

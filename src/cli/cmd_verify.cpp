@@ -43,7 +43,7 @@ int run_verify(const VerifyArgs& a) {
 
 Run setup_verify(CLI::App& sub) {
   auto a = std::make_shared<VerifyArgs>();
-  sub.add_option("run_dir", a->run_dir, "A trial folder (trial_KK) or a run folder holding trial_* folders")->required();
+  sub.add_option("run_dir", a->run_dir, "A trial folder (trial_KK) or a run folder holding trial_KK folders")->required();
   sub.add_option("--golden", a->golden, "Trial golden file (golden/trial-*.csv), or a folder of them (golden/thesis): each trial against its own golden");
   sub.add_option("--write-golden", a->write_golden, "Write RUN_DIR's results as a trial golden to this file instead");
   sub.add_option("--command", a->command, "With --write-golden: the command that made the run, recorded in the golden");

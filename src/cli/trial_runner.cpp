@@ -3,6 +3,7 @@
 #include "cli/decimal_option.h"
 #include "cli/stop_signal.h"
 #include "cli/stopped.h"
+#include "runfolder/trial_files.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -57,8 +58,8 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
                "return {:.1f}, {} segments -> {}\n",
                trial, s.ran, seconds, s.generations, s.best_fitness, s.best_return, s.best_segments, dir);
   if (s.failed > 0)
-    fmt::print("trial {:2}: {} evaluation(s) failed with a NaN or infinity; they rank last (see {}/failures.csv)\n",
-               trial, s.failed, dir);
+    fmt::print("trial {:2}: {} evaluation(s) failed with a NaN or infinity; they rank last (see {}/{})\n",
+               trial, s.failed, dir, runfolder::kFailuresFile);
   if (s.complete)
     fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
   else if (s.stopped && s.episodes_in_generation > 0)

@@ -332,6 +332,11 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
     throw InputError(fmt::format("{}: the snapshot's config does not match its recorded hash (written by another "
                                  "erl2d version?); cannot resume it exactly",
                                  loaded.path));
+  for (const auto& [id, learner] : state.learners)  // before any worker starts: the message names the file
+    if (learner.algorithm != config.experiment.learner)
+      throw InputError(fmt::format("{}: individual {}'s learner was made by '{}', but the config's experiment.learner "
+                                   "is '{}'; a trial cannot change its algorithm",
+                                   loaded.path, id, learner.algorithm, config.experiment.learner));
   // The files after the snapshot's generation may be ahead (a crash between writes): rewrite
   // them from the snapshot so the folder matches it before going on.
   write_results(state, dir);

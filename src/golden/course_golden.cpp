@@ -7,10 +7,11 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "core/hash.h"
 #include "golden/exact_text.h"
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
+#include "runfolder/manifest.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::golden {
 namespace {
@@ -34,9 +35,17 @@ struct CourseRun {
   Section rows;
 };
 
+// A trial folder (exactly one trial): its manifest's config hash and generations.csv, as the
+// grader always read them (episodes.csv is not needed).
 CourseRun read_course_run(const std::string& dir) {
-  const GoldenFile g = read_run(dir);
-  return {hex64(g.sections[0].rows.at(0)[3].u), without_trial_column(g.sections[1])};
+  if (!runfolder::is_trial_folder(dir))
+    throw InputError(fmt::format("{}: not a trial folder (no {}); grade one trial_KK folder", dir,
+                                 runfolder::kGenerationsFile));
+  const std::filesystem::path d(dir);
+  const runfolder::Manifest m = runfolder::read_manifest((d / runfolder::kManifestFile).string());
+  Section gens = trial_golden_shape().sections[1];
+  add_generation_rows(gens, 0, read_generations_table((d / runfolder::kGenerationsFile).string()));
+  return {m.config_hash, without_trial_column(gens)};
 }
 
 // A course golden file: note line, config hash line, then the section's header and rows. Read

@@ -12,6 +12,7 @@
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
 #include "report/trial_folders.h"
+#include "runfolder/csv_table.h"
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
 
@@ -124,18 +125,16 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
         if (r[0].i != trow[0].i) continue;
         if (r[c_gen].i == 0) ++m.population;
         last_gen = static_cast<int>(r[c_gen].i);
-        rows.push_back({.generation = static_cast<int>(r[c_gen].i),
-                        .individual = static_cast<std::uint64_t>(r[c_ind].i),
-                        .parent = r[c_par].i,
-                        .age = static_cast<int>(r[c_age].i),
-                        .segments = static_cast<int>(r[c_seg].i),
-                        .motors = static_cast<int>(r[c_mot].i),
-                        .fitness = static_cast<float>(r[c_fit].f),
-                        .last_return = r[c_ret].f,
-                        .morphology_file = runfolder::morphology_file(static_cast<std::uint64_t>(r[c_ind].i)),
-                        .morphology_hash = r[c_mh].u,
-                        .learner_hash = r[c_lh].u});
-        lines.push_back(i < gens.lines.size() ? gens.lines[i] : 0);
+        // As the row's line of generations.csv, read by the run-folder schema: its checks
+        // (ids >= 0, parent >= -1, ...) apply to a golden as to a run folder.
+        const int line = i < gens.lines.size() ? gens.lines[i] : 0;
+        const std::string text = fmt::format("{},{},{},{},{},{},{},{},{},{},{}", r[c_gen].i, r[c_ind].i, r[c_par].i,
+                                             r[c_age].i, r[c_seg].i, r[c_mot].i, static_cast<float>(r[c_fit].f),
+                                             r[c_ret].f, runfolder::morphology_file(0), hex64(r[c_mh].u),
+                                             hex64(r[c_lh].u));
+        rows.push_back(runfolder::parse_line<report::TrialRow>(text, f, line, 1));
+        rows.back().morphology_file = runfolder::morphology_file(rows.back().individual);
+        lines.push_back(line);
       }
       m.planned_generations = last_gen + 1;
       if (m.population == 0)

@@ -15,7 +15,7 @@ namespace erl2d::golden {
 bool is_trial_golden_file(const std::string& path);
 
 // True when PATH is a trial golden file, or a folder that is neither a trial folder
-// (manifest.json) nor a run folder (trial_* subfolders) and holds trial goldens (*.csv, at any
+// (manifest.json) nor a run folder (trial_KK subfolders) and holds trial goldens (*.csv, at any
 // depth).
 bool is_golden_set(const std::string& path);
 

@@ -39,6 +39,24 @@ Section episodes_section() {
           {}, {}};
 }
 
+}  // namespace
+
+runfolder::ParsedTable<runfolder::GenerationRow> read_generations_table(const std::string& file) {
+  return runfolder::parse_table<runfolder::GenerationRow>(read_file(file, kMaxCsvBytes, "results file"), file);
+}
+
+void add_generation_rows(Section& gens, int trial, const runfolder::ParsedTable<runfolder::GenerationRow>& t) {
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const runfolder::GenerationRow& r = t.rows[i];
+    gens.add({int_cell(trial), int_cell(r.generation), int_cell(static_cast<std::int64_t>(r.individual)),
+              int_cell(r.parent), int_cell(r.age), int_cell(r.segments), int_cell(r.motors), f32_cell(r.fitness),
+              f64_cell(r.last_return), hash_cell(r.morphology_hash), hash_cell(r.learner_hash)});
+    gens.lines.push_back(t.lines[i]);
+  }
+}
+
+namespace {
+
 // A results file of the trial folder, read through the run-folder schema.
 template <class Row>
 runfolder::ParsedTable<Row> read_table(const fs::path& path) {
@@ -62,15 +80,8 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
     throw InputError(located(manifest_path, 0, "no config_hash of 16 lower-case hex digits"));
   g.section("trials").add({int_cell(m.trial), text_cell(m.method), seed, hash});
   if (g.meta_value("build").empty()) g.set_meta("build", manifest_build(m));
-  Section& gens = g.section("generations");
-  const auto generations = read_table<runfolder::GenerationRow>(dir / runfolder::kGenerationsFile);
-  for (std::size_t i = 0; i < generations.rows.size(); ++i) {
-    const runfolder::GenerationRow& r = generations.rows[i];
-    gens.add({int_cell(m.trial), int_cell(r.generation), int_cell(static_cast<std::int64_t>(r.individual)),
-              int_cell(r.parent), int_cell(r.age), int_cell(r.segments), int_cell(r.motors), f32_cell(r.fitness),
-              f64_cell(r.last_return), hash_cell(r.morphology_hash), hash_cell(r.learner_hash)});
-    gens.lines.push_back(generations.lines[i]);
-  }
+  add_generation_rows(g.section("generations"), m.trial,
+                      read_generations_table((dir / runfolder::kGenerationsFile).string()));
   Section& eps = g.section("episodes");
   const auto episodes = read_table<runfolder::EpisodeRow>(dir / runfolder::kEpisodesFile);
   for (std::size_t i = 0; i < episodes.rows.size(); ++i) {

@@ -38,7 +38,6 @@ Json learner_json(const rl::LearnerState& l) {
           {"minibatch_stream_counter", l.minibatch_stream.counter}};
 }
 
-// The size of a results CSV the snapshot holds: bytes and data rows (lines after the header).
 // How much of a results file the snapshot holds: its rows, and the bytes they write to.
 template <class Row>
 Json table_size(const std::vector<Row>& rows) {

@@ -206,10 +206,17 @@ void load_row(InArchive& ar, Row& r, std::uint32_t version, const char* type, st
   });
 }
 
-// The rows of a CSV file as snapshots before version 3 held it (the file's text).
+// The rows of a CSV file as snapshots before version 3 held it (the file's text; empty for a
+// file the snapshot did not hold yet). Read as leniently as those builds wrote: infinities pass
+// (they did not refuse them yet).
 template <class Row>
 std::vector<Row> rows_of_text(const std::string& text, const char* file) {
-  return runfolder::parse_table<Row>(text, fmt::format("{} ({} in the snapshot)", *t_load->source, file)).rows;
+  if (text.empty()) return {};
+  try {
+    return runfolder::parse_table<Row>(text, file, /*infinities=*/true).rows;
+  } catch (const InputError& e) {
+    corrupt(fmt::format("the text of {} it holds: {}", file, e.what()));
+  }
 }
 
 // A learner whose parts disagree in shape would fail deep inside nn later; refuse it here.
@@ -479,6 +486,9 @@ void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
   ar(s.policy, s.adam, s.obs_stats, s.return_stats, s.discounted_return, s.action_stream, s.minibatch_stream,
      s.episodes);
   s.algorithm = version >= 2 ? io::get_string(ar, "a learner's algorithm") : "ppo";  // version 1: PPO was the only one
+  if (s.algorithm.empty() || s.algorithm.size() > 64 ||
+      s.algorithm.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_.") != std::string::npos)
+    io::corrupt("a learner's algorithm name is not a registry name (lower-case letters, digits, '-', '_', '.')");
   io::check_learner(s);
 }
 

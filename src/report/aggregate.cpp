@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "report/method_order.h"
 #include "runfolder/best_of_generation.h"
+#include "runfolder/csv_cell.h"
 
 namespace erl2d::report {
 namespace {
@@ -31,7 +32,8 @@ std::vector<BestAgent> best_per_generation(const TrialTable& trial) {
   const TrialRow* best = nullptr;
   auto flush = [&] {
     if (best)
-      out.push_back({best->generation, static_cast<int>(best->individual), best->segments, best->fitness,
+      out.push_back({best->generation, static_cast<int>(best->individual), best->segments,
+                     runfolder::decimal_double(best->fitness),  // the statistics read the file's decimals
                      best->last_return});
   };
   for (const TrialRow& r : trial.rows) {

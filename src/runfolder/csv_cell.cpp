@@ -36,7 +36,7 @@ void parse_real(std::string_view s, const Column& column, const CellSource& at, 
   }
   T x{};
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x, std::chars_format::general);
-  if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(x))
+  if (s.empty() || ec != std::errc() || p != s.data() + s.size() || (!std::isfinite(x) && !at.infinities))
     fail(column, at, s, "a number (a decimal number, or nan for a failed individual)");
   v = x;
 }
@@ -68,6 +68,15 @@ std::string csv_quoted(std::string_view text) {
   std::string out = "\"";
   for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return out + "\"";
+}
+
+double decimal_double(float v) {
+  if (std::isnan(v)) return std::signbit(v) ? -std::numeric_limits<double>::quiet_NaN()
+                                            : std::numeric_limits<double>::quiet_NaN();
+  const std::string text = fmt::format("{}", v);
+  double d = 0;
+  std::from_chars(text.data(), text.data() + text.size(), d, std::chars_format::general);
+  return d;
 }
 
 bool is_hex16(std::string_view s) {

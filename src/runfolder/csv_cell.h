@@ -39,6 +39,7 @@ void append_cell(std::string& out, const Column& column, const T& v) {
 struct CellSource {
   const std::string& file;  // names the file
   int line = 0;             // 1-based line
+  bool infinities = false;  // accept inf and -inf (text of builds that did not yet refuse them)
 };
 
 // Reads one cell into v; InputError "FILE:LINE: column NAME: 'TEXT' is not ..." when the text
@@ -51,6 +52,10 @@ void parse_cell(std::string_view s, const Column& column, const CellSource& at, 
 void parse_cell(std::string_view s, const Column& column, const CellSource& at, float& v);
 void parse_cell(std::string_view s, const Column& column, const CellSource& at, double& v);
 void parse_cell(std::string_view s, const Column& column, const CellSource& at, std::string& v);
+
+// The double a reader of the file gets for float v: the one nearest its shortest decimal text
+// (what `pandas.read_csv`, and erl2d's report before the row schema, compute with), not v widened.
+double decimal_double(float v);
 
 // True when s is exactly 16 hex digits (either case): the printed form of a hash or seed.
 bool is_hex16(std::string_view s);

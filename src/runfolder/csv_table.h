@@ -71,7 +71,7 @@ std::string table_text(const std::vector<Row>& rows) {
 // a wrong number of fields or a bad cell.
 template <class Row>
 Row parse_line(std::string_view line, const std::string& file, int line_no,
-               int version = std::numeric_limits<int>::max()) {
+               int version = std::numeric_limits<int>::max(), bool infinities = false) {
   const std::vector<std::string> fields = split_csv_line(line);
   Row r{};
   std::size_t n = 0;
@@ -79,7 +79,7 @@ Row parse_line(std::string_view line, const std::string& file, int line_no,
   if (fields.size() != n)
     throw InputError(located(file, line_no, fmt::format("{} columns, expected {} (as the header)", fields.size(), n)));
   std::size_t i = 0;
-  const CellSource at{file, line_no};
+  const CellSource at{file, line_no, infinities};
   visit_columns(r, [&](const Column& c, auto& v) {
     if (c.since <= version) parse_cell(fields[i++], c, at, v);
   });
@@ -97,8 +97,9 @@ struct ParsedTable {
 // A whole file (`file` names it in messages): the header of this or an older version exactly,
 // then rows. CRLF line ends and blank lines at the end are accepted; InputError for an empty
 // file, a wrong header, a blank line between rows, or a bad row.
+// `infinities`: accept inf in float cells (CellSource).
 template <class Row>
-ParsedTable<Row> parse_table(std::string_view text, const std::string& file) {
+ParsedTable<Row> parse_table(std::string_view text, const std::string& file, bool infinities = false) {
   ParsedTable<Row> t;
   const std::string header = header_line<Row>();
   int line_no = 0;
@@ -120,7 +121,7 @@ ParsedTable<Row> parse_table(std::string_view text, const std::string& file) {
       if (text.find_first_not_of("\r\n") == std::string_view::npos) break;  // blank lines at the end
       throw InputError(located(file, line_no, "empty line"));
     }
-    t.rows.push_back(parse_line<Row>(line, file, line_no, t.version));
+    t.rows.push_back(parse_line<Row>(line, file, line_no, t.version, infinities));
     t.lines.push_back(line_no);
   }
   if (!header_seen) throw InputError(located(file, 1, fmt::format("empty file, expected the header '{}'", header)));

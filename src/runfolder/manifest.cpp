@@ -94,7 +94,7 @@ Manifest read_manifest(const std::string& path) {
   m.eigen = text("eigen").value_or("");
   m.sleef = text("sleef").value_or("");
   m.isa = text("isa").value_or("");
-  if (const auto it = d.value.find("generations_done"); it != d.value.end()) m.generations_done = int_field(d, "generations_done", 0);
+  if (d.value.contains("generations_done")) m.generations_done = int_field(d, "generations_done", 0);
   for (const auto& part : {m.compiler, m.flags})
     if (part) m.build += (m.build.empty() ? "" : " ") + *part;
   return m;

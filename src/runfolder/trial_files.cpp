@@ -6,6 +6,8 @@
 #include <charconv>
 #include <filesystem>
 
+#include "core/error.h"
+
 namespace erl2d::runfolder {
 
 namespace fs = std::filesystem;
@@ -18,7 +20,8 @@ std::optional<int> trial_index_of(std::string_view name) {
   const std::string_view digits = name.substr(kPrefix.size());
   int k = 0;
   const auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
-  if (digits.size() < 2 || ec != std::errc() || p != digits.data() + digits.size() || k < 0) return std::nullopt;
+  if (ec != std::errc() || p != digits.data() + digits.size() || k < 0) return std::nullopt;
+  if (name != trial_folder_name(k)) return std::nullopt;  // one name per trial: not trial_007 beside trial_07
   return k;
 }
 
@@ -36,10 +39,13 @@ bool is_trial_folder(const std::string& dir) {
 std::vector<std::string> trial_folders_in(const std::string& run_dir) {
   std::vector<std::pair<int, std::string>> found;
   std::error_code ec;
+  if (!fs::is_directory(run_dir, ec)) return {};
   for (auto it = fs::directory_iterator(run_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::optional<int> k = trial_index_of(it->path().filename().string());
-    if (k && it->is_directory(ec)) found.emplace_back(*k, it->path().string());
+    std::error_code type_ec;  // one unreadable entry must not end the listing
+    if (k && it->is_directory(type_ec)) found.emplace_back(*k, it->path().string());
   }
+  if (ec) throw InputError(fmt::format("{}: cannot list the folder: {}", run_dir, ec.message()));
   std::sort(found.begin(), found.end());
   std::vector<std::string> out;
   for (auto& [k, path] : found) out.push_back(std::move(path));

@@ -30,7 +30,8 @@ inline constexpr const char* kSnapshotHistoryFolder = "snapshots";
 // "trial_07": the folder of trial k in a run folder.
 std::string trial_folder_name(int k);
 
-// The trial index a folder name stands for ("trial_07" -> 7), nullopt for any other name.
+// The trial index a folder name stands for ("trial_07" -> 7, "trial_123" -> 123), nullopt for
+// any other name (trial_7, trial_007: exactly what trial_folder_name writes).
 std::optional<int> trial_index_of(std::string_view folder_name);
 
 // "morphologies/ind_0012.xml": individual `id`'s body, relative to the trial folder.
@@ -46,7 +47,7 @@ std::string history_snapshot_file(int g);
 bool is_trial_folder(const std::string& dir);
 
 // The trial folders directly inside `run_dir` (names trial_KK), in index order; empty when
-// there are none or run_dir is not a folder.
+// there are none or run_dir is not a folder; InputError when the folder cannot be listed.
 std::vector<std::string> trial_folders_in(const std::string& run_dir);
 
 }  // namespace erl2d::runfolder

@@ -108,4 +108,5 @@ TEST_CASE("grade passes a trial against its own golden and names the first diffe
                               Contains("Generation 0 matches"));
   CHECK(run_cli("grade " + trial.string() + " --golden " + golden.string() + " --generations 1").code == 0);
   CHECK(run_cli("grade " + trial.string() + " --golden " + (d / "missing.csv").string()).code == 2);
+  CHECK(run_cli("grade " + d.string() + " --golden " + golden.string()).code == 2);  // a run folder, not one trial
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 
 #include "core/build_info.h"
 #include "core/error.h"
@@ -219,7 +220,19 @@ TEST_CASE("a version-2 snapshot (results as CSV text) is read into the same rows
   std::string bad = payload_before_results(s) + length_prefixed("generation,individual\n0,0\n");
   bad[1] = 1;
   CHECK_THAT(input_error([&] { io::decode_payload(bad, kSource); }),
-             Contains(kSource + " (generations.csv in the snapshot):1: header is 'generation,individual'"));
+             Contains(kSource + ": corrupt snapshot: the text of generations.csv it holds: generations.csv:1: header "
+                                "is 'generation,individual'"));
+  // Text of builds that did not refuse infinities yet still reads; empty text is no rows.
+  io::TrialSnapshot grown = s;
+  grown.episode_rows[0].final_x = std::numeric_limits<float>::infinity();
+  grown.generation_episodes.clear();
+  std::string with_inf = payload_before_results(grown) + length_prefixed(runfolder::table_text(grown.generation_rows)) +
+                         length_prefixed(runfolder::table_text(grown.episode_rows)) + length_prefixed("");
+  with_inf += std::string(8, '\0');  // no generation in progress
+  with_inf[1] = 2;
+  const io::TrialSnapshot read_inf = io::decode_payload(with_inf, kSource);
+  CHECK(std::isinf(read_inf.episode_rows.at(0).final_x));
+  CHECK(read_inf.failure_rows.empty());
 }
 
 TEST_CASE("absurd lengths are refused before anything is allocated", "[io][snapshot][corrupt]") {

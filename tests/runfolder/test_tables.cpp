@@ -147,6 +147,7 @@ TEST_CASE("trial folders are named trial_KK and found in index order", "[runfold
   CHECK(trial_index_of("trial_07") == 7);
   CHECK(trial_index_of("trial_123") == 123);
   CHECK_FALSE(trial_index_of("trial_7"));
+  CHECK_FALSE(trial_index_of("trial_007"));  // one name per trial
   CHECK_FALSE(trial_index_of("trial_x1"));
   CHECK_FALSE(trial_index_of("trials_01"));
   CHECK(morphology_file(12) == "morphologies/ind_0012.xml");
@@ -161,6 +162,13 @@ TEST_CASE("trial folders are named trial_KK and found in index order", "[runfold
   CHECK(std::filesystem::path(found[1]).filename() == "trial_10");
   CHECK(std::filesystem::path(found[2]).filename() == "trial_100");  // by index, not by name
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a float cell's value as a reader of the text gets it", "[runfolder]") {
+  CHECK(decimal_double(0.1f) == 0.1);  // not 0.10000000149011612, the float widened
+  CHECK(decimal_double(-169.21234f) == -169.21234);
+  CHECK(std::signbit(decimal_double(-std::numeric_limits<float>::quiet_NaN())));
+  CHECK(std::isnan(decimal_double(std::numeric_limits<float>::quiet_NaN())));
 }
 
 TEST_CASE("the best of a generation: highest fitness, NaN below every number, ties to the lower id",
