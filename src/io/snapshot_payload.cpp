@@ -63,12 +63,13 @@ struct LoadContext {
   const ByteView* bytes = nullptr;      // the payload being read
   int depth = 0;                        // nesting of the body being read
   std::uint64_t bodies = 0;             // bodies of the current morphology so far
+  const char* kind = "snapshot";        // what is being read, for messages ("snapshot", "value")
 };
 
 thread_local LoadContext* t_load = nullptr;  // set by decode_payload for the duration of one load
 
 [[noreturn]] void corrupt(const std::string& what) {
-  throw InputError(fmt::format("{}: corrupt snapshot: {}", *t_load->source, what));
+  throw InputError(fmt::format("{}: corrupt {}: {}", *t_load->source, t_load->kind, what));
 }
 
 std::uint64_t remaining() { return t_load->bytes->remaining(); }
@@ -626,20 +627,30 @@ struct ValueWriter::Impl {
   Impl() { ar.emplace(out, OutArchive::Options::LittleEndian()); }
 };
 
+namespace {
+
+OutArchive& open_archive(std::optional<OutArchive>& ar) {
+  if (!ar) throw std::logic_error("io::ValueWriter: written to after bytes()");
+  return *ar;
+}
+
+}  // namespace
+
 ValueWriter::ValueWriter() : impl_(std::make_unique<Impl>()) {}
 ValueWriter::~ValueWriter() = default;
-void ValueWriter::u64(std::uint64_t v) { (*impl_->ar)(v); }
-void ValueWriter::i64(std::int64_t v) { (*impl_->ar)(v); }
-void ValueWriter::i32(int v) { put_int(*impl_->ar, v); }
-void ValueWriter::boolean(bool v) { put_bool(*impl_->ar, v); }
-void ValueWriter::f32(float v) { (*impl_->ar)(v); }
-void ValueWriter::f64(double v) { (*impl_->ar)(v); }
-void ValueWriter::text(const std::string& v) { put_string(*impl_->ar, v); }
-void ValueWriter::morphology(const morph::Morphology& v) { (*impl_->ar)(v); }
-void ValueWriter::learner(const rl::LearnerState& v) { (*impl_->ar)(v); }
-void ValueWriter::individual(const evo::Individual& v) { (*impl_->ar)(v); }
-void ValueWriter::episode(const EpisodeDone& v) { (*impl_->ar)(v); }
+void ValueWriter::u64(std::uint64_t v) { open_archive(impl_->ar)(v); }
+void ValueWriter::i64(std::int64_t v) { open_archive(impl_->ar)(v); }
+void ValueWriter::i32(int v) { put_int(open_archive(impl_->ar), v); }
+void ValueWriter::boolean(bool v) { put_bool(open_archive(impl_->ar), v); }
+void ValueWriter::f32(float v) { open_archive(impl_->ar)(v); }
+void ValueWriter::f64(double v) { open_archive(impl_->ar)(v); }
+void ValueWriter::text(const std::string& v) { put_string(open_archive(impl_->ar), v); }
+void ValueWriter::morphology(const morph::Morphology& v) { open_archive(impl_->ar)(v); }
+void ValueWriter::learner(const rl::LearnerState& v) { open_archive(impl_->ar)(v); }
+void ValueWriter::individual(const evo::Individual& v) { open_archive(impl_->ar)(v); }
+void ValueWriter::episode(const EpisodeDone& v) { open_archive(impl_->ar)(v); }
 std::string ValueWriter::bytes() {
+  open_archive(impl_->ar);
   impl_->ar.reset();  // flushes
   return std::move(impl_->out).str();
 }
@@ -653,6 +664,7 @@ struct ValueReader::Impl {
   Impl(std::string_view b, std::string s) : source(std::move(s)), bytes(b), in(&bytes) {
     context.source = &source;
     context.bytes = &bytes;
+    context.kind = "value";
   }
 };
 

@@ -38,7 +38,8 @@ class ValueWriter {
   void individual(const evo::Individual& v);
   void episode(const EpisodeDone& v);
 
-  // The bytes so far (the endianness flag first); the writer is finished after this.
+  // The bytes so far (the endianness flag first); the writer is finished after this (any
+  // further call is a std::logic_error).
   std::string bytes();
 
  private:
