@@ -77,7 +77,7 @@ exp::Config planned_config(const std::string& dir, const runfolder::RunPlan& pla
   const std::string file = runfolder::run_plan_path(dir);
   exp::Config config;
   try {
-    config = exp::load_config(plan.config);
+    config = exp::load_config(plan.config, plan.overrides);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: trial(s) {} never started and start from the planned config, which cannot be "
                                  "read: {}",

@@ -32,12 +32,13 @@ struct RunArgs {
   bool force = false;
   bool resume = false;
   int parallel_trials = 0;  // 0: default_parallel_trials
+  std::vector<std::string> overrides;  // --set SECTION.KEY=VALUE, in order
 };
 
 int run_run(const RunArgs& a) {
   namespace fs = std::filesystem;
   if (a.force && a.resume) throw InputError("--force and --resume exclude each other: choose one");
-  const exp::Config config = exp::load_config(a.config);
+  const exp::Config config = exp::load_config(a.config, a.overrides);
   const auto seeds = exp::read_seed_list(config.experiment.seeds_path());
   const std::vector<int> trials =
       exp::parse_trial_set(a.trials, static_cast<int>(seeds.size()), config.experiment.seeds_path());
@@ -59,7 +60,8 @@ int run_run(const RunArgs& a) {
   }
   // The plan before --force deletes anything: it refuses a folder planned with another config.
   runfolder::record_run_plan(out, runfolder::make_run_plan(a.config, exp::config_hash(config), config_name(config.experiment.method),
-                                                 config.experiment.generations, trials, seeds), a.force);
+                                                 config.experiment.generations, trials, seeds, a.overrides),
+                             a.force);
   if (a.force)
     for (int t : trials) {
       std::error_code ec;
@@ -114,6 +116,12 @@ Run setup_run(CLI::App& sub) {
                "Delete the chosen trials' folders if they hold results, then run (a run folder planned with another "
                "config is planned anew)");
   sub.add_flag("--resume", a->resume, "Continue trials whose folders hold a snapshot; start the others");
+  sub.add_option("--set", a->overrides,
+                 "Override a config key, SECTION.KEY=VALUE (repeatable; VALUE in TOML: 20, 0.5, true, \"afpo\", "
+                 "[64, 64]; a bare word is a string), e.g. --set experiment.population=20; it enters the trial's "
+                 "config.toml and config hash")
+      ->allow_extra_args(false)  // one SECTION.KEY=VALUE per --set: a following positional is the config
+      ->take_all();
   add_decimal_option(sub, "--parallel-trials", a->parallel_trials,
                      "Trials run at the same time, sharing the worker threads (default: 1 when the threads divide the "
                      "population, else enough to keep every thread busy); never changes results",

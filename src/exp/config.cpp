@@ -24,6 +24,50 @@ namespace {
 constexpr std::size_t kMaxConfigBytes = 1u << 20;  // a config is a few hundred bytes
 constexpr std::size_t kMaxMorphologyFileBytes = 256u << 20;  // largest morph.max_file_bytes: far above any body
 
+constexpr std::string_view kOverridePrefix = "--set ";  // source path of a value given on the command line
+
+// "FILE:LINE: msg" for a value of the file, "--set KEY=VALUE: msg" for one given on the command line.
+std::string where(const toml::node& n, const std::string& source, const std::string& msg) {
+  const auto& path = n.source().path;
+  if (path && path->rfind(kOverridePrefix, 0) == 0) return *path + ": " + msg;
+  return located(source, static_cast<int>(n.source().begin.line), msg);
+}
+
+// Puts each override SECTION.KEY=VALUE into the parsed file's tables, over what the file says.
+// VALUE is a TOML value (5, 0.25, true, "afpo", [64, 64]); a bare word that is not one is taken
+// as a string (--set experiment.selection=afpo).
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                     const std::vector<std::string>& sections) {
+  for (const std::string& o : overrides) {
+    const std::string origin = std::string(kOverridePrefix) + o;
+    const std::size_t eq = o.find('='), dot = o.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+      throw InputError(fmt::format("{}: an override reads --set SECTION.KEY=VALUE (e.g. --set experiment.population=20)",
+                                   origin));
+    const std::string section = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), value = o.substr(eq + 1);
+    if (std::find(sections.begin(), sections.end(), section) == sections.end())
+      throw InputError(fmt::format("{}: unknown config section or key '{}' (known: {})", origin, section,
+                                   fmt::join(sections, ", ")));
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + value, origin);
+    } catch (const toml::parse_error&) {
+      std::string text;
+      for (char ch : value) text += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+      try {
+        parsed = toml::parse("v = \"" + text + "\"", origin);
+      } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{}: not a TOML value: {}", origin, e.description()));
+      }
+    }
+    toml::node* existing = root.get(section);
+    if (!existing) existing = &root.insert_or_assign(section, toml::table{}).first->second;
+    toml::table* table = existing->as_table();
+    if (!table) throw InputError(fmt::format("{}: '{}' is not a section", origin, section));
+    table->insert_or_assign(key, std::move(*parsed.get("v")));
+  }
+}
+
 // Reads the keys of one TOML table into struct fields and refuses keys nobody read.
 class Section {
  public:
@@ -116,9 +160,7 @@ class Section {
     read_.insert(key);
     return table_->get(key);
   }
-  std::string at(const toml::node& n, const std::string& msg) const {
-    return located(source_, static_cast<int>(n.source().begin.line), msg);
-  }
+  std::string at(const toml::node& n, const std::string& msg) const { return where(n, source_, msg); }
   std::string name_;
   const std::string& source_;
   const toml::table* table_ = nullptr;
@@ -154,7 +196,7 @@ void with_source(const std::string& source, F&& f) {
 
 }  // namespace
 
-Config parse_config(std::string_view text, const std::string& source) {
+Config parse_config(std::string_view text, const std::string& source, const std::vector<std::string>& overrides) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -164,12 +206,12 @@ Config parse_config(std::string_view text, const std::string& source) {
   std::vector<std::string> sections;
   const Config defaults;
   visit_sections(defaults, [&](const char* name, const auto&) { sections.emplace_back(name); });
+  apply_overrides(root, overrides, sections);
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(sections.begin(), sections.end(), key) == sections.end())
-      throw InputError(located(source, static_cast<int>(v.source().begin.line),
-                               fmt::format("unknown config section or key '{}' (known: {})", key,
-                                           fmt::join(sections, ", "))));
+      throw InputError(where(v, source, fmt::format("unknown config section or key '{}' (known: {})", key,
+                                                    fmt::join(sections, ", "))));
   }
   Config c;
   c.experiment.base_dir = std::filesystem::path(source).parent_path().string();
@@ -199,8 +241,9 @@ Config parse_config(std::string_view text, const std::string& source) {
   return c;
 }
 
-Config load_config(const std::string& path) {
-  return parse_config(read_file(path, kMaxConfigBytes, "config file", "the limit is fixed (a config is a few hundred bytes)"), path);
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_config(read_file(path, kMaxConfigBytes, "config file", "the limit is fixed (a config is a few hundred bytes)"),
+                      path, overrides);
 }
 
 namespace {

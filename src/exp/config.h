@@ -55,10 +55,13 @@ std::string toml_value(E v) {
   return toml_value(std::string(config_name(v)));
 }
 
-// Reads and validates a config file; throws InputError.
-Config load_config(const std::string& path);
+// Reads and validates a config file; throws InputError. `overrides` ("SECTION.KEY=VALUE", as
+// `erl2d run --set` takes them) replace what the file says, are checked like its keys (messages
+// name the override instead of a line) and so enter the resolved config and its hash.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 // Same, from text; `source` names it in messages.
-Config parse_config(std::string_view text, const std::string& source);
+Config parse_config(std::string_view text, const std::string& source,
+                    const std::vector<std::string>& overrides = {});
 // The resolved config as TOML text with every key (those marked omit_when_default only when they
 // differ from the default, so configs older than them keep their hash), in visit order (for run
 // folders). Paths

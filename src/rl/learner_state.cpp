@@ -26,7 +26,10 @@ bool same_bits(const nn::PolicyParams& a, const nn::PolicyParams& b) {
   bool same = true;
   try {
     nn::for_each_tensor(
-        [&same](auto x, auto y) { same = same && std::memcmp(x.data(), y.data(), x.size_bytes()) == 0; }, a, b);
+        [&same](auto x, auto y) {  // empty tensors have no data pointer: memcmp must not see them
+          same = same && (x.size_bytes() == 0 || std::memcmp(x.data(), y.data(), x.size_bytes()) == 0);
+        },
+        a, b);
   } catch (const std::invalid_argument&) {
     return false;  // different shapes
   }

@@ -87,10 +87,12 @@ bool has_run_plan(const std::string& run_dir) {
 std::string run_plan_text(const RunPlan& p) {
   Json trials = Json::array();
   for (const PlannedTrial& t : p.trials) trials.push_back({{"trial", t.trial}, {"seed", fmt::format("{:016x}", t.seed)}});
-  const Json j = {{"format", kFormat},          {"version", kVersion},
-                  {"erl2d_version", build::kVersion}, {"config", p.config},
-                  {"config_hash", hex64(p.config_hash)}, {"method", p.method},
-                  {"generations", p.generations}, {"trials", trials}};
+  Json j = {{"format", kFormat},          {"version", kVersion},
+            {"erl2d_version", build::kVersion}, {"config", p.config},
+            {"config_hash", hex64(p.config_hash)}, {"method", p.method},
+            {"generations", p.generations}};
+  if (!p.overrides.empty()) j["overrides"] = p.overrides;
+  j["trials"] = trials;
   return json_text(j, {.expanded_levels = 1, .object_lists_by_line = true}) + "\n";
 }
 
@@ -112,6 +114,14 @@ RunPlan parse_run_plan(const std::string& text, const std::string& file) {
   p.config_hash = hex16_field(d, o, "", "config_hash");
   if (o.contains("method")) p.method = field(d, o, "", "method", &Json::is_string, "a string").get<std::string>();
   if (o.contains("generations")) p.generations = int_field(d, o, "", "generations", 0);
+  if (o.contains("overrides")) {
+    const Json& list = field(d, o, "", "overrides", &Json::is_array, "a list of \"SECTION.KEY=VALUE\" strings");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_string())
+        throw InputError(d.at(fmt::format("/overrides/{}", i), "an override is a string \"SECTION.KEY=VALUE\""));
+      p.overrides.push_back(list[i].get<std::string>());
+    }
+  }
   const Json& trials = field(d, o, "", "trials", &Json::is_array, "a list");
   if (trials.empty()) throw InputError(d.at("/trials", "key \"trials\" lists no trial"));
   for (std::size_t i = 0; i < trials.size(); ++i) {
@@ -137,8 +147,10 @@ RunPlan read_run_plan(const std::string& run_dir) {
 }
 
 RunPlan make_run_plan(const std::string& config_file, std::uint64_t config_hash, const std::string& method,
-                      int generations, const std::vector<int>& trials, const std::vector<std::uint64_t>& seeds) {
+                      int generations, const std::vector<int>& trials, const std::vector<std::uint64_t>& seeds,
+                      const std::vector<std::string>& overrides) {
   RunPlan p;
+  p.overrides = overrides;
   p.config = fs::absolute(config_file).lexically_normal().string();
   p.config_hash = config_hash;
   p.method = method;

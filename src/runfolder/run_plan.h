@@ -24,7 +24,8 @@ struct PlannedTrial {
 
 struct RunPlan {
   std::string config;                // absolute path of the config file: resume starts unstarted trials from it
-  std::uint64_t config_hash = 0;     // its config_hash: a config edited since is refused
+  std::uint64_t config_hash = 0;     // config_hash of the file with the overrides: a config edited since is refused
+  std::vector<std::string> overrides;  // `erl2d run --set` overrides, in order ("SECTION.KEY=VALUE"; key omitted when none)
   std::string method;                // for people: the config's experiment.method
   int generations = 0;               // for people: the config's experiment.generations
   std::vector<PlannedTrial> trials;  // ascending trial index, each once
@@ -44,7 +45,8 @@ RunPlan parse_run_plan(const std::string& text, const std::string& file);
 // The plan of `erl2d run CONFIG --trials ...` for `trials` (seeds[t] each): config_file the
 // file the config was loaded from (made absolute), the other fields the config's.
 RunPlan make_run_plan(const std::string& config_file, std::uint64_t config_hash, const std::string& method,
-                      int generations, const std::vector<int>& trials, const std::vector<std::uint64_t>& seeds);
+                      int generations, const std::vector<int>& trials, const std::vector<std::uint64_t>& seeds,
+                      const std::vector<std::string>& overrides = {});
 
 // Records `plan` in RUN_DIR/run.json (created with the folder when absent): an existing plan
 // of the same config gains the new trials (runs of other trials into one folder add up); one of

@@ -200,3 +200,27 @@ TEST_CASE("a version-2 snapshot (results as CSV text, erl2d before the row schem
   CHECK_THAT(verified.output, Catch::Contains("identical"));
   fs::remove_all(d);
 }
+
+TEST_CASE("run --set overrides enter config.toml, run.json and a resume of never-started trials",
+          "[cli][run][set]") {
+  const fs::path d = fresh_dir("run_set");
+  const std::string set = " --set experiment.generations=2 --set experiment.selection=keep-best-half";
+  const auto straight = run_cli("run configs/smoke.toml --trials 0-1" + set + " --out " + (d / "a").string());
+  INFO(straight.output);
+  REQUIRE(straight.code == 0);
+  const std::string config = slurp(d / "a" / "trial_00" / "config.toml");
+  CHECK(config.find("generations = 2") != std::string::npos);
+  CHECK(config.find("selection = \"keep-best-half\"") != std::string::npos);
+  CHECK(slurp(d / "a" / "run.json").find("\"overrides\": [\"experiment.generations=2\", "
+                                         "\"experiment.selection=keep-best-half\"]") != std::string::npos);
+  // Trial 1 never started: resume starts it from the config file with the same overrides.
+  REQUIRE(run_cli("run configs/smoke.toml --trials 0-1" + set + " --out " + (d / "b").string()).code == 0);
+  fs::remove_all(d / "b" / "trial_01");
+  const auto resumed = run_cli("resume " + (d / "b").string());
+  INFO(resumed.output);
+  REQUIRE(resumed.code == 0);
+  for (const char* f : {"generations.csv", "episodes.csv", "config.toml"})
+    CHECK(slurp(d / "a" / "trial_01" / f) == slurp(d / "b" / "trial_01" / f));
+  CHECK(run_cli("run configs/smoke.toml --set experiment.population=x --out " + (d / "c").string()).code == 2);
+  fs::remove_all(d);
+}
