@@ -16,6 +16,7 @@
 #include "exp/seed_list.h"
 #include "exp/trial.h"
 #include "io/snapshot_file.h"
+#include "morph/mjcf_reader.h"
 #include "runfolder/run_plan.h"
 #include "runfolder/trial_files.h"
 
@@ -58,6 +59,8 @@ int run_run(const RunArgs& a) {
                                        "them and run again",
                                        dir));
   }
+  // The starting body must read before the plan records trials that could then never start.
+  morph::read_morphology(config.experiment.morphology_path(), config.morph);
   // The plan before --force deletes anything: it refuses a folder planned with another config.
   runfolder::record_run_plan(out, runfolder::make_run_plan(a.config, exp::config_hash(config), config_name(config.experiment.method),
                                                  config.experiment.generations, trials, seeds, a.overrides),

@@ -224,3 +224,14 @@ TEST_CASE("run --set overrides enter config.toml, run.json and a resume of never
   CHECK(run_cli("run configs/smoke.toml --set experiment.population=x --out " + (d / "c").string()).code == 2);
   fs::remove_all(d);
 }
+
+TEST_CASE("a run whose starting body cannot be read records no plan", "[cli][run]") {
+  const fs::path d = fresh_dir("run_bad_body");
+  std::ofstream(d / "c.toml") << "[experiment]\nmorphology = \"missing.xml\"\nseeds = \"" ERL2D_SOURCE_DIR
+                                 "/seeds/thesis.txt\"\n";
+  const auto r = run_cli("run " + (d / "c.toml").string() + " --out " + (d / "run").string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.output, Catch::Contains("missing.xml"));
+  CHECK_FALSE(fs::exists(d / "run" / "run.json"));
+  fs::remove_all(d);
+}
