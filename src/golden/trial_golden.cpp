@@ -39,10 +39,16 @@ Section episodes_section() {
           {}, {}};
 }
 
+// A results file of the trial folder, read through the run-folder schema.
+template <class Row>
+runfolder::ParsedTable<Row> read_table(const std::string& file) {
+  return runfolder::parse_table<Row>(read_file(file, kMaxCsvBytes, "results file"), file);
+}
+
 }  // namespace
 
 runfolder::ParsedTable<runfolder::GenerationRow> read_generations_table(const std::string& file) {
-  return runfolder::parse_table<runfolder::GenerationRow>(read_file(file, kMaxCsvBytes, "results file"), file);
+  return read_table<runfolder::GenerationRow>(file);
 }
 
 void add_generation_rows(Section& gens, int trial, const runfolder::ParsedTable<runfolder::GenerationRow>& t) {
@@ -56,13 +62,6 @@ void add_generation_rows(Section& gens, int trial, const runfolder::ParsedTable<
 }
 
 namespace {
-
-// A results file of the trial folder, read through the run-folder schema.
-template <class Row>
-runfolder::ParsedTable<Row> read_table(const fs::path& path) {
-  const std::string file = path.string();
-  return runfolder::parse_table<Row>(read_file(file, kMaxCsvBytes, "results file"), file);
-}
 
 // "compiler; flags" as io::build_fingerprint() writes it, from the manifest's fields.
 std::string manifest_build(const runfolder::Manifest& m) {
@@ -83,7 +82,7 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
   add_generation_rows(g.section("generations"), m.trial,
                       read_generations_table((dir / runfolder::kGenerationsFile).string()));
   Section& eps = g.section("episodes");
-  const auto episodes = read_table<runfolder::EpisodeRow>(dir / runfolder::kEpisodesFile);
+  const auto episodes = read_table<runfolder::EpisodeRow>((dir / runfolder::kEpisodesFile).string());
   for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
     const runfolder::EpisodeRow& r = episodes.rows[i];
     eps.add({int_cell(m.trial), int_cell(r.generation), int_cell(static_cast<std::int64_t>(r.individual)),

@@ -14,9 +14,12 @@
 #include "morph/without_locations.h"
 #include "rl/learner_state.h"
 #include "sim/model.h"
+#include "support/input_error.h"
 
 using namespace erl2d;
 using Catch::Contains;
+
+using erl2d::test::input_error;
 
 namespace {
 
@@ -48,15 +51,6 @@ void require_same(const exp::EvaluationResult& a, const exp::EvaluationResult& b
   }
 }
 
-template <class F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

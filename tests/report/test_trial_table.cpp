@@ -8,23 +8,13 @@
 #include "runfolder/manifest.h"
 #include "report/trial_table.h"
 #include "report_fixtures.h"
+#include "support/input_error.h"
 
 using erl2d::InputError;
 using erl2d::test::report_data;
 namespace report = erl2d::report;
 
-namespace {
-// The message of the InputError that f throws ("" when it throws none).
-template <class F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using erl2d::test::input_error;
 
 TEST_CASE("a trial folder reads into manifest and rows", "[report]") {
   const report::TrialTable t = report::read_trial(report_data("run_erl/trial_00"));

@@ -18,24 +18,14 @@
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
 #include "support/files.h"
+#include "support/input_error.h"
 
 using namespace erl2d;
 using namespace erl2d::runfolder;
 using Catch::Contains;
 
-namespace {
+using erl2d::test::input_error;
 
-template <class F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
 
 namespace erl2d::runfolder::test_rows {
 
