@@ -26,6 +26,18 @@ find_package(nlohmann_json 3.11 REQUIRED)  # Debian nlohmann-json3-dev: every JS
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+# OpenMPI (libopenmpi-dev, openmpi-bin; tools/install-deps): `erl2d run/resume --mpi` evaluates on
+# the ranks of an MPI job (src/mpi). Built by default; -DERL2D_MPI=OFF builds an erl2d whose
+# --mpi is a clear error. Only the C API is used (MPI_CXX_SKIP_MPICXX: no deprecated C++ bindings).
+option(ERL2D_MPI "Build the MPI evaluation backend (src/mpi; erl2d run --mpi)" ON)
+if(ERL2D_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "erl2d: OpenMPI not found: run tools/install-deps (libopenmpi-dev, openmpi-bin), or "
+                        "configure with -DERL2D_MPI=OFF for an erl2d without --mpi")
+  endif()
+endif()
 
 option(ERL2D_BUILD_TESTS "Build the test suite" ON)
 # Fuzzing (tools/fuzz): every target gets libFuzzer's coverage instrumentation and ASan+UBSan,
@@ -52,11 +64,17 @@ add_subdirectory(src/io)
 add_subdirectory(src/exp)
 add_subdirectory(src/report)
 add_subdirectory(src/golden)
+if(ERL2D_MPI)
+  add_subdirectory(src/mpi)
+endif()
 add_subdirectory(src/cli)
 # Each module's headers on the include path of what links it, and nowhere else (cmake/Layering.cmake).
 foreach(_module core runfolder nn morph evo sim env rl viz io exp report golden)
   erl2d_module_headers(erl2d_${_module} ${_module})
 endforeach()
+if(ERL2D_MPI)
+  erl2d_module_headers(erl2d_mpi mpi)
+endif()
 erl2d_module_headers(erl2d_cli_objects cli)
 
 if(ERL2D_BUILD_TESTS)

@@ -1,4 +1,5 @@
-// erl2d resume DIR [--threads N] [--stop-after G] [--stop-after-episodes E] [--stop-after-seconds S]:
+// erl2d resume DIR [--threads N] [--parallel-trials K] [--stop-after G] [--stop-after-episodes E]
+//                  [--stop-after-seconds S] [--mpi [--mpi-timeout S]]:
 // continue a trial folder from its newest good snapshot, or every planned trial of a run folder
 // (DIR/run.json, runfolder/run_plan.h): those with a snapshot from it, those never started from
 // generation 0 with the seed the plan records, as `erl2d run` would have. Exit 75 when a stop
@@ -11,6 +12,8 @@
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
+#include "cli/evaluators.h"
+#include "cli/trial_folder.h"
 #include "cli/trial_runner.h"
 #include "core/error.h"
 #include "core/hash.h"
@@ -31,6 +34,8 @@ struct ResumeArgs {
   int threads = 1;
   const CLI::Option* threads_option = nullptr;  // given on the command line: the resume command repeats it
   StopOptions stop;
+  int parallel_trials = 0;  // 0: default_parallel_trials
+  MpiOptions mpi;
 };
 
 // One trial to continue.
@@ -91,7 +96,23 @@ exp::Config planned_config(const std::string& dir, const runfolder::RunPlan& pla
   return config;
 }
 
+// Individuals per generation, for the default --parallel-trials: the first trial's config (its
+// folder's config.toml, else the planned config); 0 when neither reads.
+int population_of(const std::vector<Work>& work, const exp::Config& planned) {
+  if (work.empty()) return 0;
+  if (!work.front().start) {
+    try {
+      return trial_config(work.front().dir).experiment.population;
+    } catch (const InputError&) {
+      return 0;  // the trial's own resume reports what is wrong with its folder
+    }
+  }
+  return planned.experiment.population;
+}
+
 int run_resume(const ResumeArgs& a) {
+  Evaluators evaluators(a.mpi, a.threads);  // first: every rank of an MPI job gets here
+  if (evaluators.worker()) return evaluators.serve();
   std::vector<Work> work;
   exp::Config config;  // for the trials to start (only read when there are some)
   if (io::has_snapshot(a.dir)) {  // one trial folder
@@ -111,25 +132,38 @@ int run_resume(const ResumeArgs& a) {
                "snapshot; trials that never started are not known here\n",
                a.dir, runfolder::kRunPlanFile);
   }
+  const std::string resume = resume_command(a.dir, a.threads, a.threads_option->count() > 0, evaluators.ranks());
+  evaluators.set_resume_command(resume);
   const exp::StopRule stop = stop_rule(a.stop);
-  exp::ThreadDispatcher dispatcher(a.threads);
-  int complete = 0;
-  for (const Work& w : work) {
-    if (stop.interrupted()) break;  // a signal or the deadline: the trials not reached stay as they are
+  exp::EvaluationDispatcher& dispatcher = evaluators.dispatcher();
+  const int count = static_cast<int>(work.size());
+  const int population = population_of(work, config);
+  const int parallel = a.parallel_trials > 0 ? a.parallel_trials
+                       : population > 0      ? default_parallel_trials(evaluators.threads(), population, count)
+                                             : 1;
+  if (parallel > 1)
+    fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel,
+               evaluators.threads());
+  std::vector<char> complete(work.size(), 0);
+  run_concurrently(count, parallel, [&](int k) {
+    const Work& w = work[static_cast<std::size_t>(k)];
+    if (stop.interrupted()) return;  // a signal or the deadline: the trials not reached stay as they are
     exp::TrialSummary s;
     if (w.start) {
       fmt::print("trial {:2}: planned, not started yet: starting it from generation 0\n", w.trial);
-      s = run_displayed(w.trial, w.dir, [&](const exp::TrialProgressFn& show) {
-        return exp::run_trial(config, w.trial, w.seed, w.dir, dispatcher, show, stop);
-      });
+      s = run_displayed(
+          w.trial, w.dir,
+          [&](const exp::TrialProgressFn& show) {
+            return exp::run_trial(config, w.trial, w.seed, w.dir, dispatcher, show, stop);
+          },
+          parallel == 1);
     } else {
-      s = resume_displayed(w.trial, w.dir, dispatcher, stop);
+      s = resume_displayed(w.trial, w.dir, dispatcher, stop, parallel == 1);
     }
-    complete += s.complete ? 1 : 0;
-  }
-  if (complete < static_cast<int>(work.size()))
-    throw_stopped(complete, static_cast<int>(work.size()),
-                  resume_command(a.dir, a.threads, a.threads_option->count() > 0));
+    complete[static_cast<std::size_t>(k)] = s.complete;
+  });
+  const int done = static_cast<int>(std::count(complete.begin(), complete.end(), 1));
+  if (done < count) throw_stopped(done, count, resume);
   return 0;
 }
 
@@ -143,7 +177,12 @@ Run setup_resume(CLI::App& sub) {
       ->required();
   a->threads_option =
       add_decimal_option(sub, "--threads", a->threads, "Worker threads (may differ from the original run)", 1, 1024);
+  add_decimal_option(sub, "--parallel-trials", a->parallel_trials,
+                     "Trials continued at the same time, sharing the worker threads (default: as `erl2d run` chooses "
+                     "for the first trial's population); never changes results",
+                     0, 1024);
   add_stop_options(sub, a->stop);
+  add_mpi_options(sub, a->mpi);
   return [a] { return run_resume(*a); };
 }
 

@@ -1,5 +1,5 @@
 // erl2d run CONFIG [--trials 0-19] [--threads N] [--parallel-trials K] [--out DIR] [--resume | --force]
-//           [--stop-after G] [--stop-after-episodes E] [--stop-after-seconds S]
+//           [--stop-after G] [--stop-after-episodes E] [--stop-after-seconds S] [--mpi [--mpi-timeout S]]
 // Records the planned trials in DIR/run.json (runfolder/run_plan.h) before any starts; exit 75 when a
 // stop leaves one of them unfinished.
 #include <fmt/format.h>
@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
+#include "cli/evaluators.h"
 #include "cli/trial_runner.h"
 #include "core/error.h"
 #include "exp/config.h"
@@ -34,10 +35,13 @@ struct RunArgs {
   bool resume = false;
   int parallel_trials = 0;  // 0: default_parallel_trials
   std::vector<std::string> overrides;  // --set SECTION.KEY=VALUE, in order
+  MpiOptions mpi;
 };
 
 int run_run(const RunArgs& a) {
   namespace fs = std::filesystem;
+  Evaluators evaluators(a.mpi, a.threads);  // first: every rank of an MPI job gets here
+  if (evaluators.worker()) return evaluators.serve();
   if (a.force && a.resume) throw InputError("--force and --resume exclude each other: choose one");
   const exp::Config config = exp::load_config(a.config, a.overrides);
   const auto seeds = exp::read_seed_list(config.experiment.seeds_path());
@@ -72,16 +76,19 @@ int run_run(const RunArgs& a) {
       if (ec) throw RuntimeError(fmt::format("{}: cannot remove the old trial folder: {}", trial_dir(t), ec.message()));
     }
   const exp::ExperimentParams& ex = config.experiment;
-  fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {} thread(s), into {}\n",
+  fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {}, into {}\n",
              a.config, config_name(ex.method), ex.generations, ex.population, ex.episodes_per_generation,
-             config.env.episode_steps, a.threads, out);
+             config.env.episode_steps, evaluators.describe(), out);
+  const std::string resume = resume_command(out, a.threads, a.threads_option->count() > 0, evaluators.ranks());
+  evaluators.set_resume_command(resume);
   const exp::StopRule stop = stop_rule(a.stop);
-  exp::ThreadDispatcher dispatcher(a.threads);
+  exp::EvaluationDispatcher& dispatcher = evaluators.dispatcher();
   const int parallel = a.parallel_trials > 0 ? a.parallel_trials
-                                             : default_parallel_trials(a.threads, ex.population,
+                                             : default_parallel_trials(evaluators.threads(), ex.population,
                                                                        static_cast<int>(trials.size()));
   if (parallel > 1)
-    fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel, a.threads);
+    fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel,
+               evaluators.threads());
   std::vector<char> complete(trials.size(), 0);  // per trial of this command: complete at its end
   run_concurrently(static_cast<int>(trials.size()), parallel, [&](int k) {
     const int t = trials[static_cast<std::size_t>(k)];
@@ -100,7 +107,7 @@ int run_run(const RunArgs& a) {
   });
   const int done = static_cast<int>(std::count(complete.begin(), complete.end(), 1));
   if (done < static_cast<int>(trials.size()))
-    throw_stopped(done, static_cast<int>(trials.size()), resume_command(out, a.threads, a.threads_option->count() > 0));
+    throw_stopped(done, static_cast<int>(trials.size()), resume);
   return 0;
 }
 
@@ -130,6 +137,7 @@ Run setup_run(CLI::App& sub) {
                      "population, else enough to keep every thread busy); never changes results",
                      0, 1024);
   add_stop_options(sub, a->stop);
+  add_mpi_options(sub, a->mpi);
   return [a] { return run_run(*a); };
 }
 

@@ -20,6 +20,8 @@ extern "C" void on_stop_signal(int sig) {
 
 }  // namespace
 
+void request_stop() { g_stop = true; }
+
 const std::atomic<bool>& install_stop_signal_handlers() {
   static const bool installed = [] {
     struct sigaction sa {};
@@ -27,6 +29,7 @@ const std::atomic<bool>& install_stop_signal_handlers() {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGUSR1, &sa, nullptr);
     return true;
   }();
   (void)installed;

@@ -1,5 +1,6 @@
 #pragma once
-// SIGINT and SIGTERM ask a run to stop: every individual being evaluated finishes its current
+// SIGINT, SIGTERM and SIGUSR1 ask a run to stop (SIGUSR1: what mpirun passes on to every rank,
+// where it kills the job on SIGTERM): every individual being evaluated finishes its current
 // episode, the snapshots are written, trials not started yet stay so, the command prints how to
 // resume the whole run and exits 75 (cli/stopped.h). A second signal ends the process at once.
 #include <atomic>
@@ -8,5 +9,8 @@ namespace erl2d::cli {
 
 // Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>& install_stop_signal_handlers();
+
+// Sets the flag as a signal would (an MPI job that lost a rank stops every trial this way).
+void request_stop();
 
 }  // namespace erl2d::cli

@@ -95,14 +95,16 @@ exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::Evalu
       in_place);
 }
 
-std::string resume_command(const std::string& dir, int threads, bool threads_given) {
+std::string resume_command(const std::string& dir, int threads, bool threads_given, int mpi_ranks) {
   const bool plain = !dir.empty() && std::all_of(dir.begin(), dir.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+,:=@%").find(c) != std::string_view::npos;
   });
   std::string quoted = "'";  // for the shell: a quote inside becomes '\''
   for (char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   quoted += "'";
-  return fmt::format("erl2d resume {}{}", plain ? dir : quoted, threads_given ? fmt::format(" --threads {}", threads) : "");
+  return fmt::format("{}erl2d resume {}{}{}", mpi_ranks > 0 ? fmt::format("mpirun -n {} ", mpi_ranks) : "",
+                     plain ? dir : quoted, mpi_ranks > 0 ? " --mpi" : "",
+                     threads_given ? fmt::format(" --threads {}", threads) : "");
 }
 
 void throw_stopped(int complete, int total, const std::string& command) {

@@ -43,8 +43,9 @@ exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::Evalu
                                    const exp::StopRule& stop, bool in_place = true);
 
 // `erl2d resume DIR`, with `--threads N` when the user gave --threads: the command a stopped
-// run or resume prints (DIR quoted for the shell when it needs to be).
-std::string resume_command(const std::string& dir, int threads, bool threads_given);
+// run or resume prints (DIR quoted for the shell when it needs to be). mpi_ranks > 0: as an MPI
+// job of that many ranks (`mpirun -n 3 erl2d resume DIR --mpi`).
+std::string resume_command(const std::string& dir, int threads, bool threads_given, int mpi_ranks = 0);
 
 // The cli::Stopped that run and resume throw when `complete` of their `total` trials are
 // complete and the others stopped or were never reached.
