@@ -2,6 +2,9 @@
 # Each test case becomes a ctest test through catch_discover_tests.
 include(Catch)
 file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+if(NOT ERL2D_MPI)  # tests/mpi needs the mpi module (its message test) and an erl2d with --mpi
+  list(FILTER ERL2D_TEST_SOURCES EXCLUDE REGEX "/mpi/test_[^/]*[.]cpp$")
+endif()
 
 # Child process of the "other machine" test (tests/core/test_other_machine.cpp).
 add_executable(erl2d_math_probe core/math_probe.cpp)
@@ -11,7 +14,7 @@ erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp fuzz/fuzz_inputs.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden)
+foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden erl2d_mpi)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
