@@ -3,6 +3,8 @@
 //   env  WalkerEnv::Step against raw b2World::Step on the same world
 //   ppo  the PPO learner's rollout inference and update against the PyTorch anchor
 //   e2e  a shortened thesis-erl trial on 1 and 2 threads, and the size of a thesis snapshot
+//   mpi  (under `mpirun -n N`, not part of all) evaluation throughput on 1..N-1 worker ranks
+//        against rank 0's own threads evaluating the same tasks
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -13,10 +15,13 @@
 #include "cli/body_loading.h"
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
+#include "cli/evaluators.h"
 #include "cli/torch_anchor.h"
 #include "core/json.h"
 #include "env/walker_env.h"
+#include "core/error.h"
 #include "exp/env_benchmark.h"
+#include "exp/evaluation.h"
 #include "exp/ppo_benchmark.h"
 #include "exp/seed_list.h"
 #include "exp/train_episode.h"
@@ -41,6 +46,8 @@ struct BenchArgs {
   int e2e_generations = 1;
   bool no_torch = false;
   bool json = false;
+  int threads = 1;  // mpi: evaluation threads of each rank
+  int tasks = 0;    // mpi: tasks per timed batch (0: 4 per worker thread of all the workers)
 };
 
 // Collects "key": value pairs for --json and aligned lines for people.
@@ -57,7 +64,71 @@ struct Report {
   }
 };
 
+// The learner hashes of a batch's results: what must not change with the ranks.
+std::vector<std::uint64_t> result_hashes(const std::vector<exp::EvaluationResult>& results) {
+  std::vector<std::uint64_t> h;
+  for (const exp::EvaluationResult& e : results)
+    for (const exp::EpisodeRecord& r : e.episodes) h.push_back(r.learner_hash);
+  return h;
+}
+
+// bench mpi: one batch of fresh one-episode evaluations, timed on rank 0's threads and then on
+// worker ranks 1..k for every k; the results must be the same bits every time.
+int run_bench_mpi(const BenchArgs& a) {
+  Evaluators evaluators(MpiOptions{.enabled = true}, a.threads);
+  if (evaluators.worker()) return evaluators.serve();
+  auto body = load_body(a.morph, a.config);
+  exp::Config c = body->config;
+  c.env.episode_steps = a.steps;
+  const int workers = evaluators.workers();
+  const int all_threads = evaluators.threads();
+  std::vector<exp::EvaluationTask> tasks(static_cast<std::size_t>(a.tasks > 0 ? a.tasks : 4 * all_threads));
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    tasks[i].trial_seed = 1;
+    tasks[i].individual = i;
+    tasks[i].morphology = body->morphology;
+    tasks[i].episodes = 1;
+  }
+  auto timed = [&](exp::EvaluationDispatcher& d, std::vector<std::uint64_t>& hashes) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto results = d.evaluate_all(tasks, c, {}, nullptr);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    hashes = result_hashes(results);
+    return static_cast<double>(tasks.size()) / s;
+  };
+  Report r;
+  r.str("morphology", a.morph);
+  r.num("tasks", static_cast<double>(tasks.size()), "one-episode evaluations per batch", 0);
+  r.num("episode_steps", a.steps, "", 0);
+  r.num("threads_per_rank", a.threads, "", 0);
+  std::vector<std::uint64_t> baseline_hashes, hashes;
+  double baseline = 0;
+  {
+    exp::ThreadDispatcher local(a.threads);
+    baseline = timed(local, baseline_hashes);
+  }
+  r.num("rank0_threads_tasks_per_s", baseline, "tasks/s on rank 0's own threads (the baseline)", 2);
+  bool identical = true;
+  double one = 0;
+  for (int k = 1; k <= workers; ++k) {
+    evaluators.use_workers(k);
+    const double rate = timed(evaluators.dispatcher(), hashes);
+    identical = identical && hashes == baseline_hashes;
+    if (k == 1) one = rate;
+    r.num(fmt::format("workers_{}_tasks_per_s", k).c_str(), rate, "tasks/s", 2);
+    r.num(fmt::format("workers_{}_vs_rank0", k).c_str(), rate / baseline, "    ratio to the baseline", 3);
+    r.num(fmt::format("workers_{}_scaling", k).c_str(), rate / one, "    ratio to 1 worker rank", 3);
+  }
+  r.str("results_identical", identical ? "yes" : "NO");
+  if (a.json) fmt::print("{}\n", json_text(r.json));
+  else fmt::print("erl2d bench mpi ({} worker rank(s) x {} thread(s), {}; one batch per rank count)\n{}", workers,
+                  a.threads, evaluators.describe(), r.text);
+  if (!identical) throw RuntimeError("bench mpi: the results differ between rank counts (a determinism bug)");
+  return 0;
+}
+
 int run_bench(const BenchArgs& a) {
+  if (a.what == "mpi") return run_bench_mpi(a);
   auto body = load_body(a.morph, a.config);
   Report r;
   r.str("morphology", a.morph);
@@ -173,7 +244,11 @@ int run_bench(const BenchArgs& a) {
 
 Run setup_bench(CLI::App& sub) {
   auto a = std::make_shared<BenchArgs>();
-  sub.add_option("what", a->what, "all (default), env, ppo or e2e")->check(CLI::IsMember({"all", "env", "ppo", "e2e"}));
+  sub.add_option("what", a->what, "all (default), env, ppo, e2e, or mpi (under `mpirun -n N`: 1..N-1 worker ranks)")
+      ->check(CLI::IsMember({"all", "env", "ppo", "e2e", "mpi"}));
+  add_decimal_option(sub, "--threads", a->threads, "mpi: evaluation threads of each rank", 1, 1024);
+  add_decimal_option(sub, "--tasks", a->tasks,
+                     "mpi: one-episode evaluations per timed batch (default 4 per worker thread)", 0, 100000);
   add_decimal_option(sub, "--e2e-generations", a->e2e_generations,
                      "Generations of the shortened thesis-erl trial timed by e2e (thesis sizes otherwise)", 1, 50);
   sub.add_option("--morphology", a->morph, "Body to measure (default: the baseline AntWalker)");

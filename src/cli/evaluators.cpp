@@ -108,6 +108,20 @@ int Evaluators::ranks() const {
   return 0;
 }
 
+int Evaluators::workers() const {
+#ifdef ERL2D_HAVE_MPI
+  if (mpi_) return mpi_->dispatcher->workers();
+#endif
+  return 0;
+}
+
+void Evaluators::use_workers(int k) {
+#ifdef ERL2D_HAVE_MPI
+  if (mpi_) mpi_->dispatcher->use_workers(k);
+#endif
+  (void)k;
+}
+
 std::string Evaluators::describe() const {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_)

@@ -39,6 +39,8 @@ class Evaluators {
   exp::EvaluationDispatcher& dispatcher();
   int threads() const;             // evaluations that run at once (every worker's threads with --mpi)
   int ranks() const;               // ranks of the MPI job, 0 without --mpi
+  int workers() const;             // worker ranks (ranks() - 1), 0 without --mpi
+  void use_workers(int k);         // with --mpi: tasks go to ranks 1..k only from now on (bench mpi)
   std::string describe() const;    // "2 thread(s)", "2 MPI worker rank(s) with 4 thread(s) in all"
   // What a lost rank's message tells the user to run (the command that resumes the whole run).
   void set_resume_command(std::string command) { resume_command_ = std::move(command); }

@@ -66,6 +66,7 @@ MpiDispatcher::MpiDispatcher(Session& session, double timeout_s, std::function<v
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  in_use_ = workers();
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -78,7 +79,9 @@ MpiDispatcher::~MpiDispatcher() {
   thread_.join();
 }
 
-int MpiDispatcher::threads() const { return std::accumulate(slots_.begin(), slots_.end(), 0); }
+int MpiDispatcher::threads() const { return std::accumulate(slots_.begin(), slots_.begin() + 1 + in_use_.load(), 0); }
+
+void MpiDispatcher::use_workers(int k) { in_use_ = std::clamp(k, 1, workers()); }
 
 std::string MpiDispatcher::lost() const {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -188,7 +191,8 @@ void MpiDispatcher::serve() {
   };
   // Each worker's free threads get the next unsent task of the oldest call that has one.
   auto assign = [&] {
-    for (std::size_t r = 1; r < workers.size(); ++r) {
+    const auto in_use = static_cast<std::size_t>(in_use_.load());
+    for (std::size_t r = 1; r <= in_use; ++r) {
       Worker& w = workers[r];
       while (!w.lost && static_cast<int>(w.flights.size()) < slots_[r]) {
         const auto it = std::find_if(active.begin(), active.end(),

@@ -9,6 +9,7 @@
 // seconds is lost (it died or hangs). Its tasks, and every task not yet sent, then return as
 // not started, the others are paused (exp::PauseFlag), so each running trial writes its
 // snapshot; later calls throw RuntimeError. The caller reports lost() and aborts the job.
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -39,7 +40,10 @@ class MpiDispatcher : public exp::EvaluationDispatcher {
                                                   const exp::PauseFlag* pause) override;
 
   int workers() const { return static_cast<int>(slots_.size()) - 1; }  // ranks 1..N-1
-  int threads() const;   // the workers' evaluation threads together: tasks that run at once
+  int threads() const;   // the evaluation threads of the workers in use, together: tasks that run at once
+  // Hands tasks to ranks 1..k only from the next call on (erl2d bench mpi's scaling; default
+  // all). Clamped to 1..workers().
+  void use_workers(int k);
   // Empty while every worker answers, else what was lost ("rank 2 sent nothing for 60 s ...").
   std::string lost() const;
 
@@ -52,6 +56,7 @@ class MpiDispatcher : public exp::EvaluationDispatcher {
   double timeout_s_;
   std::function<void()> on_lost_;
   std::vector<int> slots_;  // evaluation threads of each rank (index 0 unused)
+  std::atomic<int> in_use_{0};  // workers tasks go to: ranks 1..in_use_
 
   mutable std::mutex mutex_;
   std::deque<Call*> arrived_;  // calls not yet seen by the MPI thread

@@ -153,3 +153,13 @@ TEST_CASE("erl2d run --mpi outside an MPI job is a usage error, exit 2", "[mpi][
   CHECK(r.code == 2);
   CHECK_THAT(r.output, Contains("--mpi: ") && Contains("mpirun -n N erl2d ... --mpi"));
 }
+
+TEST_CASE("erl2d bench mpi times 1..N-1 worker ranks against rank 0's threads with the same results",
+          "[mpi][cli][bench]") {
+  if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");
+  const auto r = run_cli("bench mpi --steps 200 --tasks 4", mpirun() + " -n 3");
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Contains("rank0_threads_tasks_per_s") && Contains("workers_2_scaling"));
+  CHECK_THAT(r.output, Contains("results_identical                     yes"));
+}
