@@ -25,7 +25,8 @@ CLI::Option* add_decimal_option(CLI::App& sub, const std::string& name, T& out, 
             out = v;
           },
           help)
-      ->type_name("INT");
+      ->type_name("INT")
+      ->default_str(std::to_string(out));  // shown by --help: the value before parsing
 }
 
 }  // namespace erl2d::cli

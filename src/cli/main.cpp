@@ -2,10 +2,16 @@
 // 0 success, 2 bad input or usage, 1 runtime failure, 75 stopped before the end with the
 // snapshots written (EX_TEMPFAIL of sysexits.h: a scheduler requeues on it; `erl2d resume`
 // continues).
+//
+// ERL2D_CHECK_ARGS=1 in the environment: parse the command line, run nothing, exit 0 when it
+// parses (2 when not). The README test uses it to check every command the README shows.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string_view>
 
 #include "cli/commands.h"
 #include "cli/stopped.h"
@@ -13,9 +19,51 @@
 #include "core/error.h"
 #include "nn/isa.h"
 
+namespace {
+
+// Edit distance (insertions, deletions, substitutions) between two short words.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown subcommand 'rn' (did you mean 'run'?)"; the suggestion only when it is close.
+std::string unknown_subcommand(std::string_view word) {
+  const erl2d::cli::Command* best = nullptr;
+  std::size_t best_distance = 0;
+  for (const erl2d::cli::Command& c : erl2d::cli::command_table()) {
+    const std::size_t d = edit_distance(word, c.name);
+    if (!best || d < best_distance) {
+      best = &c;
+      best_distance = d;
+    }
+  }
+  const bool close = best && best_distance <= std::max<std::size_t>(2, word.size() / 3);
+  return fmt::format("unknown subcommand '{}'{}; `erl2d --help` lists them", word,
+                     close ? fmt::format(" (did you mean '{}'?)", best->name) : "");
+}
+
+int usage_error(const std::string& message, const std::string& help_command) {
+  std::fprintf(stderr, "erl2d: error: %s\nRun `%s --help` for the options.\n", message.c_str(), help_command.c_str());
+  return 2;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"erl2d: evolution chooses planar bodies, PPO trains their brains, Box2D simulates them; "
                "every run bit-reproducible."};
+  app.name("erl2d");
   // The vector path of nn's kernels, chosen once here (CPUID, or ERL2D_ISA; nn/isa.h). Speed
   // only: every path gives the same bits. A bad ERL2D_ISA is bad input.
   const char* isa = nullptr;
@@ -27,22 +75,45 @@ int main(int argc, char** argv) {
   }
   app.set_version_flag("--version", fmt::format("erl2d {} ({}, {}; isa {})", erl2d::build::kVersion,
                                                 erl2d::build::kCompiler, erl2d::build::kFlags, isa));
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  app.option_defaults()->always_capture_default();  // every option's help shows its default
+  app.footer("\nExamples:\n  erl2d run configs/smoke.toml --trials 0-1\n  erl2d report runs/smoke -o runs/report\n"
+             "`erl2d SUBCOMMAND --help` shows a subcommand's options and examples.");
   erl2d::cli::Run run;
   for (const erl2d::cli::Command& c : erl2d::cli::command_table()) {
     CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    sub->footer(fmt::format("\nExamples:\n  {}\n", c.examples));
     erl2d::cli::Run r = c.setup(*sub);
     sub->final_callback([&run, r]() { run = r; });
   }
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string_view word = argv[1];
+    const auto& table = erl2d::cli::command_table();
+    if (std::none_of(table.begin(), table.end(), [&](const erl2d::cli::Command& c) { return word == c.name; }))
+      return usage_error(unknown_subcommand(word), "erl2d");
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    return app.exit(CLI::CallForHelp());
+  } catch (const CLI::CallForAllHelp&) {
+    return app.exit(CLI::CallForAllHelp());
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help or the usage error
-    return code == 0 ? 0 : 2;
+    std::string where = "erl2d";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    return usage_error(e.what(), where);
   }
+  if (!run) {  // bare `erl2d`: what there is to run
+    std::fputs(app.help().c_str(), stderr);
+    std::fputs("erl2d: error: a subcommand is required (one of the above)\n", stderr);
+    return 2;
+  }
+  if (const char* check = std::getenv("ERL2D_CHECK_ARGS"); check && std::string_view(check) == "1") return 0;
   constexpr int kStoppedResumable = 75;  // EX_TEMPFAIL
   try {
-    return run ? run() : 2;
+    return run();
   } catch (const erl2d::cli::Stopped& e) {
     std::fflush(stdout);  // the trials' summaries first
     std::fprintf(stderr, "erl2d: stopped: %s\n", e.what());

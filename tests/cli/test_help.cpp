@@ -1,0 +1,107 @@
+// The command line's manners: bare `erl2d` lists the subcommands (exit 2), an unknown one is
+// named with the closest match, usage errors carry the `erl2d: error:` prefix, every option's
+// help shows its default and every subcommand's help ends with examples that parse; and every
+// erl2d command the README shows still parses (ERL2D_CHECK_ARGS=1: parse, run nothing).
+#include <catch2/catch.hpp>
+
+#include <regex>
+#include <sstream>
+
+#include "support/files.h"
+#include "support/run_cli.h"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using erl2d::test::run_cli;
+using erl2d::test::run_cli_stderr;
+
+namespace {
+
+// The commands of `text` (one per line, after an optional "mpirun -n N " and the program path),
+// as erl2d arguments.
+std::vector<std::string> erl2d_commands(const std::string& text, const std::regex& line) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::smatch m;
+  for (std::string l; std::getline(in, l);)
+    if (std::regex_match(l, m, line)) {
+      std::string args = m[1].str();
+      if (const auto hash = args.find("   #"); hash != std::string::npos) args.resize(hash);  // a comment
+      out.push_back(args);
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("bare erl2d lists the subcommands and exits 2", "[cli][help]") {
+  const auto r = run_cli_stderr("");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.output, Contains("Subcommands:") && Contains("  run  ") && Contains("  resume  "));
+  CHECK_THAT(r.output, Contains("erl2d: error: a subcommand is required"));
+}
+
+TEST_CASE("an unknown subcommand is named, with the closest one when it is close", "[cli][help]") {
+  const auto far = run_cli_stderr("frobnicate --x");
+  CHECK(far.code == 2);
+  CHECK_THAT(far.output, StartsWith("erl2d: error: unknown subcommand 'frobnicate'; "));
+  const auto near = run_cli_stderr("rn configs/smoke.toml");
+  CHECK(near.code == 2);
+  CHECK_THAT(near.output, StartsWith("erl2d: error: unknown subcommand 'rn' (did you mean 'run'?)"));
+  CHECK_THAT(run_cli_stderr("reprot x").output, Contains("(did you mean 'report'?)"));
+}
+
+TEST_CASE("usage errors carry the erl2d: error: prefix and name the help command", "[cli][help]") {
+  const auto missing = run_cli_stderr("run");
+  CHECK(missing.code == 2);
+  CHECK(missing.output == "erl2d: error: config is required\nRun `erl2d run --help` for the options.\n");
+  const auto bad = run_cli_stderr("run configs/smoke.toml --threads 010");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.output, StartsWith("erl2d: error: --threads: '010' is not a decimal integer"));
+}
+
+TEST_CASE("every subcommand's help shows option defaults and ends with examples that parse", "[cli][help]") {
+  // The subcommands, from the table `erl2d --help` prints.
+  const std::string top = run_cli("--help").output;
+  std::vector<std::string> names;
+  {
+    std::istringstream in(top.substr(top.find("Subcommands:\n")));
+    std::smatch m;
+    const std::regex row(R"(  ([a-z]+) {2,}.*)");
+    for (std::string l; std::getline(in, l);)
+      if (std::regex_match(l, m, row)) names.push_back(m[1].str());
+  }
+  CHECK(names.size() >= 14);
+  for (const std::string& name : names) {
+    INFO(name);
+    const auto help = run_cli(name + " --help");
+    REQUIRE(help.code == 0);
+    const auto examples = help.output.find("\nExamples:\n  erl2d ");
+    REQUIRE(examples != std::string::npos);
+    const auto commands = erl2d_commands(help.output.substr(examples),
+                                         std::regex(R"(  (?:mpirun -n \d+ )?erl2d (.*))"));
+    REQUIRE(!commands.empty());
+    for (const std::string& args : commands) {
+      INFO(args);
+      const auto parsed = run_cli(args, "ERL2D_CHECK_ARGS=1");
+      INFO(parsed.output);
+      CHECK(parsed.code == 0);
+      CHECK(args.rfind(name, 0) == 0);
+    }
+  }
+  CHECK_THAT(run_cli("run --help").output, Contains("--threads INT=1 ") && Contains("--trials TEXT=0 "));
+  CHECK_THAT(run_cli("simulate --help").output, Contains("--seed INT=1 "));
+}
+
+TEST_CASE("every erl2d command the README shows parses", "[cli][help][docs]") {
+  const std::string readme = erl2d::test::slurp(ERL2D_SOURCE_DIR "/README.md");
+  const auto commands =
+      erl2d_commands(readme, std::regex(R"(    (?:mpirun -n \d+ )?(?:build/src/cli/)?erl2d (.*))"));
+  CHECK(commands.size() >= 12);
+  for (const std::string& args : commands) {
+    INFO("README: erl2d " << args);
+    const auto parsed = run_cli(args, "ERL2D_CHECK_ARGS=1");
+    INFO(parsed.output);
+    CHECK(parsed.code == 0);
+  }
+}
