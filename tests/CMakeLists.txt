@@ -96,3 +96,13 @@ set_tests_properties(build_refuses_an_include_of_an_unlinked_module PROPERTIES L
 # trial list the page names (tools/results-page --check); its figures are the report's too.
 add_test(NAME results_page_matches_report
          COMMAND ${PROJECT_SOURCE_DIR}/tools/results-page --check --erl2d $<TARGET_FILE:erl2d>)
+
+# The Slurm templates (tools/slurm/) against a real Slurm: tools/slurm/local-slurm-test starts
+# munged, slurmctld and slurmd (Debian's slurm-wlm) on localhost in a temporary folder with free
+# ports, runs the smoke array through array.sbatch, report.sbatch and submit, stops tasks mid-trial
+# (scancel, the time-limit signal, scontrol requeue) and verifies every trial against
+# golden/trial-smoke-erl.csv (about 20 s). Skipped, with the reason, where Slurm cannot start
+# (no slurm-wlm or munge, not root). Only this test: ctest -L slurm.
+add_test(NAME slurm_array_requeue_resume_report
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/slurm/local-slurm-test $<TARGET_FILE:erl2d>)
+set_tests_properties(slurm_array_requeue_resume_report PROPERTIES LABELS slurm SKIP_RETURN_CODE 3 TIMEOUT 600)
