@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -106,6 +108,9 @@ class GenerationLoop {
   }
 
   TrialSummary run() {
+    // A generation already under way (a resume inside it) is timed from here, and says so.
+    bool resumed_inside = !state_.generation_episodes.empty();
+    auto generation_start = std::chrono::steady_clock::now();
     while (state_.next_generation < ex_.generations) {
       if (stop_requested()) {
         summary_.stopped = true;
@@ -125,6 +130,9 @@ class GenerationLoop {
       if (g + 1 < ex_.generations) select_and_refill(g);
       state_.next_generation = g + 1;
       persist();
+      record_time(g, resumed_inside, generation_start);
+      resumed_inside = false;
+      generation_start = std::chrono::steady_clock::now();
       summary_.generations = state_.next_generation;
       ++summary_.ran;
     }
@@ -259,6 +267,24 @@ class GenerationLoop {
         if (ind.id == kv.first) return false;
       return true;
     });
+  }
+
+  // Appends generation g's wall-clock time to timing.csv (runfolder::kTimingFile): seconds of
+  // this invocation (a generation continued after a resume counts from the resume, resumed 1),
+  // and when it finished (UTC). After the snapshot: a kill in between loses only this row.
+  void record_time(int g, bool resumed, std::chrono::steady_clock::time_point start) const {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string file = path(runfolder::kTimingFile);
+    std::string text;
+    std::error_code ec;
+    if (fs::exists(file, ec)) text = read_file(file, 64ull << 20, "timing file");
+    if (text.empty()) text = "generation,seconds,resumed,finished_utc\n";
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    text += fmt::format("{},{:.3f},{},{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z\n", g, seconds, resumed ? 1 : 0,
+                        utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec);
+    write_file_atomically(file, text);
   }
 
   // The controllers into the state, then results, snapshot and manifest (save_state).

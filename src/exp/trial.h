@@ -10,6 +10,7 @@
 //   trial_KK/best/gen_GGG.xml   the best body of each generation
 //   trial_KK/snapshot.bin       everything the rest of the trial reads (and snapshot.prev.bin)
 //   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state at the start of generation GGG
+//   trial_KK/timing.csv         wall-clock seconds per generation: the one file that is not reproducible
 //
 // Files are rewritten atomically. A snapshot is taken after every generation and, inside one,
 // every [snapshots] every_episodes episodes and on a stop request (each individual's episodes

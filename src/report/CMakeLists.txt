@@ -3,6 +3,6 @@
 # runfolder); knows nothing of how they were made. Drawing and statistics only: not on a simulated path, so the
 # statistical distributions may come from Boost.Math (which calls libm).
 add_library(erl2d_report STATIC trial_table.cpp trial_folders.cpp sample_stats.cpp two_sample_test.cpp
-            aggregate.cpp method_order.cpp markdown_table.cpp report_markdown.cpp nice_ticks.cpp curve_svg.cpp)
+            aggregate.cpp method_order.cpp markdown_table.cpp report_markdown.cpp nice_ticks.cpp curve_svg.cpp report_csv.cpp)
 target_link_libraries(erl2d_report PUBLIC erl2d_runfolder erl2d_core fmt::fmt PRIVATE Boost::headers)
 erl2d_deterministic(erl2d_report)

@@ -57,7 +57,7 @@ Summary aggregate(std::vector<TrialTable> trials) {
                                     t.manifest.trial, t.manifest.method));
       continue;
     }
-    by_method[t.manifest.method].push_back(&t);
+    by_method[t.label.empty() ? t.manifest.method : t.label].push_back(&t);
   }
   if (by_method.empty()) throw InputError("no trial has a finished generation: nothing to report");
   // Trials of one method from different configs or builds are averaged only with a warning.
@@ -82,12 +82,20 @@ Summary aggregate(std::vector<TrialTable> trials) {
                      [](const TrialTable* a, const TrialTable* b) { return a->manifest.trial < b->manifest.trial; });
     MethodSummary ms;
     ms.method = method;
+    ms.kind = ts.front()->manifest.method;
+    const std::string group = ts.front()->label.empty() || ts.front()->label == ms.kind
+                                  ? fmt::format("method {}", ms.kind)
+                                  : fmt::format("label {} (method {})", method, ms.kind);
     ms.common_generations = ts.front()->generations;
     std::vector<std::vector<BestAgent>> bests;
     for (std::size_t i = 0; i < ts.size(); ++i) {
       const TrialTable& t = *ts[i];
+      if (t.manifest.method != ms.kind)
+        throw InputError(fmt::format("label {} holds trials of two methods: {} in {}, {} in {}; give each its own "
+                                     "--label",
+                                     method, ms.kind, ts.front()->folder, t.manifest.method, t.folder));
       if (i > 0 && ts[i - 1]->manifest.trial == t.manifest.trial)
-        throw InputError(fmt::format("trial {} of method {} appears twice: {} and {}", t.manifest.trial, method,
+        throw InputError(fmt::format("trial {} of {} appears twice: {} and {}", t.manifest.trial, group,
                                      ts[i - 1]->folder, t.folder));
       ms.trials.push_back(t.manifest.trial);
       if (!t.manifest.complete) ms.incomplete.push_back(t.manifest.trial);

@@ -31,7 +31,8 @@ struct GenerationStats {
 };
 
 struct MethodSummary {
-  std::string method;                  // method name from the manifests
+  std::string method;                  // the group's name: its trials' label, or their method when unlabelled
+  std::string kind;                    // the method of its trials (erl, rl-only, ...) from the manifests
   std::vector<int> trials;             // trial indices that count, ascending (the summation order)
   std::vector<int> incomplete;         // those of them whose manifest says complete false
   std::vector<GenerationStats> curve;  // generation 0 .. longest - 1
@@ -54,8 +55,9 @@ struct Summary {
   std::vector<std::string> notes;      // what a reader must know: uneven lengths, running trials, left-out rows
 };
 
-// Groups by method, orders trials by index, and aggregates. InputError when one (method,
-// trial) appears twice (naming both folders) or there is no trial with a finished generation.
+// Groups by label (TrialTable::label, else the method), orders trials by index, and aggregates.
+// InputError when one (group, trial) appears twice (naming both folders), when one label holds
+// trials of two methods, or when there is no trial with a finished generation.
 Summary aggregate(std::vector<TrialTable> trials);
 
 }  // namespace erl2d::report

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -13,14 +14,20 @@ std::string final_table_markdown(const Summary& summary) {
   std::string out =
       "| Method | Trials | Generations | Fitness (final x, m) | Last-episode return |\n"
       "|---|---:|---:|---:|---:|\n";
+  // Labelled groups (erl2d report --label) name their method in a column of its own.
+  const bool labelled = std::any_of(summary.methods.begin(), summary.methods.end(),
+                                    [](const MethodSummary& m) { return !m.kind.empty() && m.kind != m.method; });
+  if (labelled)
+    out = "| Label | Method | Trials | Generations | Fitness (final x, m) | Last-episode return |\n"
+          "|---|---|---:|---:|---:|---:|\n";
   for (const MethodSummary& m : summary.methods) {
     const GenerationStats& f = m.final_stats();
     // Uneven trials: the count every trial reached, and how far the longest went.
     const std::string gens = m.common_generations == m.longest_generations
                                  ? std::to_string(m.common_generations)
                                  : fmt::format("{} (of up to {})", m.common_generations, m.longest_generations);
-    out += fmt::format("| {} | {} | {} | {} | {} |\n", m.method, m.trials.size(), gens, mean_pm_std(f.fitness),
-                       mean_pm_std(f.last_return));
+    out += fmt::format("| {} |{} {} | {} | {} | {} |\n", m.method, labelled ? fmt::format(" {} |", m.kind) : "",
+                       m.trials.size(), gens, mean_pm_std(f.fitness), mean_pm_std(f.last_return));
   }
   return out;
 }

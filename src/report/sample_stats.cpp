@@ -1,5 +1,6 @@
 #include "report/sample_stats.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,11 +10,20 @@ MeanStd mean_std(std::span<const double> values) {
   MeanStd s;
   s.n = static_cast<int>(values.size());
   if (values.empty()) {
-    s.mean = s.std = std::numeric_limits<double>::quiet_NaN();
+    s.mean = s.std = s.min = s.max = std::numeric_limits<double>::quiet_NaN();
     return s;
   }
   double sum = 0;
-  for (const double v : values) sum += v;
+  s.min = s.max = values.front();
+  for (const double v : values) {
+    sum += v;
+    if (std::isnan(v) || std::isnan(s.min)) {
+      s.min = s.max = v + s.min;  // NaN from here on
+    } else {
+      s.min = std::min(s.min, v);
+      s.max = std::max(s.max, v);
+    }
+  }
   s.mean = sum / static_cast<double>(values.size());
   if (values.size() == 1) {
     s.std = std::isnan(s.mean) ? s.mean : 0.0;

@@ -9,6 +9,8 @@ struct MeanStd {
   double mean = 0;  // arithmetic mean; NaN when there are no values or one is NaN
   double std = 0;   // sample standard deviation (n - 1 denominator); 0 for one value
   int n = 0;        // number of values
+  double min = 0;   // smallest value; NaN when there are no values or one is NaN
+  double max = 0;   // largest value; likewise
 };
 
 // Two passes (mean, then squared deviations), left to right; no compensation needed for the

@@ -18,6 +18,7 @@ struct TrialTable {
   std::vector<int> lines;          // lines[i]: the 1-based line of rows[i] in generations.csv, for messages
   int generations = 0;             // generations present in `rows` (last index + 1; 0 when none)
   std::vector<std::string> notes;  // what was set aside while reading (a cut-off last generation)
+  std::string label;               // the group it reports under (erl2d report --label); empty = its method
 };
 
 // Reads FOLDER/manifest.json and FOLDER/generations.csv (each size-capped). InputError

@@ -26,6 +26,9 @@ inline constexpr const char* kFailuresFile = "failures.csv";
 inline constexpr const char* kMorphologiesFolder = "morphologies";
 inline constexpr const char* kBestFolder = "best";
 inline constexpr const char* kSnapshotHistoryFolder = "snapshots";
+// Wall-clock seconds per generation: the one file of a trial folder that is not reproducible
+// (it differs between any two runs), so goldens and byte-identity checks leave it out.
+inline constexpr const char* kTimingFile = "timing.csv";
 
 // "trial_07": the folder of trial k in a run folder.
 std::string trial_folder_name(int k);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "support/run_cli.h"
@@ -74,7 +75,7 @@ TEST_CASE("a trial stopped after a snapshot and resumed on other threads equals 
   REQUIRE(resumed.code == 0);
   for (const char* t : {"trial_00", "trial_01"}) {
     for (const auto& e : fs::recursive_directory_iterator(straight / t)) {
-      if (!e.is_regular_file()) continue;
+      if (!e.is_regular_file() || e.path().filename() == "timing.csv") continue;  // wall-clock: never equal
       const fs::path rel = fs::relative(e.path(), straight / t);
       INFO(t << "/" << rel.string());
       CHECK(slurp(e.path()) == slurp(stopped / t / rel));
@@ -137,7 +138,7 @@ TEST_CASE("trials stopped inside generations and resumed on other threads equal 
   }
   std::size_t files = 0;
   for (const auto& e : fs::recursive_directory_iterator(straight / "trial_00")) {
-    if (!e.is_regular_file()) continue;
+    if (!e.is_regular_file() || e.path().filename() == "timing.csv") continue;  // wall-clock: never equal
     const fs::path rel = fs::relative(e.path(), straight / "trial_00");
     INFO(rel.string());
     if (rel.filename() != "snapshot.prev.bin") CHECK(slurp(e.path()) == slurp(trial / rel));
@@ -234,4 +235,20 @@ TEST_CASE("a run whose starting body cannot be read records no plan", "[cli][run
   CHECK_THAT(r.output, Catch::Contains("missing.xml"));
   CHECK_FALSE(fs::exists(d / "run" / "run.json"));
   fs::remove_all(d);
+}
+
+TEST_CASE("timing.csv records each generation's wall-clock seconds, resumed generations marked", "[cli][run][timing]") {
+  const fs::path out = fresh_dir("timing");
+  const auto stopped = run_cli("run configs/smoke.toml --stop-after-episodes 11 --out " + out.string());
+  REQUIRE(stopped.code == 75);
+  REQUIRE(run_cli("resume " + out.string()).code == 0);
+  const std::string timing = slurp(out / "trial_00" / "timing.csv");
+  INFO(timing);
+  const std::regex rows(
+      "generation,seconds,resumed,finished_utc\n"
+      "0,[0-9]+[.][0-9]{3},0,20[0-9]{2}-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]Z\n"
+      "1,[0-9]+[.][0-9]{3},1,[-0-9T:Z]{20}\n"
+      "2,[0-9]+[.][0-9]{3},0,[-0-9T:Z]{20}\n");
+  CHECK(std::regex_match(timing, rows));
+  fs::remove_all(out);
 }

@@ -28,7 +28,8 @@ int require_same_trials(const fs::path& straight, const fs::path& other, int tri
     REQUIRE(fs::exists(other / dir.filename() / "manifest.json"));
     CHECK(slurp(other / dir.filename() / "manifest.json").find("\"complete\": true") != std::string::npos);
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
-      if (!e.is_regular_file() || e.path().filename() == "snapshot.prev.bin") continue;
+      if (!e.is_regular_file() || e.path().filename() == "snapshot.prev.bin" || e.path().filename() == "timing.csv")
+        continue;  // timing.csv: wall-clock seconds, never equal
       const fs::path rel = fs::relative(e.path(), straight);
       INFO(rel.string());
       CHECK(slurp(e.path()) == slurp(other / rel));

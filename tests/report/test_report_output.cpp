@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -154,4 +155,61 @@ TEST_CASE("axis ticks fall on 1, 2 or 5 times a power of ten", "[report]") {
   CHECK(one.lo < -21089.8);
   CHECK(one.hi > -21089.8);
   CHECK(one.values.size() >= 3);
+}
+
+TEST_CASE("erl2d report --label compares two variants of one method, and labels them itself when unlabelled",
+          "[report][cli][labels]") {
+  const fs::path out = temp_dir("labels");
+  // The same erl trials twice, as two variants: the groups are the labels.
+  const auto r = run_cli("report --label base=tests/data/report/run_erl --label mine=tests/data/report/run_erl -o " +
+                         out.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const char* const table =
+      "| Label | Method | Trials | Generations | Fitness (final x, m) | Last-episode return |\n"
+      "|---|---|---:|---:|---:|---:|\n"
+      "| base | erl | 2 | 3 | 4.500 ± 0.707 | 37.500 ± 3.536 |\n"
+      "| mine | erl | 2 | 3 | 4.500 ± 0.707 | 37.500 ± 3.536 |\n";
+  CHECK(r.output.rfind(table, 0) == 0);
+  CHECK(r.output.find("| base vs mine (n = 2, 2) | Fitness (final x, m) |") != std::string::npos);
+  CHECK(slurp(out / "report.md").find("`tests/data/report/run_erl (label mine)`") != std::string::npos);
+  // Unlabelled, one method from two folders: each folder's own name (no run.json names a config).
+  const fs::path tmp = temp_dir("labels_default");
+  fs::copy(report_data("run_erl"), tmp / "baseline", fs::copy_options::recursive);
+  fs::copy(report_data("run_erl"), tmp / "variant", fs::copy_options::recursive);
+  const auto d = run_cli("report " + (tmp / "baseline").string() + " " + (tmp / "variant").string() + " " +
+                         "tests/data/report/run_rl -o " + out.string());
+  INFO(d.output);
+  REQUIRE(d.code == 0);
+  CHECK(d.output.find("| baseline | erl | 2 |") != std::string::npos);
+  CHECK(d.output.find("| variant | erl | 2 |") != std::string::npos);
+  CHECK(d.output.find("| rl-only | rl-only | 2 |") != std::string::npos);
+  // A label that mixes methods, and a bad --label, are refused.
+  const auto mixed = run_cli("report --label x=tests/data/report/run_erl --label x=tests/data/report/run_rl -o " +
+                             out.string());
+  CHECK(mixed.code == 2);
+  CHECK(mixed.output.find("label x holds trials of two methods") != std::string::npos);
+  const auto bad = run_cli("report --label =tests/data/report/run_erl");
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("--label =tests/data/report/run_erl: expected NAME=DIR") != std::string::npos);
+  fs::remove_all(out);
+  fs::remove_all(tmp);
+}
+
+TEST_CASE("erl2d report writes the curves and the table as tidy CSV with exact numbers", "[report][cli][csv]") {
+  const fs::path out = temp_dir("csv");
+  REQUIRE(run_cli("report tests/data/report/run_erl tests/data/report/run_rl -o " + out.string()).code == 0);
+  const std::string curves = slurp(out / "report_curves.csv");
+  CHECK(curves.rfind("label,generation,quantity,mean,std,n,min,max\n", 0) == 0);
+  // 2 methods x 3 generations x 2 quantities, and the header.
+  CHECK(std::count(curves.begin(), curves.end(), '\n') == 13);
+  CHECK(curves.find("\nerl,2,fitness,4.5,0.7071067811865476,2,4,5\n") != std::string::npos);
+  const std::string table = slurp(out / "report_table.csv");
+  CHECK(table ==
+        "label,method,trials,generations,quantity,mean,std,n,min,max\n"
+        "erl,erl,2,3,fitness,4.5,0.7071067811865476,2,4,5\n"
+        "erl,erl,2,3,last_return,37.5,3.5355339059327378,2,35,40\n"
+        "rl-only,rl-only,2,3,fitness,0.75,0.3535533905932738,2,0.5,1\n"
+        "rl-only,rl-only,2,3,last_return,3,1.4142135623730951,2,2,4\n");
+  fs::remove_all(out);
 }

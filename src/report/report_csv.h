@@ -1,0 +1,17 @@
+#pragma once
+// The report's numbers as tidy CSV for pandas, R or a spreadsheet (one observation per row,
+// every float in its shortest round-trip decimal, "nan" for NaN):
+//   report_curves.csv  label,generation,quantity,mean,std,n,min,max   (Figure 2.3's points)
+//   report_table.csv   label,method,trials,generations,quantity,mean,std,n,min,max   (Table 2.1)
+// quantity is "fitness" (the best agent's final torso x, m) or "last_return" (its last-episode
+// return); the statistics are over trials, as in report.md.
+#include <string>
+
+#include "report/aggregate.h"
+
+namespace erl2d::report {
+
+std::string curves_csv(const Summary& summary);
+std::string table_csv(const Summary& summary);
+
+}  // namespace erl2d::report
