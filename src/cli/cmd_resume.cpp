@@ -145,6 +145,8 @@ int run_resume(const ResumeArgs& a) {
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel,
                evaluators.threads());
   std::vector<char> complete(work.size(), 0);
+  RunProgress run_progress(count);
+  RunProgress* whole = count > 1 ? &run_progress : nullptr;
   run_concurrently(count, parallel, [&](int k) {
     const Work& w = work[static_cast<std::size_t>(k)];
     if (stop.interrupted()) return;  // a signal or the deadline: the trials not reached stay as they are
@@ -156,9 +158,9 @@ int run_resume(const ResumeArgs& a) {
           [&](const exp::TrialProgressFn& show) {
             return exp::run_trial(config, w.trial, w.seed, w.dir, dispatcher, show, stop);
           },
-          parallel == 1);
+          parallel == 1, whole);
     } else {
-      s = resume_displayed(w.trial, w.dir, dispatcher, stop, parallel == 1);
+      s = resume_displayed(w.trial, w.dir, dispatcher, stop, parallel == 1, whole);
     }
     complete[static_cast<std::size_t>(k)] = s.complete;
   });

@@ -90,19 +90,21 @@ int run_run(const RunArgs& a) {
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel,
                evaluators.threads());
   std::vector<char> complete(trials.size(), 0);  // per trial of this command: complete at its end
+  RunProgress run_progress(static_cast<int>(trials.size()));
+  RunProgress* whole = trials.size() > 1 ? &run_progress : nullptr;  // one trial: its own ETA is the run's
   run_concurrently(static_cast<int>(trials.size()), parallel, [&](int k) {
     const int t = trials[static_cast<std::size_t>(k)];
     if (stop.interrupted()) return;  // a signal or the deadline: the trials not started stay so
     const std::string dir = trial_dir(t);
     const exp::TrialSummary s =
         a.resume && io::has_snapshot(dir)
-            ? resume_displayed(t, dir, dispatcher, stop, parallel == 1)
+            ? resume_displayed(t, dir, dispatcher, stop, parallel == 1, whole)
             : run_displayed(
                   t, dir,
                   [&](const exp::TrialProgressFn& show) {
                     return exp::run_trial(config, t, seeds[t], dir, dispatcher, show, stop);
                   },
-                  parallel == 1);
+                  parallel == 1, whole);
     complete[static_cast<std::size_t>(k)] = s.complete;
   });
   const int done = static_cast<int>(std::count(complete.begin(), complete.end(), 1));

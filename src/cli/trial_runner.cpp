@@ -18,7 +18,32 @@
 
 namespace erl2d::cli {
 
-ProgressDisplay::ProgressDisplay(bool in_place) : tty_(in_place && isatty(STDOUT_FILENO) == 1) {}
+RunProgress::RunProgress(int trials) : trials_(trials) {}
+
+std::string RunProgress::update(const exp::TrialProgress& p) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto [it, fresh] = seen_.try_emplace(p.trial);
+  if (fresh) it->second.first = p.episodes_done - 1;  // the episode just finished is this invocation's
+  it->second.done = p.episodes_done;
+  it->second.total = p.episodes_total;
+  std::size_t done = 0, total = 0, this_run = 0;
+  int complete = 0;
+  for (const auto& [trial, s] : seen_) {
+    done += s.done;
+    total += s.total;
+    this_run += s.done - s.first;
+    complete += s.done == s.total ? 1 : 0;
+  }
+  // Trials not heard of yet: as long as the average one heard of (one config for the whole run).
+  total += (total / seen_.size()) * static_cast<std::size_t>(std::max(0, trials_ - static_cast<int>(seen_.size())));
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double eta = static_cast<double>(total - std::min(done, total)) * elapsed /
+                     std::max(static_cast<double>(this_run), 1.0);
+  return fmt::format("; run: {} of {} trials done, ETA {:.0f} s", complete, trials_, eta);
+}
+
+ProgressDisplay::ProgressDisplay(bool in_place, RunProgress* run)
+    : tty_(in_place && isatty(STDOUT_FILENO) == 1), run_(run) {}
 
 void ProgressDisplay::start_trial() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -36,14 +61,16 @@ void ProgressDisplay::update(const exp::TrialProgress& p) {
   const double rate = static_cast<double>(p.episodes_done - first_done_) / std::max(elapsed, 1e-9);
   const double eta = static_cast<double>(p.episodes_total - p.episodes_done) / rate;
   const std::size_t per_gen = p.episodes_total / static_cast<std::size_t>(std::max(p.generations, 1));
+  const std::string whole = run_ ? run_->update(p) : "";
   if (tty_) {
     const std::size_t in_gen = (p.episodes_done - 1) % per_gen + 1;
-    fmt::print("\r  trial {:2}  generation {:3}/{}  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s   ",
-               p.trial, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen, per_gen, eta);
+    fmt::print("\r  trial {:2}  generation {:3}/{}  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s{}   ",
+               p.trial, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen, per_gen, eta,
+               whole);
     std::fflush(stdout);
   } else if (p.episodes_done % per_gen == 0) {
-    fmt::print("  trial {} generation {}/{} done ({:.1f} s elapsed, ETA {:.0f} s)\n", p.trial, p.generation + 1,
-               p.generations, elapsed, eta);
+    fmt::print("  trial {} generation {}/{} done ({:.1f} s elapsed, ETA {:.0f} s{})\n", p.trial, p.generation + 1,
+               p.generations, elapsed, eta, whole);
     std::fflush(stdout);
   }
 }
@@ -72,8 +99,8 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
 
 exp::TrialSummary run_displayed(int trial, const std::string& dir,
                                 const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
-                                bool in_place) {
-  ProgressDisplay display(in_place);
+                                bool in_place, RunProgress* run) {
+  ProgressDisplay display(in_place, run);
   display.start_trial();
   const auto t0 = std::chrono::steady_clock::now();
   const exp::TrialSummary s = body([&](const exp::TrialProgress& p) { display.update(p); });
@@ -83,7 +110,7 @@ exp::TrialSummary run_displayed(int trial, const std::string& dir,
 }
 
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, bool in_place) {
+                                   const exp::StopRule& stop, bool in_place, RunProgress* run) {
   return run_displayed(
       trial, dir,
       [&](const exp::TrialProgressFn& show) {
@@ -92,7 +119,7 @@ exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::Evalu
         if (!warning.empty()) fmt::print(stderr, "erl2d: warning: {}\n", warning);
         return s;
       },
-      in_place);
+      in_place, run);
 }
 
 std::string resume_command(const std::string& dir, int threads, bool threads_given, int mpi_ranks) {

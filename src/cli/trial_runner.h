@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -11,17 +12,39 @@
 
 namespace erl2d::cli {
 
+// The progress of a whole command over its trials (run and resume with several): the ETA of
+// the run from the episodes its trials still have to run and the rate of this invocation.
+class RunProgress {
+ public:
+  explicit RunProgress(int trials);
+  // Records a trial's latest progress (thread-safe); returns "; run: 3 of 20 trials done, ETA 5400 s".
+  std::string update(const exp::TrialProgress& p);
+
+ private:
+  struct Seen {
+    std::size_t first = 0;  // episodes done when this invocation first heard of the trial
+    std::size_t done = 0;   // episodes done now
+    std::size_t total = 0;  // episodes the trial runs
+  };
+  std::mutex mutex_;
+  int trials_;
+  std::map<int, Seen> seen_;  // by trial index
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 // One status line, redrawn in place on a terminal, or a plain line per generation otherwise.
 class ProgressDisplay {
  public:
   // in_place: redraw one line on a terminal; false (or not a terminal) prints a line per generation.
-  explicit ProgressDisplay(bool in_place = true);
+  // run: the whole command's progress, shown after the trial's (may be null).
+  explicit ProgressDisplay(bool in_place = true, RunProgress* run = nullptr);
   void start_trial();
   void update(const exp::TrialProgress& p);
   void end_line();
 
  private:
   bool tty_;
+  RunProgress* run_;
   std::size_t first_done_ = 0;  // episodes already done when this invocation started (resume)
   bool first_ = true;
   std::mutex mutex_;
@@ -36,11 +59,11 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
 // with a progress line, then prints its summary.
 exp::TrialSummary run_displayed(int trial, const std::string& dir,
                                 const std::function<exp::TrialSummary(const exp::TrialProgressFn&)>& body,
-                                bool in_place = true);
+                                bool in_place = true, RunProgress* run = nullptr);
 
 // resume_trial on `dir` through run_displayed, printing the snapshot warning if there is one.
 exp::TrialSummary resume_displayed(int trial, const std::string& dir, exp::EvaluationDispatcher& dispatcher,
-                                   const exp::StopRule& stop, bool in_place = true);
+                                   const exp::StopRule& stop, bool in_place = true, RunProgress* run = nullptr);
 
 // `erl2d resume DIR`, with `--threads N` when the user gave --threads: the command a stopped
 // run or resume prints (DIR quoted for the shell when it needs to be). mpi_ranks > 0: as an MPI

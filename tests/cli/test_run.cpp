@@ -252,3 +252,18 @@ TEST_CASE("timing.csv records each generation's wall-clock seconds, resumed gene
   CHECK(std::regex_match(timing, rows));
   fs::remove_all(out);
 }
+
+TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][run][progress]") {
+  const fs::path out = fresh_dir("run_eta");
+  const auto r = run_cli("run configs/smoke.toml --trials 0-2 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(std::regex_search(r.output, std::regex(R"(trial 0 generation 1/3 done \([0-9.]+ s elapsed, ETA [0-9]+ s; run: 0 of 3 trials done, ETA [0-9]+ s\))")));
+  CHECK(r.output.find("; run: 1 of 3 trials done, ETA ") != std::string::npos);
+  CHECK(r.output.find("trial 2 generation 3/3 done") != std::string::npos);
+  CHECK(r.output.find("; run: 3 of 3 trials done, ETA 0 s)") != std::string::npos);
+  // One trial: its own ETA is the run's, no second one.
+  const auto one = run_cli("run configs/smoke.toml --trials 0 --force --out " + out.string());
+  CHECK(one.output.find("; run: ") == std::string::npos);
+  fs::remove_all(out);
+}
