@@ -22,11 +22,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // mpirun with the environment the suite needs: root allowed (CI containers run as root), and
-// under AddressSanitizer the leak checker told about OpenMPI's own allocations at exit.
+// under AddressSanitizer no leak check at exit: OpenMPI's components (dlopened, unloaded at
+// MPI_Finalize) keep thousands of allocations that LeakSanitizer can no longer attribute to a
+// library, so no suppression list can name them. Memory errors are still checked; erl2d's own
+// MPI message code is leak-checked in-process (test_message.cpp).
 std::string mpirun() {
   std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 ";
-  if (erl2d::test::kAddressSanitizer)
-    env += "LSAN_OPTIONS=suppressions=" ERL2D_SOURCE_DIR "/tests/mpi/lsan-openmpi.supp:print_suppressions=0 ";
+  if (erl2d::test::kAddressSanitizer) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1 ";
   return env + "mpirun --oversubscribe";
 }
 
