@@ -26,10 +26,13 @@ namespace {
 // MPI_Finalize) keep thousands of allocations that LeakSanitizer can no longer attribute to a
 // library, so no suppression list can name them. Memory errors are still checked; erl2d's own
 // MPI message code is leak-checked in-process (test_message.cpp).
+std::string no_leak_check() {
+  return erl2d::test::kAddressSanitizer ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1 " : "";
+}
 std::string mpirun() {
-  std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 ";
-  if (erl2d::test::kAddressSanitizer) env += "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1 ";
-  return env + "mpirun --oversubscribe";
+  return no_leak_check() +
+         "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun "
+         "--oversubscribe";
 }
 
 bool have_mpirun() { return run_shell("command -v mpirun >/dev/null 2>&1").code == 0; }
@@ -153,7 +156,8 @@ TEST_CASE("a hung worker rank ends the MPI job with exit 1, resume --mpi continu
 }
 
 TEST_CASE("erl2d run --mpi outside an MPI job is a usage error, exit 2", "[mpi][cli][errors]") {
-  const auto r = run_cli("run configs/smoke.toml --mpi --out " + fresh_dir("mpi_alone").string());
+  // A singleton MPI job (MPI_Init without mpirun) that erl2d ends at once.
+  const auto r = run_cli("run configs/smoke.toml --mpi --out " + fresh_dir("mpi_alone").string(), no_leak_check());
   CHECK(r.code == 2);
   CHECK_THAT(r.output, Contains("--mpi: ") && Contains("mpirun -n N erl2d ... --mpi"));
 }
