@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Every library position-independent: the Python module (src/python) is a shared object built from
+# the same static libraries, and installed consumers may link them into their own shared objects.
+# Code generation only; the floating-point semantics are cmake/Determinism.cmake's either way.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(cmake/Determinism.cmake)
 include(cmake/Layering.cmake)
 
@@ -76,6 +80,7 @@ if(ERL2D_MPI)
   erl2d_module_headers(erl2d_mpi mpi)
 endif()
 erl2d_module_headers(erl2d_cli_objects cli)
+include(cmake/Install.cmake)
 
 if(ERL2D_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

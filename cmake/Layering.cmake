@@ -10,5 +10,6 @@ function(erl2d_module_headers target module)
     file(MAKE_DIRECTORY "${root}")
     file(CREATE_LINK "${PROJECT_SOURCE_DIR}/src/${module}" "${root}/${module}" SYMBOLIC)
   endif()
-  target_include_directories(${target} PUBLIC "${root}")
+  # Installed (cmake/Install.cmake), the headers of every module lie under include/erl2d/M/.
+  target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${root}>" "$<INSTALL_INTERFACE:include/erl2d>")
 endfunction()

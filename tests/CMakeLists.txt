@@ -49,7 +49,7 @@ add_test(NAME configure_refuses_isa_and_fast_math_flags
 # is an object of the executable, so the linker never takes the student's stub
 # (src/evo/plugins/tournament_selection.cpp) out of erl2d_evo's archive.
 add_executable(erl2d_course_reference course/reference_tournament.cpp)
-target_link_libraries(erl2d_course_reference PRIVATE erl2d_cli_objects)
+target_link_libraries(erl2d_course_reference PRIVATE erl2d_cli_main erl2d_cli_objects)
 erl2d_deterministic(erl2d_course_reference)
 # tools/grade with the stub fails with a first-divergence message; with the reference it passes
 # (a 3-generation prefix of the golden each, a few seconds).
@@ -99,3 +99,16 @@ set_tests_properties(build_refuses_an_include_of_an_unlinked_module PROPERTIES L
 # trial list the page names (tools/results-page --check); its figures are the report's too.
 add_test(NAME results_page_matches_report
          COMMAND ${PROJECT_SOURCE_DIR}/tools/results-page --check --erl2d $<TARGET_FILE:erl2d>)
+
+# The installed erl2d (cmake/Install.cmake) in a temporary prefix, used from another folder: its
+# erl2d, a find_package(erl2d CONFIG) consumer and a pkg-config consumer print the baseline hash
+# of `erl2d simulate`; the installed smoke config runs and verifies (tests/install/install_test.sh,
+# about 40 s). Not in sanitizer or fuzzing builds: the consumers are plain programs and would not
+# link against instrumented libraries.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT ERL2D_FUZZ)
+  add_test(NAME install_prefix_consumers_print_the_cli_hash
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   $<TARGET_FILE:erl2d> ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  set_tests_properties(install_prefix_consumers_print_the_cli_hash PROPERTIES LABELS install)
+endif()
+

@@ -1,8 +1,10 @@
 # cli: the `erl2d` executable; one subcommand table (commands.h). Depends on everything below.
-# The sources are compiled once, as an object library, for erl2d and for the course's reference
-# erl2d (tests/course/), which links the same objects with the reference tournament selection.
+# The sources are compiled once, as an object library, for erl2d, for the course's reference
+# erl2d (tests/course/), which links the same objects with the reference tournament selection,
+# and for the Python module (src/python), which runs the same command line (cli/entry.h).
+# main() alone is erl2d_cli_main's, which the two executables link.
 add_library(erl2d_cli_objects OBJECT
-  main.cpp body_loading.cpp cmd_simulate.cpp cmd_render.cpp cmd_check.cpp cmd_bench.cpp cmd_train.cpp cmd_run.cpp
+  entry.cpp body_loading.cpp cmd_simulate.cpp cmd_render.cpp cmd_check.cpp cmd_bench.cpp cmd_train.cpp cmd_run.cpp
   cmd_resume.cpp cmd_inspect.cpp stop_signal.cpp trial_runner.cpp cmd_report.cpp torch_anchor.cpp cmd_mutate.cpp
   cmd_grade.cpp cmd_replay.cpp trial_folder.cpp cmd_verify.cpp cmd_golden.cpp evaluators.cpp)
 target_link_libraries(erl2d_cli_objects PUBLIC erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_env erl2d_sim
@@ -13,6 +15,9 @@ if(ERL2D_MPI)  # run/resume --mpi (cli/evaluators.cpp)
   target_compile_definitions(erl2d_cli_objects PRIVATE ERL2D_HAVE_MPI=1)
 endif()
 erl2d_deterministic(erl2d_cli_objects)
+add_library(erl2d_cli_main OBJECT main.cpp)
+target_link_libraries(erl2d_cli_main PUBLIC erl2d_cli_objects)
+erl2d_deterministic(erl2d_cli_main)
 add_executable(erl2d)
-target_link_libraries(erl2d PRIVATE erl2d_cli_objects)
+target_link_libraries(erl2d PRIVATE erl2d_cli_main erl2d_cli_objects)  # objects of both (not passed on)
 erl2d_deterministic(erl2d)

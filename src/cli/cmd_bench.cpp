@@ -254,7 +254,7 @@ Run setup_bench(CLI::App& sub) {
   sub.add_option("--morphology", a->morph, "Body to measure (default: the baseline AntWalker)");
   add_decimal_option(sub, "--steps", a->steps, "Steps per timed repetition (an episode)", 100, 1000000);
   add_decimal_option(sub, "--repetitions", a->repetitions, "Timed repetitions; the best is reported", 1, 100);
-  sub.add_option("--anchor", a->anchor, "The PyTorch anchor script (default: ../shared/anchors/torch_ppo_anchor.py)");
+  sub.add_option("--anchor", a->anchor, "The PyTorch anchor script (default: $ERL2D_TORCH_ANCHOR, else ../shared/anchors/torch_ppo_anchor.py beside the checkout)");
   sub.add_flag("--no-torch", a->no_torch, "Do not run the PyTorch anchor");
   sub.add_flag("--json", a->json, "Print one JSON object");
   add_config_option(sub, a->config);

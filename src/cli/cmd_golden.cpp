@@ -3,6 +3,8 @@
 // writes them (tools/update-golden). One line per layer; exit 1 when any diverges.
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "cli/commands.h"
 #include "golden/golden_text.h"
 #include "golden/layers.h"
@@ -13,11 +15,25 @@ namespace {
 struct GoldenArgs {
   std::string dir;
   std::vector<std::string> layers;  // empty = all
-  std::string root = ".";
+  std::string root;  // empty: DIR/.. when it holds morphologies/ (a checkout, or share/erl2d), else "."
   bool write = false;
 };
 
-int run_golden(const GoldenArgs& a) {
+// The folder holding morphologies/: --root, else the goldens' parent folder when it holds them
+// (golden/ of a checkout, or an installed share/erl2d/golden run from any folder), else ".".
+std::string source_root(const GoldenArgs& a) {
+  if (!a.root.empty()) return a.root;
+  std::filesystem::path dir(a.dir);
+  if (dir.filename().empty()) dir = dir.parent_path();  // "share/erl2d/golden/"
+  std::filesystem::path up = dir.parent_path();
+  if (up.empty()) up = ".";
+  std::error_code ec;
+  return std::filesystem::is_directory(up / "morphologies", ec) ? up.string() : std::string(".");
+}
+
+int run_golden(const GoldenArgs& args) {
+  GoldenArgs a = args;
+  a.root = source_root(args);
   std::vector<const golden::Layer*> chosen;
   if (a.layers.empty())
     for (const golden::Layer& l : golden::layers()) chosen.push_back(&l);
@@ -51,7 +67,7 @@ Run setup_golden(CLI::App& sub) {
   sub.add_option("dir", a->dir, "Folder of the layer goldens (golden/)")->required();
   sub.add_flag("--write", a->write, "Recompute and write the goldens instead of comparing (tools/update-golden)");
   sub.add_option("--layer", a->layers, "Only this layer (repeatable): det_math, rng, physics, ppo_update, train");
-  sub.add_option("--root", a->root, "Source tree holding morphologies/ (default: the current folder)");
+  sub.add_option("--root", a->root, "Folder holding morphologies/ (default: DIR/.. when it holds them, else the current folder)");
   return [a] { return run_golden(*a); };
 }
 

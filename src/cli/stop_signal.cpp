@@ -1,6 +1,7 @@
 #include "cli/stop_signal.h"
 
 #include <csignal>
+#include <mutex>
 #include <unistd.h>
 
 namespace erl2d::cli {
@@ -18,22 +19,36 @@ extern "C" void on_stop_signal(int sig) {
   (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
 }
 
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGUSR1};
+std::mutex g_install_mutex;
+bool g_installed = false;
+struct sigaction g_previous[3];
+
 }  // namespace
 
 void request_stop() { g_stop = true; }
 
+bool stop_requested() { return g_stop.load(); }
+
 const std::atomic<bool>& install_stop_signal_handlers() {
-  static const bool installed = [] {
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  if (!g_installed) {
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    sigaction(SIGUSR1, &sa, nullptr);
-    return true;
-  }();
-  (void)installed;
+    for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &sa, &g_previous[i]);
+    g_installed = true;
+  }
   return g_stop;
+}
+
+void uninstall_stop_signal_handlers() {
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  if (g_installed) {
+    for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
+    g_installed = false;
+  }
+  g_stop = false;
 }
 
 }  // namespace erl2d::cli

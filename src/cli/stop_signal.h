@@ -10,6 +10,14 @@ namespace erl2d::cli {
 // Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>& install_stop_signal_handlers();
 
+// Whether a stop was asked for (by a signal or request_stop) since the handlers were installed.
+bool stop_requested();
+
+// Gives SIGINT, SIGTERM and SIGUSR1 back the handlers they had before install and clears the flag:
+// a process that runs several commands (the Python module's erl2d.run) gets its own Ctrl-C back,
+// and its next run starts afresh. Nothing happens when the handlers are not installed.
+void uninstall_stop_signal_handlers();
+
 // Sets the flag as a signal would (an MPI job that lost a rank stops every trial this way).
 void request_stop();
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string_view>
 #include <vector>
@@ -43,10 +44,21 @@ std::optional<double> number(const Json& j, const char* key) {
 
 }  // namespace
 
-std::string default_anchor_path() { return ERL2D_SOURCE_DIR "/../shared/anchors/torch_ppo_anchor.py"; }
+std::string default_anchor_path() {
+  // ERL2D_TORCH_ANCHOR first; then beside the checkout this erl2d was built from, when that file
+  // exists. An installed erl2d (nothing assumes the checkout) has no default: --anchor names it.
+  if (const char* env = std::getenv("ERL2D_TORCH_ANCHOR"); env != nullptr && *env != '\0') return env;
+  const std::string beside_checkout = ERL2D_SOURCE_DIR "/../shared/anchors/torch_ppo_anchor.py";
+  std::error_code ec;
+  return std::filesystem::exists(beside_checkout, ec) ? beside_checkout : std::string();
+}
 
 std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_dim, int act_dim, int hidden,
                                             int steps, int epochs, int minibatch, std::string& why) {
+  if (script.empty()) {
+    why = "no PyTorch anchor script (bench --anchor FILE, or ERL2D_TORCH_ANCHOR)";
+    return std::nullopt;
+  }
   if (!std::filesystem::exists(script)) {
     why = script + " not found";
     return std::nullopt;

@@ -12,7 +12,8 @@ struct TorchAnchor {
   double infer_steps_per_s = 0;
 };
 
-// The anchor's default location: beside the project's checkout, when that folder exists.
+// The anchor's default location: $ERL2D_TORCH_ANCHOR, else beside the project's checkout when the
+// file exists there, else "" (an installed erl2d: `bench --anchor FILE`).
 std::string default_anchor_path();
 
 // nullopt (with `why` set) when the script is missing, /usr/bin/python3 lacks torch, or it fails.

@@ -12,7 +12,7 @@ configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @
 
 add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp)
 # Its own headers (core/...) come from cmake/Layering.cmake, like every module's; build_info.h here.
-target_include_directories(erl2d_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(erl2d_core PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(erl2d_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_core)
 
