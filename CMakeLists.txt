@@ -43,6 +43,36 @@ if(ERL2D_MPI)
   endif()
 endif()
 
+# The Python module (src/python, docs/python.md): pybind11 (pybind11-dev) and the Python headers
+# (python3-dev) of Debian's /usr/bin/python3. Built by default when they are found (tools/install-deps
+# installs them); -DERL2D_PYTHON=OFF leaves it out, ON makes their absence an error.
+set(ERL2D_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON or OFF")
+set(ERL2D_HAVE_PYTHON OFF)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR ERL2D_FUZZ)
+  # An instrumented module cannot load into an uninstrumented python3 (the sanitizer runtime must come first).
+  message(STATUS "erl2d: no Python module in a sanitizer or fuzzing build")
+elseif(NOT ERL2D_PYTHON STREQUAL "OFF")
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, whose python3-numpy the tests use (not a pyenv first on PATH)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(ERL2D_HAVE_PYTHON ON)
+    set(ERL2D_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
+        "Where `cmake --install` puts the package erl2d, relative to the prefix (PYTHONPATH=PREFIX/this)")
+    message(STATUS "erl2d: Python module for ${Python_EXECUTABLE} ${Python_VERSION} (pybind11 ${pybind11_VERSION})")
+  elseif(ERL2D_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "erl2d: ERL2D_PYTHON=ON but pybind11 or the Python headers were not found: run "
+                        "tools/install-deps (pybind11-dev, python3-dev)")
+  else()
+    message(STATUS "erl2d: no Python module (pybind11-dev and python3-dev not found; tools/install-deps)")
+  endif()
+endif()
+
 option(ERL2D_BUILD_TESTS "Build the test suite" ON)
 # Fuzzing (tools/fuzz): every target gets libFuzzer's coverage instrumentation and ASan+UBSan,
 # and tests/fuzz adds one fuzzer per reader. Clang only (libFuzzer is part of clang).
@@ -80,6 +110,9 @@ if(ERL2D_MPI)
   erl2d_module_headers(erl2d_mpi mpi)
 endif()
 erl2d_module_headers(erl2d_cli_objects cli)
+if(ERL2D_HAVE_PYTHON)
+  add_subdirectory(src/python)
+endif()
 include(cmake/Install.cmake)
 
 if(ERL2D_BUILD_TESTS)

@@ -1,0 +1,265 @@
+"""erl2d in Python: the deterministic planar walker with Gymnasium's API, and erl2d's commands.
+
+    import erl2d
+    env = erl2d.WalkerEnv("morphologies/antwalker.xml")
+    obs, info = env.reset(seed=7)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+Every number is computed by erl2d's C++ libraries (the native part, erl2d._erl2d), so
+observations, rewards and hashes are the same bits as the erl2d command's on any x86-64 machine.
+See docs/python.md.
+"""
+import json as _json
+import os as _os
+import re as _re
+
+import numpy as _np
+
+from . import _erl2d
+from ._erl2d import Body, InputError, RuntimeError, random_actions  # noqa: A004 (erl2d.RuntimeError)
+
+__all__ = ["Body", "Box", "InputError", "RuntimeError", "Stopped", "WalkerEnv", "load_body", "random_actions",
+           "read_run", "resume", "run", "simulate", "train", "main", "data_dir"]
+__version__ = _erl2d.__version__
+build = _erl2d.build
+
+
+class Stopped(KeyboardInterrupt):
+    """erl2d.run or erl2d.resume stopped by Ctrl-C (or SIGTERM, SIGUSR1): every running
+    evaluation finished its episode and the snapshots are written. `erl2d.resume(run_dir)` (or
+    the command in the message) continues bit-identically. Attributes: message, run_dir."""
+
+    def __init__(self, message, run_dir):
+        super().__init__(message)
+        self.message = message
+        self.run_dir = run_dir
+
+
+def _path(p):
+    return "" if p is None else _os.fspath(p)
+
+
+def data_dir():
+    """The folder holding morphologies/, configs/, seeds/ and golden/: share/erl2d of the prefix
+    this package is installed in, or the checkout this build came from; None when neither."""
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    # PREFIX/lib/pythonX.Y/dist-packages/erl2d -> PREFIX/share/erl2d
+    installed = _os.path.normpath(_os.path.join(here, "..", "..", "..", "..", "share", "erl2d"))
+    if _os.path.isdir(_os.path.join(installed, "morphologies")):
+        return installed
+    source = _os.environ.get("ERL2D_SOURCE_DIR")
+    if source and _os.path.isdir(_os.path.join(source, "morphologies")):
+        return source
+    return None
+
+
+def load_body(path, config=None):
+    """Reads a morphology (planar MJCF) and compiles it with a config (a TOML file's path; the
+    defaults when None). Raises erl2d.InputError naming FILE:LINE for a bad file."""
+    return _erl2d.load_body(_path(path), _path(config))
+
+
+class Box:
+    """The shape of a Gymnasium Box space without Gymnasium: shape, low, high, dtype, sample()."""
+
+    def __init__(self, low, high, shape, dtype=_np.float32):
+        self.shape = tuple(shape)
+        self.dtype = _np.dtype(dtype)
+        self.low = _np.full(self.shape, low, dtype=self.dtype)
+        self.high = _np.full(self.shape, high, dtype=self.dtype)
+        self._rng = _np.random.default_rng()
+
+    def seed(self, seed=None):
+        self._rng = _np.random.default_rng(seed)
+
+    def sample(self):
+        lo = _np.where(_np.isfinite(self.low), self.low, -1.0)
+        hi = _np.where(_np.isfinite(self.high), self.high, 1.0)
+        return self._rng.uniform(lo, hi).astype(self.dtype)
+
+    def contains(self, x):
+        x = _np.asarray(x)
+        return x.shape == self.shape and bool(_np.all(x >= self.low) and _np.all(x <= self.high))
+
+    def __repr__(self):
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
+
+
+class WalkerEnv:
+    """The walker task on a body, with Gymnasium's API shape (no Gymnasium needed).
+
+    WalkerEnv(body, config=None): body is an erl2d.Body or a morphology file's path; config a
+    TOML file ([sim], [env], [morph]) or None for the defaults.
+
+    reset(seed=None, options=None) -> (obs, info). With a seed, the reset noise is the stream
+    `erl2d simulate --seed SEED` resets with; without, the next episode of the last seed (0 at first).
+    step(action) -> (obs, reward, terminated, truncated, info): obs a float32 array of
+    observation_space.shape, reward a float (a float32 value), terminated always False (the
+    task has no terminal state), truncated True on the last step of env.episode_steps.
+    trajectory_hash and episode_return are `erl2d simulate`'s hash and return of the episode so far.
+    """
+
+    metadata = {"render_modes": []}
+    render_mode = None
+
+    def __init__(self, body, config=None):
+        if not isinstance(body, Body):
+            body = load_body(body, config)
+        elif config is not None:
+            raise InputError("WalkerEnv: give config to erl2d.load_body, or pass the morphology's path")
+        self.body = body
+        self._env = _erl2d._Env(body)
+        self.observation_space = Box(-_np.inf, _np.inf, (self._env.obs_dim,), _np.float32)
+        self.action_space = Box(-1.0, 1.0, (self._env.act_dim,), _np.float32)
+        self.spec = None
+
+    def reset(self, seed=None, options=None):
+        if seed is not None:
+            seed = int(seed)
+            if seed < 0:
+                raise InputError(f"WalkerEnv.reset: seed {seed} is negative (0 .. 2**64-1)")
+            self.action_space.seed(seed)
+        obs = self._env.reset(seed)
+        return obs, {"x": self._env.x, "steps": 0}
+
+    def step(self, action):
+        return self._env.step(action)
+
+    def render(self):
+        return None
+
+    def close(self):
+        pass
+
+    @property
+    def unwrapped(self):
+        return self
+
+    episode_steps = property(lambda self: self._env.episode_steps)
+    steps = property(lambda self: self._env.steps)
+    x = property(lambda self: self._env.x, doc="torso x, m (the fitness at an episode's end)")
+    trajectory_hash = property(lambda self: self._env.trajectory_hash)
+    episode_return = property(lambda self: self._env.episode_return)
+
+    def __repr__(self):
+        return f"erl2d.WalkerEnv({self.body.path!r}, obs {self.observation_space.shape}, act {self.action_space.shape})"
+
+
+def simulate(body_path, steps=3000, actions="random", seed=7, config=None):
+    """`erl2d simulate BODY --steps STEPS --actions ACTIONS --seed SEED --json`: the same dictionary
+    (final_x, return, steps, hash, actions, seed), the same hash."""
+    return _json.loads(_erl2d._simulate_json(_path(body_path), int(steps), str(actions), int(seed), _path(config)))
+
+
+def train(body_path, episodes=10, seed=1, config=None):
+    """`erl2d train BODY --episodes EPISODES --seed SEED --json`: the same dictionary (per episode
+    the return, final_x and learner_hash; final_learner_hash)."""
+    return _json.loads(_erl2d._train_json(_path(body_path), int(episodes), int(seed), _path(config)))
+
+
+def _command(args, run_dir):
+    code, stopped, by_signal, message = _erl2d._run_command([str(a) for a in args])
+    if stopped and by_signal:
+        raise Stopped(message, run_dir)
+    if code != 0 and not stopped:
+        raise RuntimeError(f"erl2d {args[0]} exited with code {code}")
+    return run_dir
+
+
+def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_after=None,  # noqa: A002
+        stop_after_episodes=None, stop_after_seconds=None, parallel_trials=None):
+    """`erl2d run CONFIG --trials TRIALS --threads THREADS [--out OUT] ...` in this process, the GIL
+    released. Returns the run folder (OUT, default runs/<config's name>). Ctrl-C stops it as it
+    stops the command (every evaluation finishes its episode, snapshots written) and raises
+    erl2d.Stopped; erl2d.resume(run_folder) continues. A stop asked for by stop_after* returns
+    the run folder with the trials resumable."""
+    config = _path(config)
+    out = _path(out) or _os.path.join("runs", _os.path.splitext(_os.path.basename(config))[0])
+    args = ["run", config, "--trials", str(trials), "--threads", str(threads), "--out", out]
+    if force:
+        args.append("--force")
+    for s in ([set] if isinstance(set, str) else set):
+        args += ["--set", s]
+    for name, v in (("--stop-after", stop_after), ("--stop-after-episodes", stop_after_episodes),
+                    ("--stop-after-seconds", stop_after_seconds), ("--parallel-trials", parallel_trials)):
+        if v is not None:
+            args += [name, str(v)]
+    return _command(args, out)
+
+
+def resume(run_dir, threads=2, stop_after_seconds=None):
+    """`erl2d resume RUN_DIR --threads THREADS` in this process (as erl2d.run). Returns RUN_DIR."""
+    run_dir = _path(run_dir)
+    args = ["resume", run_dir, "--threads", str(threads)]
+    if stop_after_seconds is not None:
+        args += ["--stop-after-seconds", str(stop_after_seconds)]
+    return _command(args, run_dir)
+
+
+def main(argv=None):
+    """The erl2d command line in this process (python3 -m erl2d ARGS...); returns its exit code."""
+    import sys
+    return _erl2d._main(list(sys.argv[1:] if argv is None else argv))
+
+
+class RunTables:
+    """read_run's result: generations and episodes, pandas DataFrames with a trial column first."""
+
+    def __init__(self, generations, episodes):
+        self.generations = generations
+        self.episodes = episodes
+
+    def __iter__(self):
+        return iter((self.generations, self.episodes))
+
+    def __repr__(self):
+        return f"RunTables(generations: {len(self.generations)} rows, episodes: {len(self.episodes)} rows)"
+
+
+_TRIAL = _re.compile(r"^trial_(\d+)$")
+
+
+def read_run(run_dir):
+    """generations.csv and episodes.csv of a run folder (every trial_KK/) or of one trial folder,
+    as pandas DataFrames (RunTables: .generations, .episodes; unpacks as a pair), read by erl2d's
+    own reader: fitness and final_x float32 and the returns float64 with the bits erl2d computed,
+    hashes as their 16 hex digits, a `trial` column first. Needs pandas (python3-pandas)."""
+    import pandas as pd
+    run_dir = _path(run_dir)
+    if _os.path.isfile(_os.path.join(run_dir, "generations.csv")):
+        m = _TRIAL.match(_os.path.basename(_os.path.normpath(run_dir)))
+        trials = [(int(m.group(1)) if m else 0, run_dir)]
+    else:
+        trials = sorted((int(m.group(1)), _os.path.join(run_dir, n))
+                        for n in (_os.listdir(run_dir) if _os.path.isdir(run_dir) else [])
+                        if (m := _TRIAL.match(n)) and _os.path.isfile(_os.path.join(run_dir, n, "generations.csv")))
+        if not trials:
+            raise InputError(f"{run_dir}: not a trial folder (no generations.csv), nor a run folder with trial_KK/ folders")
+
+    def frame(reader, file_name, k, folder):
+        path = _os.path.join(folder, file_name)
+        if not _os.path.isfile(path):
+            return None
+        cols = reader(path)
+        n = len(cols[0][1]) if cols else 0
+        return pd.DataFrame({"trial": _np.full(n, k, dtype=_np.int64), **{name: values for name, values in cols}})
+
+    def concat(frames):
+        frames = [f for f in frames if f is not None]
+        return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+    return RunTables(concat(frame(_erl2d._read_generations, "generations.csv", k, d) for k, d in trials),
+                     concat(frame(_erl2d._read_episodes, "episodes.csv", k, d) for k, d in trials))
+
+
+def _libm_routed_calls():
+    return _erl2d._libm_routed_calls()
+
+
+# Gymnasium, when it is importable: gymnasium.make("erl2d/Walker-v0", body=PATH_OR_BODY, config=None).
+try:
+    import gymnasium as _gymnasium
+except ImportError:
+    _gymnasium = None
+if _gymnasium is not None:
+    from . import _gym  # noqa: F401  (registers erl2d/Walker-v0)

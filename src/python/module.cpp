@@ -1,0 +1,379 @@
+// The erl2d Python module's native part, `erl2d._erl2d` (the package erl2d, src/python/erl2d/,
+// wraps it): bodies, the walker environment stepped from Python, simulate and train as the CLI
+// computes them, the command line in-process (run, resume, python3 -m erl2d) and the run
+// folder's tables read exactly. Every computation is erl2d's own library code, built with the
+// project's flags; errors arrive as erl2d.InputError (a ValueError) and erl2d.RuntimeError with
+// the message the CLI prints after "erl2d: error: ".
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "cli/body_loading.h"
+#include "cli/entry.h"
+#include "cli/stop_signal.h"
+#include "cli/stopped.h"
+#include "core/build_info.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/fp_env.h"
+#include "core/hash.h"
+#include "core/json.h"
+#include "core/libm_interpose.h"
+#include "core/rng.h"
+#include "env/walker_env.h"
+#include "exp/scripted_run.h"
+#include "python/libm_route.h"
+#include "python/train.h"
+#include "runfolder/csv_table.h"
+#include "runfolder/episode_row.h"
+#include "runfolder/generation_row.h"
+
+namespace py = pybind11;
+
+namespace erl2d::python {
+namespace {
+
+constexpr std::size_t kMaxCsvBytes = std::size_t{256} << 20;  // as report's and golden's readers
+
+// A body: the config (defaults, or a TOML file) and the compiled model, shared by every
+// environment made from it (env::WalkerEnv keeps a reference to the model).
+struct Body {
+  std::string path;
+  std::string config_path;
+  std::unique_ptr<cli::LoadedBody> loaded;
+  int obs_dim = 0, act_dim = 0;
+};
+
+std::shared_ptr<Body> load_body(const std::string& path, const std::string& config_path) {
+  auto b = std::make_shared<Body>();
+  b->path = path;
+  b->config_path = config_path;
+  b->loaded = cli::load_body(path, config_path);
+  const env::WalkerEnv probe(b->loaded->model, b->loaded->config.env);
+  b->obs_dim = probe.obs_dim();
+  b->act_dim = probe.act_dim();
+  return b;
+}
+
+py::array_t<float> copy_floats(std::span<const float> v) {
+  py::array_t<float> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// The walker environment with Gymnasium's reset/step shape. reset(seed) uses the stream
+// `erl2d simulate` resets with, (seed, env reset, {episode}), episode counting resets since the
+// last seed; the trajectory hash and return are those of `erl2d simulate` (exp/scripted_run.cpp).
+class Env {
+ public:
+  explicit Env(std::shared_ptr<Body> body)
+      : body_(std::move(body)), env_(body_->loaded->model, body_->loaded->config.env), action_(env_.act_dim()) {}
+
+  py::array_t<float> reset(std::optional<std::uint64_t> seed) {
+    require_default_fp_env("erl2d.WalkerEnv.reset");
+    if (seed) {
+      seed_ = *seed;
+      episode_ = 0;
+    }
+    Stream rng(seed_, Purpose::kEnvReset, {episode_});
+    ++episode_;
+    env_.Reset(rng);
+    hash_ = Hasher();
+    return_ = 0;
+    started_ = true;
+    return copy_floats(env_.observation());
+  }
+
+  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
+    if (!started_) throw InputError("WalkerEnv.step: call reset() first");
+    if (action.ndim() > 1 || action.size() != env_.act_dim())
+      throw InputError(fmt::format("WalkerEnv.step: the action has {} values, the body has {} motors "
+                                   "(a flat array of act_dim floats in [-1, 1])",
+                                   action.size(), env_.act_dim()));
+    const float* a = action.data();
+    for (int i = 0; i < env_.act_dim(); ++i) {
+      if (!std::isfinite(a[i]))
+        throw InputError(fmt::format("WalkerEnv.step: action[{}] is {} (finite values in [-1, 1])", i, a[i]));
+      action_[i] = a[i];
+    }
+    env::StepResult s;
+    {
+      py::gil_scoped_release release;
+      s = env_.Step(action_);
+    }
+    return_ += s.reward;
+    hash_.f32(s.reward);
+    const int nl = static_cast<int>(env_.model().links.size());
+    for (int l = 0; l < nl; ++l) {
+      const sim::LinkState ls = env_.world().link_state(l);
+      for (float v : {ls.x, ls.y, ls.angle, ls.vx, ls.vy, ls.omega}) hash_.f32(v);
+    }
+    py::dict info;
+    info["x"] = env_.fitness();
+    info["steps"] = env_.steps();
+    return py::make_tuple(copy_floats(env_.observation()), py::float_(s.reward), false, s.truncated, info);
+  }
+
+  int obs_dim() const { return env_.obs_dim(); }
+  int act_dim() const { return env_.act_dim(); }
+  int episode_steps() const { return body_->loaded->config.env.episode_steps; }
+  int steps() const { return env_.steps(); }
+  float x() const { return env_.fitness(); }
+  std::string trajectory_hash() const { return hex64(hash_.value()); }
+  double episode_return() const { return return_; }
+  const std::shared_ptr<Body>& body() const { return body_; }
+
+ private:
+  std::shared_ptr<Body> body_;
+  env::WalkerEnv env_;
+  std::vector<float> action_;
+  std::uint64_t seed_ = 0;
+  std::uint64_t episode_ = 0;
+  bool started_ = false;
+  Hasher hash_;
+  double return_ = 0;
+};
+
+// The actions `erl2d simulate --actions random --seed S` applies, steps x act_dim.
+py::array_t<float> random_actions(std::uint64_t seed, int steps, int act_dim) {
+  if (steps < 0 || act_dim < 0) throw InputError("random_actions: steps and act_dim must be >= 0");
+  py::array_t<float> out({steps, act_dim});
+  float* p = out.mutable_data();
+  Stream rng(seed, Purpose::kSimActions);
+  for (int t = 0; t < steps; ++t)
+    for (int m = 0; m < act_dim; ++m) *p++ = static_cast<float>(rng.uniform(-1.0, 1.0));
+  return out;
+}
+
+// The C++ side of the bit-equality test: the same actions stepped by a plain C++ loop on a fresh
+// environment, no Python in between. Returns (observations incl. the first, rewards, hash).
+py::tuple reference_rollout(const std::shared_ptr<Body>& body, std::uint64_t seed,
+                            const py::array_t<float, py::array::c_style | py::array::forcecast>& actions) {
+  if (actions.ndim() != 2 || actions.shape(1) != body->act_dim)
+    throw InputError(fmt::format("reference_rollout: actions must be steps x {}", body->act_dim));
+  const int steps = static_cast<int>(actions.shape(0));
+  env::WalkerEnv env(body->loaded->model, body->loaded->config.env);
+  py::array_t<float> obs({steps + 1, env.obs_dim()});
+  py::array_t<float> rewards(steps);
+  Hasher h;
+  {
+    py::gil_scoped_release release;
+    Stream rng(seed, Purpose::kEnvReset, {0});
+    float* o = obs.mutable_data();
+    const auto first = env.Reset(rng);
+    o = std::copy(first.begin(), first.end(), o);
+    const int nl = static_cast<int>(env.model().links.size());
+    for (int t = 0; t < steps; ++t) {
+      const env::StepResult s =
+          env.Step(std::span<const float>(actions.data() + std::size_t(t) * env.act_dim(), env.act_dim()));
+      rewards.mutable_data()[t] = s.reward;
+      h.f32(s.reward);
+      for (int l = 0; l < nl; ++l) {
+        const sim::LinkState ls = env.world().link_state(l);
+        for (float v : {ls.x, ls.y, ls.angle, ls.vx, ls.vy, ls.omega}) h.f32(v);
+      }
+      o = std::copy(env.observation().begin(), env.observation().end(), o);
+    }
+  }
+  return py::make_tuple(obs, rewards, hex64(h.value()));
+}
+
+// `erl2d simulate MORPH --steps N --actions A --seed S --json [--config FILE]`'s JSON text.
+std::string simulate_json(const std::string& morph, int steps, const std::string& actions, std::uint64_t seed,
+                          const std::string& config) {
+  const exp::ScriptedActions kind = exp::parse_scripted_actions(actions);
+  if (steps < 0 || steps > 10000000) throw InputError("--steps: must be in 1..10000000 (0: env.episode_steps)");
+  py::gil_scoped_release release;
+  auto body = cli::load_body(morph, config);
+  env::WalkerEnv env(body->model, body->config.env);
+  const int n = steps > 0 ? steps : body->config.env.episode_steps;
+  const exp::ScriptedResult r = exp::run_scripted(env, kind, seed, n);
+  const Json out = {{"final_x", json_float(r.final_x)}, {"return", r.total_return}, {"steps", r.steps},
+                    {"hash", hex64(r.hash)}, {"actions", actions}, {"seed", seed}};
+  return json_text(out);
+}
+
+struct CommandResult {
+  int code = 0;
+  bool stopped = false;        // cli::Stopped: stopped before the end, snapshots written
+  bool by_signal = false;      // ... by Ctrl-C, SIGTERM or SIGUSR1
+  std::string message;         // the Stopped message (how to resume)
+};
+
+std::vector<const char*> argv_of(const std::vector<std::string>& args) {
+  std::vector<const char*> argv;
+  argv.push_back("erl2d");
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  argv.push_back(nullptr);
+  return argv;
+}
+
+// `erl2d ARGS...` in this process without the GIL; errors propagate as exceptions (usage errors
+// as InputError). The CLI's stop handlers (cli/stop_signal.h) are Python's again afterwards.
+CommandResult run_command(const std::vector<std::string>& args) {
+  const std::vector<const char*> argv = argv_of(args);
+  CommandResult r;
+  struct Restore {
+    ~Restore() { cli::uninstall_stop_signal_handlers(); }
+  } restore;
+  try {
+    py::gil_scoped_release release;
+    r.code = cli::run_command_line(static_cast<int>(args.size() + 1), argv.data(), true);
+  } catch (const cli::Stopped& e) {
+    r.stopped = true;
+    r.by_signal = cli::stop_requested();
+    r.message = e.what();
+    r.code = 75;
+  }
+  std::fflush(stdout);
+  return r;
+}
+
+// `python3 -m erl2d ARGS...`: main()'s behaviour, exit code returned.
+int main_command(const std::vector<std::string>& args) {
+  const std::vector<const char*> argv = argv_of(args);
+  int code = 0;
+  {
+    py::gil_scoped_release release;
+    code = cli::main_entry(static_cast<int>(args.size() + 1), argv.data());
+    std::fflush(stdout);
+    std::fflush(stderr);
+  }
+  cli::uninstall_stop_signal_handlers();
+  return code;
+}
+
+// One results table, column by column, exactly as erl2d reads it: floats with their own bits
+// (float32 columns as float32), hashes as their 16 hex digits, ids as integers.
+template <class Row>
+py::list read_table(const std::string& file) {
+  using Cells = std::variant<std::vector<float>, std::vector<double>, std::vector<std::int64_t>,
+                             std::vector<std::uint64_t>, std::vector<std::string>>;
+  std::vector<std::pair<std::string, Cells>> columns;
+  std::vector<runfolder::ParsedTable<Row>> holder;
+  {
+    py::gil_scoped_release release;
+    holder.push_back(runfolder::parse_table<Row>(read_file(file, kMaxCsvBytes, "results table"), file));
+  }
+  const auto& rows = holder.front().rows;
+  Row proto{};
+  runfolder::visit_columns(proto, [&](const runfolder::Column& c, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, float>) columns.emplace_back(c.name, std::vector<float>{});
+    else if constexpr (std::is_same_v<T, double>) columns.emplace_back(c.name, std::vector<double>{});
+    else if constexpr (std::is_same_v<T, std::string>) columns.emplace_back(c.name, std::vector<std::string>{});
+    else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      if (c.format == runfolder::CellFormat::kHex64) columns.emplace_back(c.name, std::vector<std::string>{});
+      else columns.emplace_back(c.name, std::vector<std::uint64_t>{});
+    } else columns.emplace_back(c.name, std::vector<std::int64_t>{});
+  });
+  for (Row r : rows) {
+    std::size_t i = 0;
+    runfolder::visit_columns(r, [&](const runfolder::Column& c, const auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      Cells& cells = columns[i++].second;
+      if constexpr (std::is_same_v<T, float>) std::get<std::vector<float>>(cells).push_back(v);
+      else if constexpr (std::is_same_v<T, double>) std::get<std::vector<double>>(cells).push_back(v);
+      else if constexpr (std::is_same_v<T, std::string>) std::get<std::vector<std::string>>(cells).push_back(v);
+      else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        if (c.format == runfolder::CellFormat::kHex64) std::get<std::vector<std::string>>(cells).push_back(hex64(v));
+        else std::get<std::vector<std::uint64_t>>(cells).push_back(v);
+      } else std::get<std::vector<std::int64_t>>(cells).push_back(static_cast<std::int64_t>(v));
+    });
+  }
+  py::list out;
+  for (auto& [name, cells] : columns) {
+    py::object values = std::visit(
+        [](auto& vec) -> py::object {
+          using V = typename std::decay_t<decltype(vec)>::value_type;
+          if constexpr (std::is_same_v<V, std::string>) return py::cast(vec);
+          else return py::array_t<V>(static_cast<py::ssize_t>(vec.size()), vec.data());
+        },
+        cells);
+    out.append(py::make_tuple(name, values));
+  }
+  return out;
+}
+
+}  // namespace
+}  // namespace erl2d::python
+
+PYBIND11_MODULE(_erl2d, m) {
+  using namespace erl2d;
+  using namespace erl2d::python;
+  m.doc() = "erl2d's native part; use the package erl2d (docs/python.md).";
+
+  // Box2D's libm imports to SLEEF before anything simulates (python/libm_route.h).
+  route_box2d_libm_imports();
+
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<RuntimeError> runtime_error(m, "RuntimeError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const RuntimeError& e) {
+      PyErr_SetString(runtime_error.ptr(), e.what());
+    }
+  });
+
+  m.attr("__version__") = build::kVersion;
+  m.attr("build") = py::dict(py::arg("version") = build::kVersion, py::arg("commit") = build::kGitCommit,
+                             py::arg("compiler") = build::kCompiler, py::arg("flags") = build::kFlags,
+                             py::arg("build_type") = build::kBuildType);
+
+  py::class_<Body, std::shared_ptr<Body>>(m, "Body", "A morphology compiled with a config (erl2d.load_body).")
+      .def_readonly("path", &Body::path)
+      .def_property_readonly("config", [](const Body& b) -> py::object {
+        return b.config_path.empty() ? py::object(py::none()) : py::object(py::str(b.config_path));
+      })
+      .def_readonly("obs_dim", &Body::obs_dim)
+      .def_readonly("act_dim", &Body::act_dim)
+      .def_property_readonly("episode_steps", [](const Body& b) { return b.loaded->config.env.episode_steps; })
+      .def_property_readonly("links", [](const Body& b) { return b.loaded->model.links.size(); })
+      .def_property_readonly("warnings", [](const Body& b) { return b.loaded->warnings; })
+      .def("__repr__", [](const Body& b) {
+        return fmt::format("erl2d.Body('{}', obs_dim={}, act_dim={})", b.path, b.obs_dim, b.act_dim);
+      });
+  m.def("load_body", &load_body, py::arg("path"), py::arg("config") = "",
+        "Reads and compiles a morphology (planar MJCF); config: a TOML file's path or '' for the defaults.");
+
+  py::class_<Env>(m, "_Env")
+      .def(py::init<std::shared_ptr<Body>>(), py::arg("body"))
+      .def("reset", &Env::reset, py::arg("seed") = py::none())
+      .def("step", &Env::step, py::arg("action"))
+      .def_property_readonly("obs_dim", &Env::obs_dim)
+      .def_property_readonly("act_dim", &Env::act_dim)
+      .def_property_readonly("episode_steps", &Env::episode_steps)
+      .def_property_readonly("steps", &Env::steps)
+      .def_property_readonly("x", &Env::x)
+      .def_property_readonly("trajectory_hash", &Env::trajectory_hash)
+      .def_property_readonly("episode_return", &Env::episode_return)
+      .def_property_readonly("body", &Env::body);
+
+  m.def("random_actions", &random_actions, py::arg("seed"), py::arg("steps"), py::arg("act_dim"));
+  m.def("_reference_rollout", &reference_rollout, py::arg("body"), py::arg("seed"), py::arg("actions"));
+  m.def("_simulate_json", &simulate_json, py::arg("morphology"), py::arg("steps"), py::arg("actions"),
+        py::arg("seed"), py::arg("config"));
+  m.def("_train_json", &train_json, py::arg("morphology"), py::arg("episodes"), py::arg("seed"), py::arg("config"));
+  m.def("_run_command", [](const std::vector<std::string>& args) {
+    const CommandResult r = run_command(args);
+    return py::make_tuple(r.code, r.stopped, r.by_signal, r.message);
+  });
+  m.def("_main", &main_command, py::arg("args"));
+  m.def("_read_generations", &read_table<runfolder::GenerationRow>, py::arg("file"));
+  m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
+  m.def("_libm_routed_calls", &det::routed_libm_calls,
+        "Box2D's libm calls routed to SLEEF on this thread (python/libm_route.h).");
+}

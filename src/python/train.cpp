@@ -1,0 +1,46 @@
+#include "python/train.h"
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <optional>
+
+#include "cli/body_loading.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "core/json.h"
+#include "env/walker_env.h"
+#include "exp/evaluator.h"
+
+namespace py = pybind11;
+
+namespace erl2d::python {
+
+// `erl2d train MORPH --episodes N --seed S --json [--config FILE]`'s JSON text. Ctrl-C between
+// episodes raises KeyboardInterrupt.
+std::string train_json(const std::string& morph, int episodes, std::uint64_t seed, const std::string& config) {
+  if (episodes < 1 || episodes > 1000000) throw InputError("--episodes: must be in 1..1000000");
+  std::unique_ptr<cli::LoadedBody> body;
+  std::unique_ptr<exp::Evaluator> ev;
+  {
+    py::gil_scoped_release release;
+    body = cli::load_body(morph, config);
+    ev = std::make_unique<exp::Evaluator>(body->model, body->config, seed, 0, std::nullopt);
+  }
+  Json rows = Json::array();
+  for (int e = 0; e < episodes; ++e) {
+    exp::EpisodeRecord r;
+    {
+      py::gil_scoped_release release;
+      r = ev->run_episode();
+    }
+    rows.push_back({{"episode", r.episode}, {"return", r.episode_return}, {"final_x", json_float(r.final_x)},
+                    {"learner_hash", hex64(r.learner_hash)}});
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+  return json_text(Json{{"morphology", morph}, {"seed", seed}, {"obs_dim", ev->env().obs_dim()},
+                        {"act_dim", ev->env().act_dim()}, {"episodes", std::move(rows)},
+                        {"final_learner_hash", hex64(ev->learner().hash())}});
+}
+
+}  // namespace erl2d::python
