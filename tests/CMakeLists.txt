@@ -112,3 +112,11 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT ERL2D_FUZZ)
   set_tests_properties(install_prefix_consumers_print_the_cli_hash PROPERTIES LABELS install)
 endif()
 
+# The Python suite (tests/python, pytest; docs/python.md's examples run in it): the module of this
+# build beside the erl2d of this build. About 25 s.
+if(ERL2D_HAVE_PYTHON)
+  add_test(NAME python_pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_pytest PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERL2D_CLI=$<TARGET_FILE:erl2d>;ERL2D_SOURCE_DIR=${PROJECT_SOURCE_DIR};ERL2D_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared")
+endif()

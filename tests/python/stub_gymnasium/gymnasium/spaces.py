@@ -1,0 +1,7 @@
+import numpy as np
+
+
+class Box:
+    def __init__(self, low, high, shape, dtype):
+        self.shape, self.dtype = tuple(shape), np.dtype(dtype)
+        self.low, self.high = np.full(self.shape, low, self.dtype), np.full(self.shape, high, self.dtype)

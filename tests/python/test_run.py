@@ -1,0 +1,85 @@
+"""erl2d.run, erl2d.resume and read_run: the smoke trials, exact floats, and Ctrl-C."""
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+
+import erl2d
+from conftest import SOURCE
+
+SMOKE = os.path.join(SOURCE, "configs", "smoke.toml")
+GOLDEN = os.path.join(SOURCE, "golden", "trial-smoke-erl.csv")
+
+
+def test_run_matches_the_golden_and_read_run_is_exact(tmp_path):
+    out = erl2d.run(SMOKE, trials="0-1", threads=2, out=tmp_path / "smoke")
+    assert out == str(tmp_path / "smoke")
+    assert erl2d.main(["verify", out, "--golden", GOLDEN]) == 0
+    # Python's own SIGINT handling is back after the run.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1)
+    gens, eps = erl2d.read_run(out)
+    assert sorted(gens["trial"].unique()) == [0, 1] and len(eps) > 0
+    assert gens["fitness"].dtype == np.float32 and gens["last_return"].dtype == np.float64
+    assert eps["final_x"].dtype == np.float32 and eps["episode_return"].dtype == np.float64
+    # Every float has the bits of the text erl2d wrote (its shortest round-trip decimal).
+    import csv
+    for k in (0, 1):
+        with open(os.path.join(out, f"trial_{k:02d}", "generations.csv")) as f:
+            rows = list(csv.DictReader(f))
+        mine = gens[gens["trial"] == k].reset_index(drop=True)
+        assert len(rows) == len(mine)
+        for i, row in enumerate(rows):
+            assert np.float32(row["fitness"]).tobytes() == mine["fitness"][i].tobytes()
+            assert float(row["last_return"]) == mine["last_return"][i]
+            assert row["learner_hash"] == mine["learner_hash"][i]
+            assert int(row["individual"]) == mine["individual"][i]
+    one_trial = erl2d.read_run(os.path.join(out, "trial_01"))
+    assert one_trial.generations.drop(columns="trial").equals(
+        gens[gens["trial"] == 1].drop(columns="trial").reset_index(drop=True))
+
+
+def test_read_run_of_a_folder_without_trials_raises(tmp_path):
+    with pytest.raises(erl2d.InputError, match="not a trial folder"):
+        erl2d.read_run(tmp_path)
+
+
+def test_ctrl_c_stops_with_snapshots_and_resume_is_exact(tmp_path):
+    sets = ["experiment.generations=12"]
+    child = textwrap.dedent(f"""
+        import sys, erl2d
+        try:
+            erl2d.run({SMOKE!r}, trials="0", threads=1, out={str(tmp_path / 'stopped')!r}, set={sets!r})
+        except erl2d.Stopped as e:
+            print("STOPPED", e.run_dir, flush=True)
+            sys.exit(75)
+        print("FINISHED", flush=True)
+    """)
+    p = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    snapshot = tmp_path / "stopped" / "trial_00" / "snapshot.bin"
+    deadline = time.time() + 60
+    while not snapshot.exists() and time.time() < deadline and p.poll() is None:
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 75 and "\nSTOPPED " in out, (out, err)
+    assert snapshot.exists()
+    erl2d.resume(tmp_path / "stopped", threads=2)
+    whole = erl2d.run(SMOKE, trials="0", threads=2, out=tmp_path / "whole", set=sets)
+    a = (tmp_path / "stopped" / "trial_00" / "generations.csv").read_text()
+    b = (tmp_path / "whole" / "trial_00" / "generations.csv").read_text()
+    assert a == b and a.count("\n") > 12
+
+
+def test_stop_after_returns_the_run_folder_resumable(tmp_path):
+    out = erl2d.run(SMOKE, trials="0-1", threads=2, out=tmp_path / "part", stop_after=1)
+    assert (tmp_path / "part" / "trial_00" / "snapshot.bin").exists()
+    assert erl2d.resume(out, threads=1) == out
+    assert erl2d.main(["verify", out, "--golden", GOLDEN]) == 0
