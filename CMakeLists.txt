@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Every library position-independent: the Python module (src/python) is a shared object built from
+# the same static libraries, and installed consumers may link them into their own shared objects.
+# Code generation only; the floating-point semantics are cmake/Determinism.cmake's either way.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(cmake/Determinism.cmake)
 include(cmake/Layering.cmake)
 
@@ -36,6 +40,36 @@ if(ERL2D_MPI)
   if(NOT MPI_CXX_FOUND)
     message(FATAL_ERROR "erl2d: OpenMPI not found: run tools/install-deps (libopenmpi-dev, openmpi-bin), or "
                         "configure with -DERL2D_MPI=OFF for an erl2d without --mpi")
+  endif()
+endif()
+
+# The Python module (src/python, docs/python.md): pybind11 (pybind11-dev) and the Python headers
+# (python3-dev) of Debian's /usr/bin/python3. Built by default when they are found (tools/install-deps
+# installs them); -DERL2D_PYTHON=OFF leaves it out, ON makes their absence an error.
+set(ERL2D_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON or OFF")
+set(ERL2D_HAVE_PYTHON OFF)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR ERL2D_FUZZ)
+  # An instrumented module cannot load into an uninstrumented python3 (the sanitizer runtime must come first).
+  message(STATUS "erl2d: no Python module in a sanitizer or fuzzing build")
+elseif(NOT ERL2D_PYTHON STREQUAL "OFF")
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, whose python3-numpy the tests use (not a pyenv first on PATH)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(ERL2D_HAVE_PYTHON ON)
+    set(ERL2D_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
+        "Where `cmake --install` puts the package erl2d, relative to the prefix (PYTHONPATH=PREFIX/this)")
+    message(STATUS "erl2d: Python module for ${Python_EXECUTABLE} ${Python_VERSION} (pybind11 ${pybind11_VERSION})")
+  elseif(ERL2D_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "erl2d: ERL2D_PYTHON=ON but pybind11 or the Python headers were not found: run "
+                        "tools/install-deps (pybind11-dev, python3-dev)")
+  else()
+    message(STATUS "erl2d: no Python module (pybind11-dev and python3-dev not found; tools/install-deps)")
   endif()
 endif()
 
@@ -76,6 +110,10 @@ if(ERL2D_MPI)
   erl2d_module_headers(erl2d_mpi mpi)
 endif()
 erl2d_module_headers(erl2d_cli_objects cli)
+if(ERL2D_HAVE_PYTHON)
+  add_subdirectory(src/python)
+endif()
+include(cmake/Install.cmake)
 
 if(ERL2D_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
