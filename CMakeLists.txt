@@ -26,6 +26,12 @@ find_package(nlohmann_json 3.11 REQUIRED)  # Debian nlohmann-json3-dev: every JS
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+# Cairo (libcairo2-dev; tools/install-deps): the PNG and PDF figures of erl2d report and the frames
+# of erl2d replay's videos (src/raster, the only user). Drawing only: on no simulated or trained path.
+pkg_check_modules(CAIRO IMPORTED_TARGET cairo cairo-pdf)
+if(NOT CAIRO_FOUND)
+  message(FATAL_ERROR "erl2d: Cairo not found: run tools/install-deps (libcairo2-dev)")
+endif()
 # OpenMPI (libopenmpi-dev, openmpi-bin; tools/install-deps): `erl2d run/resume --mpi` evaluates on
 # the ranks of an MPI job (src/mpi). Built by default; -DERL2D_MPI=OFF builds an erl2d whose
 # --mpi is a clear error. Only the C API is used (MPI_CXX_SKIP_MPICXX: no deprecated C++ bindings).
@@ -52,6 +58,8 @@ if(ERL2D_FUZZ)
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/draw)
+add_subdirectory(src/raster)
 add_subdirectory(src/runfolder)
 add_subdirectory(src/nn)
 add_subdirectory(src/morph)
@@ -69,7 +77,7 @@ if(ERL2D_MPI)
 endif()
 add_subdirectory(src/cli)
 # Each module's headers on the include path of what links it, and nowhere else (cmake/Layering.cmake).
-foreach(_module core runfolder nn morph evo sim env rl viz io exp report golden)
+foreach(_module core draw raster runfolder nn morph evo sim env rl viz io exp report golden)
   erl2d_module_headers(erl2d_${_module} ${_module})
 endforeach()
 if(ERL2D_MPI)

@@ -14,7 +14,7 @@ erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp fuzz/fuzz_inputs.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(_lib erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden erl2d_mpi)
+foreach(_lib erl2d_draw erl2d_raster erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden erl2d_mpi)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
@@ -62,6 +62,11 @@ add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
                  ${CMAKE_CURRENT_BINARY_DIR}/course_pictures)
 set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
+# The report's SVG figures (draw's SVG backend) in headless Chromium: non-blank, 900 x 540.
+add_test(NAME report_figures_in_chromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/screenshot_figures.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_figures)
+set_tests_properties(report_figures_in_chromium PROPERTIES LABELS "report;chromium" SKIP_RETURN_CODE 3)
 
 # MuJoCo as the outside check of the body format (tests/mujoco/mujoco_check.cpp): the baseline,
 # the Gymnasium bodies of ../shared/mjcf that erl2d accepts and every body of 1,000 seeded mutation

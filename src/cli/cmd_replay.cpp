@@ -14,8 +14,11 @@
 #include "core/hash.h"
 #include "exp/replay.h"
 #include "io/snapshot_file.h"
+#include "raster/cairo_canvas.h"
+#include "raster/video.h"
 #include "runfolder/best_of_generation.h"
 #include "runfolder/trial_files.h"
+#include "viz/episode_frame.h"
 #include "viz/episode_svg.h"
 
 namespace erl2d::cli {
@@ -56,6 +59,9 @@ io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
 }
 
 int run_replay(const ReplayArgs& a) {
+  raster::VideoFormat format{};
+  const bool video = raster::video_format_of(a.out, format);
+  if (video) raster::require_ffmpeg(a.out);  // before the replay's seconds, not after
   const std::string dir = resolve_trial_folder(a.dir, a.trial);
   const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
   std::size_t which = runfolder::best_of_generation(rows);
@@ -113,18 +119,34 @@ int run_replay(const ReplayArgs& a) {
                   same ? "recomputed from the snapshot, equal to generations.csv bit for bit"
                        : "recomputed from the snapshot, DIFFERENT from generations.csv"),
       fmt::format("{} ({} seed {:016x})", dir, config_name(config.experiment.method), s.seed)};
-  write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
+  std::string what = "animated SVG";
+  if (video) {
+    // One frame per recorded pose, played in real time: `every` simulated steps per frame.
+    const viz::FrameSize size = viz::episode_frame_size(r.model, poses, opt);
+    const double fps = 1.0 / (static_cast<double>(a.every) * static_cast<double>(config.sim.dt));
+    raster::FrameCanvas canvas(size.width, size.height);
+    raster::encode_video({a.out, format, size.width, size.height, fps}, static_cast<int>(poses.size()),
+                         [&](int i) -> std::span<const std::uint8_t> {
+                           return canvas.render([&](draw::Canvas& c) {
+                             viz::draw_episode_frame(c, r.model, poses, steps, static_cast<std::size_t>(i), opt);
+                           });
+                         });
+    what = fmt::format("{} video, {}x{}, {} frames at {:.2f} fps", format == raster::VideoFormat::kMp4 ? "MP4" : "GIF",
+                       size.width, size.height, poses.size(), fps);
+  } else {
+    write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
+  }
 
   fmt::print("replayed generation {} individual {} from {}: {} episodes, the last recorded every {} steps ({} frames)\n",
              a.generation, row.individual, loaded.path, task.episodes, a.every, r.frames.size());
   fmt::print("  final x      {} m (generations.csv {})\n  return       {} (generations.csv {})\n"
              "  learner hash {} (generations.csv {})\n",
              final_x, row_fitness, ret, row_return, hash, row_hash);
-  fmt::print("{}\nwrote {}\n",
+  fmt::print("{}\nwrote {} ({})\n",
              same ? "bit-identical: the recomputed episode equals the trial's record"
                   : "MISMATCH: the recomputed episode differs from the trial's record (another build or machine "
                     "that computes other bits? see tools/cross-check)",
-             a.out);
+             a.out, what);
   return same ? 0 : 1;
 }
 
@@ -137,7 +159,7 @@ Run setup_replay(CLI::App& sub) {
       ->required();
   add_decimal_option(sub, "--individual", a->individual, "Individual id (default: the generation's best)",
                      std::int64_t{0}, std::numeric_limits<std::int64_t>::max());
-  sub.add_option("-o,--output", a->out, "Animated SVG to write")->required();
+  sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg)")->required();
   add_decimal_option(sub, "--trial", a->trial, "Trial index when RUN is a run folder (default 0)", 0, 99);
   add_decimal_option(sub, "--every", a->every, "Record a frame every K steps (default 4)", 1, 1000);
   return [a] { return run_replay(*a); };

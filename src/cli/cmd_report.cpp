@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/figure_files.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "exp/seed_list.h"
@@ -15,6 +16,7 @@
 #include "report/aggregate.h"
 #include "report/curve_svg.h"
 #include "report/markdown_table.h"
+#include "report/population.h"
 #include "report/report_markdown.h"
 #include "report/trial_folders.h"
 #include "report/trial_table.h"
@@ -113,6 +115,7 @@ int run_report(const ReportArgs& a) {
     if (trials.empty()) throw InputError(fmt::format("--trials {}: none of the trials read is in the list", a.trials));
   }
   sources = static_cast<int>(trials.size());
+  const report::PopulationSummary population = report::population_summary(trials);  // every individual
   const report::Summary summary = report::aggregate(std::move(trials));
 
   const fs::path out = a.out.empty() ? fs::path(a.dirs.front()) : fs::path(a.out);
@@ -129,6 +132,8 @@ int run_report(const ReportArgs& a) {
   write_file_atomically(ret, report::curve_svg(summary, report::Quantity::kLastReturn));
   write_file_atomically(fit, report::curve_svg(summary, report::Quantity::kFitness));
   write_file_atomically(md, report::report_markdown(summary, src));
+  // PNG and PDF of the curves, and the population figures (cli/figure_files.h).
+  const std::vector<std::string> pictures = write_report_figures(out, summary, population);
 
   fmt::print("{}", report::final_table_markdown(summary));
   if (!summary.comparisons.empty()) fmt::print("\n{}", report::comparison_table_markdown(summary));
@@ -136,6 +141,7 @@ int run_report(const ReportArgs& a) {
   // On the terminal only: report.md stays what the same trials give from a golden set.
   for (const std::string& p : plans) fmt::print("{}\n", p);
   fmt::print("wrote {}, {}, {} ({} trials)\n", md, ret, fit, sources);
+  fmt::print("wrote {} pictures: {}\n", pictures.size(), fmt::join(pictures, ", "));
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iterator>
 #include <utility>
+#include <vector>
 
 namespace erl2d::viz {
 
@@ -63,6 +64,40 @@ std::string link_hinges_svg(const sim::Model& model, std::size_t l, const sim::L
                        m.X(p.x), m.Y(p.y), dot_radius, motor ? dot_radius / 2 : dot_radius / 6);
   }
   return out;
+}
+
+void draw_link_shapes(draw::Canvas& canvas, const sim::Model& model, std::size_t l, const sim::LinkState& s,
+                      const PixelMap& m, const draw::Colour& fill) {
+  for (const sim::ShapeModel& sh : model.links[l].shapes) {
+    if (sh.kind == sim::ShapeKind::kCircle) {
+      const Pt c = to_world(s, sh.center.x, sh.center.y);
+      canvas.circle({m.X(c.x), m.Y(c.y)}, sh.radius * m.k, {.fill = fill, .stroke = {}});
+    } else {
+      const float c = std::cos(sh.angle), sn = std::sin(sh.angle);
+      std::vector<draw::Point> pts;
+      for (auto [u, v] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}}) {
+        const Pt p = to_world(s, sh.center.x + c * u * sh.half_w - sn * v * sh.half_h,
+                              sh.center.y + sn * u * sh.half_w + c * v * sh.half_h);
+        pts.push_back({m.X(p.x), m.Y(p.y)});
+      }
+      canvas.polygon(pts, {.fill = fill, .stroke = {}});
+    }
+  }
+}
+
+void draw_link_hinges(draw::Canvas& canvas, const sim::Model& model, std::size_t l, const sim::LinkState& s,
+                      const PixelMap& m, float dot_radius) {
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const sim::JointModel& jm = model.joints[j];
+    if (jm.child_link != static_cast<int>(l)) continue;
+    const sim::LinkModel& child = model.links[l];
+    const Pt p = to_world(s, jm.anchor.x - child.origin.x, jm.anchor.y - child.origin.y);
+    bool motor = false;
+    for (const sim::MotorModel& mo : model.motors) motor = motor || mo.joint == static_cast<int>(j);
+    canvas.circle({m.X(p.x), m.Y(p.y)}, dot_radius,
+                  {.fill = draw::Colour::hex("#ffffff"),
+                   .stroke = draw::Stroke{draw::Colour{}, motor ? dot_radius / 2 : dot_radius / 6}});
+  }
 }
 
 Bounds body_bounds(const sim::Model& model, std::span<const sim::LinkState> pose) {

@@ -4,6 +4,8 @@
 #include <span>
 #include <string>
 
+#include "draw/canvas.h"
+
 #include "sim/model.h"
 #include "sim/world.h"
 
@@ -33,6 +35,12 @@ std::string link_shapes_svg(const sim::Model& model, std::size_t l, const sim::L
 // The hinge dots of the joints whose child is link l (white, ringed black when motorized).
 std::string link_hinges_svg(const sim::Model& model, std::size_t l, const sim::LinkState& s, const PixelMap& m,
                             float dot_radius);
+
+// The same shapes and hinges drawn on a draw::Canvas (video frames): shapes filled with `fill`.
+void draw_link_shapes(draw::Canvas& canvas, const sim::Model& model, std::size_t l, const sim::LinkState& s,
+                      const PixelMap& m, const draw::Colour& fill);
+void draw_link_hinges(draw::Canvas& canvas, const sim::Model& model, std::size_t l, const sim::LinkState& s,
+                      const PixelMap& m, float dot_radius);
 
 // Bounds of the whole body at pose (one LinkState per link).
 Bounds body_bounds(const sim::Model& model, std::span<const sim::LinkState> pose);

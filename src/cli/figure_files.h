@@ -1,0 +1,26 @@
+#pragma once
+// The report's pictures as files: every figure's drawing code (report/figure.h) rendered to SVG
+// (draw), PNG and PDF (raster's Cairo backend), each written atomically.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "report/aggregate.h"
+#include "report/figure.h"
+#include "report/population.h"
+
+namespace erl2d::cli {
+
+// PNG pixels per figure pixel: a 900 x 540 figure is an 1800 x 1080 PNG.
+inline constexpr double kPngScale = 2;
+
+// Writes DIR/NAME.png and DIR/NAME.pdf of each figure, and DIR/NAME.svg when `svg`; the paths written.
+std::vector<std::string> write_figure_files(const std::filesystem::path& dir, const std::vector<report::Figure>& figures,
+                                            bool svg);
+
+// What erl2d report adds to its SVG curves: report_return and report_fitness as PNG and PDF, and
+// report_population, report_body_size and report_lineage as SVG, PNG and PDF.
+std::vector<std::string> write_report_figures(const std::filesystem::path& dir, const report::Summary& summary,
+                                              const report::PopulationSummary& population);
+
+}  // namespace erl2d::cli

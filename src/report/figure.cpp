@@ -1,0 +1,90 @@
+#include "report/figure.h"
+
+#include <fmt/format.h>
+
+#include <iterator>
+
+#include "draw/svg_canvas.h"
+
+namespace erl2d::report {
+
+std::string figure_svg(const Figure& f) {
+  draw::SvgCanvas c(f.width, f.height, f.title);
+  f.draw(c);
+  return c.finish();
+}
+
+draw::Colour method_colour(const std::string& method, std::size_t index) {
+  if (method == "erl") return draw::Colour::hex("#1f77b4");
+  if (method == "rl-only") return draw::Colour::hex("#d62728");
+  static const char* const kOthers[] = {"#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return draw::Colour::hex(kOthers[index % std::size(kOthers)]);
+}
+
+void draw_axes(draw::Canvas& c, const Axes& a, const AxesText& t) {
+  const PlotArea& p = a.area;
+  const draw::Colour ink = draw::Colour::hex("#222222");
+  const double mid = (p.left + p.right) / 2;
+  c.text({mid, 28}, t.title, {.size = 17, .bold = true, .anchor = draw::Anchor::kMiddle, .colour = {}});
+  c.text({mid, 50}, t.subtitle, {.size = 12, .anchor = draw::Anchor::kMiddle, .colour = draw::Colour::hex("#444444")});
+  const draw::Stroke grid{draw::Colour::hex("#e4e4e4"), 1};
+  for (const double v : a.y.values) c.line({p.left, a.Y(v)}, {p.right, a.Y(v)}, grid);
+  for (const double g : a.x.values) c.line({a.X(g), p.top}, {a.X(g), p.bottom}, grid);
+  if (a.y.lo < 0 && a.y.hi > 0) c.line({p.left, a.Y(0)}, {p.right, a.Y(0)}, {draw::Colour::hex("#999999"), 1});
+  const draw::Point axis[] = {{p.left, p.top}, {p.left, p.bottom}, {p.right, p.bottom}};
+  c.polyline(axis, {ink, 1.2});
+  const draw::TextStyle tick_end{.size = 12, .anchor = draw::Anchor::kEnd, .colour = ink};
+  const draw::TextStyle tick_mid{.size = 12, .anchor = draw::Anchor::kMiddle, .colour = ink};
+  for (const double v : a.y.values) {
+    c.line({p.left - 5, a.Y(v)}, {p.left, a.Y(v)}, {ink, 1});
+    c.text({p.left - 8, a.Y(v) + 4}, fmt::format("{:.{}f}", v, a.y.decimals), tick_end);
+  }
+  for (const double g : a.x.values) {
+    c.line({a.X(g), p.bottom}, {a.X(g), p.bottom + 5}, {ink, 1});
+    c.text({a.X(g), p.bottom + 20}, fmt::format("{:.{}f}", g, a.x.decimals), tick_mid);
+  }
+  c.text({mid, p.bottom + 45}, t.x_label, {.size = 13, .anchor = draw::Anchor::kMiddle, .colour = {}});
+  c.text({24, (p.top + p.bottom) / 2}, t.y_label, {.size = 13, .anchor = draw::Anchor::kMiddle, .colour = {}, .rotate = -90});
+}
+
+double draw_legend(draw::Canvas& c, const PlotArea& area, double y, const std::vector<LegendRow>& rows) {
+  const double x = area.legend_x;
+  const draw::TextStyle plain{.size = 12, .colour = draw::Colour::hex("#222222")};
+  for (const LegendRow& r : rows) {
+    switch (r.kind) {
+      case LegendRow::kHeading:
+        c.text({x, y}, r.text, {.size = 12, .bold = true, .colour = draw::Colour::hex("#222222")});
+        y += 22;
+        continue;
+      case LegendRow::kText:
+        c.text({x, y}, r.text, plain);
+        y += 18;
+        continue;
+      case LegendRow::kBand:
+      case LegendRow::kBandLine: {
+        draw::Colour band = r.colour;
+        band.alpha = 0.13;
+        c.rect(x, y - 10, 30, 12, {.fill = band, .stroke = {}});
+        if (r.kind == LegendRow::kBandLine) c.line({x, y - 4}, {x + 30, y - 4}, {r.colour, 2.2});
+        break;
+      }
+      case LegendRow::kDot:
+        c.circle({x + 15, y - 4}, 3.5, {.fill = r.colour, .stroke = {}});
+        break;
+      case LegendRow::kLine:
+        c.line({x, y - 4}, {x + 30, y - 4}, {r.colour, 2.2});
+        break;
+      case LegendRow::kDashed:
+        c.line({x, y - 4}, {x + 30, y - 4}, {r.colour, 1.8, {6, 4}});
+        break;
+      case LegendRow::kDotted:
+        c.line({x, y - 4}, {x + 30, y - 4}, {r.colour, 1.3, {2, 3}});
+        break;
+    }
+    c.text({x + 38, y}, r.text, plain);
+    y += 20;
+  }
+  return y;
+}
+
+}  // namespace erl2d::report

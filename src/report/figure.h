@@ -1,0 +1,55 @@
+#pragma once
+// A report figure as drawing code (draw::Canvas): the same code gives the SVG (here), and the
+// PNG and PDF (raster's Cairo backend, in the cli).
+#include <functional>
+#include <string>
+
+#include "draw/canvas.h"
+#include "report/nice_ticks.h"
+
+namespace erl2d::report {
+
+struct Figure {
+  std::string name;  // file stem: "report_fitness" -> report_fitness.svg, .png, .pdf
+  std::string title;
+  double width = 900, height = 540;  // px (PDF: pt)
+  std::function<void(draw::Canvas&)> draw;
+};
+
+// The figure as a self-contained SVG document.
+std::string figure_svg(const Figure& figure);
+
+// What the plot figures share: a 900 x 540 picture, the plot area left, a legend column right.
+struct PlotArea {
+  double left = 90, right = 690, top = 70, bottom = 470, legend_x = 712;
+};
+
+// Data to pixels for a plot area and its two axes.
+struct Axes {
+  PlotArea area;
+  Ticks x, y;
+  double X(double v) const { return area.left + (v - x.lo) / (x.hi - x.lo) * (area.right - area.left); }
+  double Y(double v) const { return area.bottom - (v - y.lo) / (y.hi - y.lo) * (area.bottom - area.top); }
+};
+
+struct AxesText {
+  std::string title;     // bold, over the plot
+  std::string subtitle;  // what a point is, under the title
+  std::string x_label, y_label;
+};
+
+// Title, subtitle, grid, zero line, axes with ticks and labels.
+void draw_axes(draw::Canvas& c, const Axes& axes, const AxesText& text);
+
+// A method's colour: erl blue, rl-only red, further methods the next colours (by index).
+draw::Colour method_colour(const std::string& method, std::size_t index);
+
+// Legend rows in the column right of the plot, from y; returns the y after the last row.
+struct LegendRow {
+  std::string text;
+  draw::Colour colour;
+  enum Kind { kHeading, kLine, kDashed, kDotted, kBand, kBandLine, kDot, kText } kind = kLine;
+};
+double draw_legend(draw::Canvas& c, const PlotArea& area, double y, const std::vector<LegendRow>& rows);
+
+}  // namespace erl2d::report
