@@ -290,7 +290,7 @@ void draw_lineage(draw::Canvas& c, const Lineage& l) {
     for (const double f : an.fitness)
       if (std::isfinite(f)) best = std::max(best, f);
     rows.push_back({fmt::format("#{} g{}-{}, {}/{}, {}", an.individual, an.born, an.generations.back(), an.segments,
-                                an.motors, std::isfinite(best) ? fmt::format("{:.2f}", best) : std::string("failed")),
+                                an.motors, std::isfinite(best) ? fmt::format("{:.1f}", best) : std::string("failed")),
                     draw::Colour::hex(kLineageColours[i % std::size(kLineageColours)]), LegendRow::kDot});
   }
   const double y = draw_legend(c, a.area, a.area.top + 8, rows);
