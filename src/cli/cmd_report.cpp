@@ -14,6 +14,7 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/figure_files.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "exp/seed_list.h"
@@ -22,6 +23,7 @@
 #include "report/curve_svg.h"
 #include "report/markdown_table.h"
 #include "report/report_csv.h"
+#include "report/population.h"
 #include "report/report_markdown.h"
 #include "report/trial_folders.h"
 #include "report/trial_table.h"
@@ -188,6 +190,7 @@ int run_report(const ReportArgs& a) {
     if (trials.empty()) throw InputError(fmt::format("--trials {}: none of the trials read is in the list", a.trials));
   }
   read_count = static_cast<int>(trials.size());
+  const report::PopulationSummary population = report::population_summary(trials);  // every individual
   const report::Summary summary = report::aggregate(std::move(trials));
 
   const fs::path out = a.out.empty() ? fs::path(sources.front().dir) : fs::path(a.out);
@@ -208,6 +211,8 @@ int run_report(const ReportArgs& a) {
   const std::string curves = (out / "report_curves.csv").string(), table = (out / "report_table.csv").string();
   write_file_atomically(curves, report::curves_csv(summary));
   write_file_atomically(table, report::table_csv(summary));
+  // PNG and PDF of the curves, and the population figures (cli/figure_files.h).
+  const std::vector<std::string> pictures = write_report_figures(out, summary, population);
 
   fmt::print("{}", report::final_table_markdown(summary));
   if (!summary.comparisons.empty()) fmt::print("\n{}", report::comparison_table_markdown(summary));
@@ -215,6 +220,7 @@ int run_report(const ReportArgs& a) {
   // On the terminal only: report.md stays what the same trials give from a golden set.
   for (const std::string& p : plans) fmt::print("{}\n", p);
   fmt::print("wrote {}, {}, {}, {}, {} ({} trials)\n", md, ret, fit, curves, table, read_count);
+  fmt::print("wrote {} pictures: {}\n", pictures.size(), fmt::join(pictures, ", "));
   return 0;
 }
 
