@@ -9,7 +9,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The libraries a consumer links, from the top of the stack down (the order pkg-config lists them).
-set(ERL2D_PUBLIC_MODULES golden report exp io evo rl nn env viz sim morph runfolder core)
+set(ERL2D_PUBLIC_MODULES golden report exp io evo rl nn env viz draw sim morph runfolder core)
 set(ERL2D_PUBLIC_TARGETS "")
 foreach(_m ${ERL2D_PUBLIC_MODULES})
   list(APPEND ERL2D_PUBLIC_TARGETS erl2d_${_m})
