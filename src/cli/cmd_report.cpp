@@ -203,6 +203,9 @@ int run_report(const ReportArgs& a) {
   src.trials = read_count;
   src.return_svg = "report_return.svg";
   src.fitness_svg = "report_fitness.svg";
+  src.population_svg = "report_population.svg";  // written by write_report_figures below
+  src.body_size_svg = "report_body_size.svg";
+  src.lineage_svg = "report_lineage.svg";
   const std::string md = (out / "report.md").string(), ret = (out / src.return_svg).string(),
                     fit = (out / src.fitness_svg).string();
   write_file_atomically(ret, report::curve_svg(summary, report::Quantity::kLastReturn));

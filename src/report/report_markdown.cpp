@@ -35,6 +35,15 @@ std::string report_markdown(const Summary& summary, const ReportSources& sources
   out += "\n## Figure 2.3: per generation, mean ± 1 std over trials\n\n";
   out += fmt::format("![Best agent's last-episode return per generation]({})\n\n", sources.return_svg);
   out += fmt::format("![Best agent's fitness per generation]({})\n", sources.fitness_svg);
+  if (!sources.population_svg.empty()) {
+    out += "\n## The population\n\n";
+    out += "Every individual of every trial, pooled per generation: the median fitness, its quartiles and the best; "
+           "the mean body size (segments, motors); and the ancestors of the final best body, each with its fitness "
+           "over the generations it lived. Each figure is also written as PNG and PDF beside the SVG.\n\n";
+    out += fmt::format("![Population fitness per generation]({})\n\n", sources.population_svg);
+    out += fmt::format("![Body size per generation]({})\n\n", sources.body_size_svg);
+    out += fmt::format("![Lineage of the final best body]({})\n", sources.lineage_svg);
+  }
   out += "\n## Per generation\n";
   for (const MethodSummary& m : summary.methods) {
     out += fmt::format("\n### {} ({} trial{})\n\n", m.method, m.trials.size(), m.trials.size() == 1 ? "" : "s");

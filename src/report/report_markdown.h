@@ -13,6 +13,9 @@ struct ReportSources {
   int trials = 0;                 // trials read from them (trial folders or golden trials)
   std::string return_svg;         // file name of the return figure, relative to report.md
   std::string fitness_svg;        // file name of the fitness figure, relative to report.md
+  std::string population_svg;     // the population figures (report/population.h), relative; empty = none
+  std::string body_size_svg;
+  std::string lineage_svg;
 };
 
 std::string report_markdown(const Summary& summary, const ReportSources& sources);
