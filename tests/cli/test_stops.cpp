@@ -9,37 +9,14 @@
 
 #include "support/files.h"
 #include "support/run_cli.h"
+#include "support/same_trials.h"
 
 using Catch::Matchers::Contains;
 using erl2d::test::fresh_dir;
+using erl2d::test::require_same_trials;
 using erl2d::test::run_cli;
 using erl2d::test::slurp;
 namespace fs = std::filesystem;
-
-namespace {
-
-// Every file of each trial folder of `straight` equals its copy under `other` (snapshot.prev.bin
-// aside: after a stop inside a generation it holds that in-generation state). Returns the
-// number of files compared.
-int require_same_trials(const fs::path& straight, const fs::path& other, int trials) {
-  int files = 0;
-  for (int t = 0; t < trials; ++t) {
-    const fs::path dir = straight / ("trial_0" + std::to_string(t));
-    REQUIRE(fs::exists(other / dir.filename() / "manifest.json"));
-    CHECK(slurp(other / dir.filename() / "manifest.json").find("\"complete\": true") != std::string::npos);
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-      if (!e.is_regular_file() || e.path().filename() == "snapshot.prev.bin" || e.path().filename() == "timing.csv")
-        continue;  // timing.csv: wall-clock seconds, never equal
-      const fs::path rel = fs::relative(e.path(), straight);
-      INFO(rel.string());
-      CHECK(slurp(e.path()) == slurp(other / rel));
-      ++files;
-    }
-  }
-  return files;
-}
-
-}  // namespace
 
 TEST_CASE("SIGTERM stops a three-trial run with exit 75 and resume RUN_DIR completes all three byte-identical",
           "[cli][stops][signal][determinism]") {

@@ -10,10 +10,12 @@
 
 #include "support/files.h"
 #include "support/run_cli.h"
+#include "support/same_trials.h"
 #include "support/skip.h"
 
 using Catch::Matchers::Contains;
 using erl2d::test::fresh_dir;
+using erl2d::test::require_same_trials;
 using erl2d::test::run_cli;
 using erl2d::test::run_shell;
 using erl2d::test::slurp;
@@ -40,24 +42,6 @@ bool have_mpirun() { return run_shell("command -v mpirun >/dev/null 2>&1").code 
 // A smoke run long enough (about 5 s on one core) for a rank to be killed in the middle.
 const std::string kLonger = " --set experiment.generations=12 --set env.episode_steps=2000";
 
-// Every file of the trial folders of `a` equals its copy under `b` (snapshot.prev.bin and
-// timing.csv aside).
-int require_same_trials(const fs::path& a, const fs::path& b, int trials) {
-  int files = 0;
-  for (int t = 0; t < trials; ++t) {
-    const fs::path dir = a / ("trial_0" + std::to_string(t));
-    REQUIRE(fs::exists(b / dir.filename() / "manifest.json"));
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-      if (!e.is_regular_file() || e.path().filename() == "snapshot.prev.bin" || e.path().filename() == "timing.csv")
-        continue;  // timing.csv: wall-clock seconds, never equal
-      const fs::path rel = fs::relative(e.path(), a);
-      INFO(rel.string());
-      CHECK(slurp(e.path()) == slurp(b / rel));
-      ++files;
-    }
-  }
-  return files;
-}
 
 // Runs `mpirun -n 3 erl2d run ... --mpi` in the background, waits for trial 0's first snapshot,
 // then does `action` to the rank of this job whose OMPI_COMM_WORLD_RANK is `rank` (or to mpirun
