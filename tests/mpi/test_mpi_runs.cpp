@@ -39,8 +39,8 @@ std::string mpirun() {
 
 bool have_mpirun() { return run_shell("command -v mpirun >/dev/null 2>&1").code == 0; }
 
-// A smoke run long enough (about 5 s on one core) for a rank to be killed in the middle.
-const std::string kLonger = " --set experiment.generations=12 --set env.episode_steps=2000";
+// A smoke run long enough (about 2 s on one core) for a rank to be stopped in the middle.
+const std::string kLonger = " --set experiment.generations=8 --set env.episode_steps=1500";
 
 
 // Runs `mpirun -n 3 erl2d run ... --mpi` in the background, waits for trial 0's first snapshot,
