@@ -57,6 +57,16 @@ add_test(NAME course_grade_stub_fails_reference_passes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/grade_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_reference> ${CMAKE_CURRENT_BINARY_DIR}/course_grade)
 set_tests_properties(course_grade_stub_fails_reference_passes PROPERTIES LABELS course)
+# Rule-level grading (docs/course/rules/tournament.csv): the reference scores full marks on the
+# rules, and each deliberately wrong tournament (course/wrong_tournaments.cpp, picked by
+# ERL2D_WRONG_TOURNAMENT) loses the points of the rule it breaks (no run: a second or two).
+add_executable(erl2d_course_wrong course/wrong_tournaments.cpp)
+target_link_libraries(erl2d_course_wrong PRIVATE erl2d_cli_main erl2d_cli_objects)
+erl2d_deterministic(erl2d_course_wrong)
+add_test(NAME course_rules_wrong_versions_lose_points
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/rules_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:erl2d_course_reference> $<TARGET_FILE:erl2d_course_wrong> ${CMAKE_CURRENT_BINARY_DIR}/course_rules)
+set_tests_properties(course_rules_wrong_versions_lose_points PROPERTIES LABELS course)
 # The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
 add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>

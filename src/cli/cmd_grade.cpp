@@ -1,48 +1,109 @@
-// erl2d grade TRIAL_DIR --golden FILE [--generations N]: the course's comparison of a trial with
-// its golden (PASS, or the first difference in words); exit 0 on PASS, 1 on a difference.
-// erl2d grade TRIAL_DIR --write-golden FILE --note TEXT: writes a golden from a trial (for
-// whoever prepares the course, from a run of the reference solution).
-// tools/grade runs the assignment and calls this; docs/course/assignment.md.
+// erl2d grade [TRIAL_DIR --golden FILE] [--rules FILE] [--generations N]: the course's grading of
+// the tournament selection (docs/course/assignment.md). --rules runs this binary's "tournament"
+// on the synthetic populations of FILE (points per rule); TRIAL_DIR with --golden compares a
+// trial with its golden (PASS, or the first difference in words; points for the generations
+// that match). Prints the score; exit 0 at full marks only, 1 otherwise.
+// erl2d grade TRIAL_DIR --write-golden FILE --note TEXT: writes a golden from a trial;
+// erl2d grade --write-rules FILE --note TEXT: writes the rules file from this binary's
+// "tournament" (both for whoever prepares the course, with the reference build).
+// tools/grade runs the assignment and calls this.
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "evo/registry.h"
 #include "golden/course_golden.h"
+#include "golden/course_rules.h"
 
 namespace erl2d::cli {
 namespace {
 
+constexpr int kTrialPoints = 40;  // the rules carry the other 60 (golden/course_rules.cpp)
+
 struct GradeArgs {
   std::string dir;
   std::string golden;
+  std::string rules;
   std::string write_golden;
+  std::string write_rules;
   std::string note = "erl2d course golden";
   int generations = 0;
 };
 
 int run_grade(const GradeArgs& a) {
+  if (!a.write_rules.empty()) {
+    const auto selection = evo::make_selection("tournament");
+    write_file_atomically(a.write_rules, golden::course_rules_text(*selection, a.note));
+    fmt::print("wrote {} from this build's tournament selection\n", a.write_rules);
+    return 0;
+  }
   if (!a.write_golden.empty()) {
+    if (a.dir.empty()) throw InputError("erl2d grade --write-golden: give the trial folder");
     write_file_atomically(a.write_golden, golden::course_golden_text(a.dir, a.note));
     fmt::print("wrote {} from {}\n", a.write_golden, a.dir);
     return 0;
   }
-  if (a.golden.empty()) throw InputError("erl2d grade: give --golden FILE (or --write-golden FILE)");
-  const golden::GradeResult r = golden::grade_against_course_golden(a.dir, a.golden, a.generations);
-  fmt::print("{}\n", r.message);
-  return r.pass ? 0 : 1;
+  if (a.dir.empty() && a.rules.empty())
+    throw InputError("erl2d grade: give TRIAL --golden FILE, --rules FILE, or both (or --write-golden / --write-rules)");
+  if (!a.dir.empty() && a.golden.empty()) throw InputError("erl2d grade: give --golden FILE with the trial folder");
+  int earned = 0, points = 0;
+  std::vector<std::string> lost;
+  if (!a.rules.empty()) {
+    const auto selection = evo::make_selection("tournament");
+    const golden::RulesResult r = golden::grade_course_rules(*selection, a.rules);
+    fmt::print("{}", r.message);
+    earned += r.earned;
+    points += r.points;
+    for (const auto& s : r.rules)
+      if (s.earned < s.rule->points) lost.push_back(s.rule->key);
+  }
+  if (!a.dir.empty()) {
+    const golden::GradeResult g = golden::grade_against_course_golden(a.dir, a.golden, a.generations);
+    const int trial = g.pass ? kTrialPoints
+                      : g.generations > 1 ? kTrialPoints * std::max(0, g.matched - 1) / (g.generations - 1)
+                                          : 0;
+    const std::string matched = g.pass ? std::string("every generation equal bit for bit")
+                                       : fmt::format("{} of generations 1-{} equal before the first difference",
+                                                     std::max(0, g.matched - 1), g.generations - 1);
+    fmt::print("trial ({}, generations 0-{}{}): {}/{}, {}\n{}\n", a.golden, g.generations - 1,
+               a.generations > 0 ? ", a prefix" : "", trial, kTrialPoints, matched, g.message);
+    earned += trial;
+    points += kTrialPoints;
+    if (!g.pass) lost.push_back("trial");
+  }
+  std::string lost_words;
+  for (const auto& k : lost) {
+    if (!lost_words.empty()) lost_words += ", ";
+    lost_words += k;
+  }
+  const char* partial = a.dir.empty()   ? " (rules only: the trial is graded by tools/grade)"
+                        : a.rules.empty() ? " (trial only)"
+                        : a.generations > 0 ? " (the trial compared on a prefix only: tools/grade without --generations grades it all)"
+                                            : "";
+  if (earned == points)
+    fmt::print("SCORE: {}/{}, full marks{}\n", earned, points, partial);
+  else
+    fmt::print("SCORE: {}/{}{}; points lost in: {}\n", earned, points, partial, lost_words);
+  return earned == points ? 0 : 1;
 }
 
 }  // namespace
 
 Run setup_grade(CLI::App& sub) {
   auto a = std::make_shared<GradeArgs>();
-  sub.add_option("trial", a->dir, "Trial folder (trial_KK, holding generations.csv and manifest.json)")->required();
+  sub.add_option("trial", a->dir, "Trial folder (trial_KK, holding generations.csv and manifest.json)");
   sub.add_option("--golden", a->golden, "Course golden to compare with (golden/course/tournament.csv)");
+  sub.add_option("--rules", a->rules, "Rules file: run this build's tournament on its populations (docs/course/rules/tournament.csv)");
   add_decimal_option(sub, "--generations", a->generations, "Compare only generations 0..N-1 (default: all)", 0, 100000);
   sub.add_option("--write-golden", a->write_golden, "Write the trial as a golden file instead of comparing");
-  sub.add_option("--note", a->note, "First comment line of a written golden");
+  sub.add_option("--write-rules", a->write_rules, "Write the rules file from this build's tournament selection");
+  sub.add_option("--note", a->note, "First comment line of a written golden or rules file");
   return [a] { return run_grade(*a); };
 }
 

@@ -17,6 +17,7 @@ add_library(erl2d_golden STATIC
   trial_golden.cpp
   verify_run.cpp
   golden_set.cpp
-  course_golden.cpp)
+  course_golden.cpp
+  course_rules.cpp)
 target_link_libraries(erl2d_golden PUBLIC erl2d_exp erl2d_io erl2d_report erl2d_rl erl2d_env erl2d_sim erl2d_morph erl2d_core)
 erl2d_deterministic(erl2d_golden)

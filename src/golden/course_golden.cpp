@@ -75,11 +75,19 @@ std::string ordinal(int n) {
   return fmt::format("{}{}", n, s);
 }
 
-// What a difference in column c (of course_shape()) means, for someone who changed one operator.
-std::string meaning(const std::string& column) {
+// What a difference in column c (of course_shape()) means, for someone who changed one operator;
+// `same_survivors`: the generation's survivors (age > 0) are the golden's.
+std::string meaning(const std::string& column, bool same_survivors) {
+  if ((column == "individual" || column == "parent" || column == "age") && same_survivors)
+    return "Your survivors are the golden's, but the new mutants' parents differ: erl2d draws the parents from the "
+           "selection stream after your draws, so your survivors() drew a different number of values from rng, or "
+           "with other arguments. Check: exactly 3 calls of rng.below(remaining.size()) per tournament (not "
+           "pop.size(), not fewer because a contestant was drawn already: draws are with replacement), and no other "
+           "draw before, between or after the tournaments.";
   if (column == "generation" || column == "individual" || column == "parent" || column == "age")
-    return "Who survived or who became a parent differs: the population was selected differently. Check the "
-           "tournament size, the order and number of rng.below() draws, and the tie rules.";
+    return "Who survived differs: the population was selected differently. tools/grade --rules-only names the "
+           "rule (tournament size, draws with replacement, removal keeping order, ties, NaN) that your survivors() "
+           "breaks.";
   if (column == "segments" || column == "motors" || column == "morphology_hash")
     return "The same individual has a different body: its parent or its mutation stream differs, so selection "
            "consumed the selection stream differently (parents are drawn from the same stream after your draws).";
@@ -104,9 +112,22 @@ std::string population_words(const Section& s, std::int64_t gen) {
   for (const auto& r : s.rows) {
     if (r[c_gen].i != gen) continue;
     std::string& to = r[c_age].i == 0 ? fresh : old;
-    to += (to.empty() ? "" : " ") + std::to_string(r[c_ind].i);
+    if (!to.empty()) to += ' ';
+    to += std::to_string(r[c_ind].i);
   }
   return old.empty() ? fresh : fresh.empty() ? old : old + " | " + fresh;
+}
+
+// The ids of generation `gen`'s survivors (age > 0) in `s`.
+std::string survivor_words(const Section& s, std::int64_t gen) {
+  const int c_gen = s.column("generation"), c_ind = s.column("individual"), c_age = s.column("age");
+  std::string out;
+  for (const auto& r : s.rows) {
+    if (r[c_gen].i != gen || r[c_age].i == 0) continue;
+    if (!out.empty()) out += ' ';
+    out += std::to_string(r[c_ind].i);
+  }
+  return out;
 }
 
 // A cell as the golden writes it: floats "decimal (hex)".
@@ -150,16 +171,19 @@ GradeResult grade_against_course_golden(const std::string& dir, const std::strin
   const Section& want = golden.rows;
   const Section& have = mine.rows;
   const std::int64_t golden_generations = want.rows.empty() ? 0 : want.rows.back()[c_gen].i + 1;
+  g.generations = static_cast<int>(golden_generations);
   for (std::size_t i = 0; i < want.rows.size(); ++i) {
     if (i >= have.rows.size()) {
       g.message = fmt::format("FAIL: your run has {} rows; the golden has {} (generations 0-{}). Did the run stop "
                               "early? Run it to the end and grade again.",
                               have.rows.size(), want.rows.size(), golden_generations - 1);
+      g.matched = static_cast<int>(want.rows[i][c_gen].i);
       return g;
     }
     for (std::size_t c = 0; c < want.columns.size(); ++c) {
       if (cells_equal(want.rows[i][c], have.rows[i][c], want.columns[c].kind)) continue;
       const std::int64_t gen = want.rows[i][c_gen].i;
+      g.matched = static_cast<int>(gen);
       std::size_t first_of_gen = i;
       while (first_of_gen > 0 && want.rows[first_of_gen - 1][c_gen].i == gen) --first_of_gen;
       const int position = static_cast<int>(i - first_of_gen);
@@ -174,7 +198,8 @@ GradeResult grade_against_course_golden(const std::string& dir, const std::strin
           "  your row:   {}\n"
           "  golden row: {}",
           gen, ordinal(position + 1), i < have.lines.size() ? have.lines[i] : 0, column_words(column),
-          value_words(have, i, c), value_words(want, i, c), meaning(column),
+          value_words(have, i, c), value_words(want, i, c),
+          meaning(column, survivor_words(have, gen) == survivor_words(want, gen)),
           gen == 0 ? "Generation 0 is the same for every selection (selection first acts after it): check that "
                      "erl2d was built from this checkout and the run used configs/course-assignment.toml."
                    : gen == 1 ? std::string("Generation 0 matches the golden exactly.")
@@ -184,6 +209,7 @@ GradeResult grade_against_course_golden(const std::string& dir, const std::strin
     }
   }
   g.pass = true;
+  g.matched = g.generations;
   g.message = fmt::format("PASS: generations 0-{} ({} rows) equal the golden {} bit for bit.", golden_generations - 1,
                           want.rows.size(), golden_path);
   return g;

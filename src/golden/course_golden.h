@@ -22,6 +22,8 @@ std::string course_golden_text(const std::string& dir, const std::string& note);
 struct GradeResult {
   bool pass = false;      // every compared row equals the golden bit for bit
   std::string message;    // "PASS: ..." or the first difference, in words
+  int generations = 0;    // generations compared
+  int matched = 0;        // leading generations equal to the golden (== generations on PASS)
 };
 
 // Compares trial folder `dir` with the golden file: the first `generations` generations (0 =
