@@ -144,9 +144,14 @@ endfunction()
 
 cmake_language(DEFER DIRECTORY "${CMAKE_SOURCE_DIR}" CALL _erl2d_check_isa_flags)
 
+# ERL2D_WERROR: warnings are errors (CI's Release build, tools/run-tests with ERL2D_WERROR=ON),
+# so the default build stays free of them. Off by default: a student's unused variable must
+# not stop tools/grade.
+option(ERL2D_WERROR "Treat compiler warnings as errors" OFF)
+
 # erl2d_deterministic(target): apply the flags to one target (every erl2d target calls it).
 function(erl2d_deterministic target)
-  target_compile_options(${target} PRIVATE ${ERL2D_DETERMINISM_FLAGS} -Wall -Wextra)
+  target_compile_options(${target} PRIVATE ${ERL2D_DETERMINISM_FLAGS} -Wall -Wextra $<$<BOOL:${ERL2D_WERROR}>:-Werror>)
   # Eigen: no multithreading inside products, no CPU-dependent blocking (cache sizes are fixed in
   # code before the first product), no vectorisation wider than SSE2 (implied by baseline ISA).
   target_compile_definitions(${target} PRIVATE EIGEN_DONT_PARALLELIZE)

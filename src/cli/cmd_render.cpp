@@ -1,6 +1,7 @@
-// erl2d render MORPH -o out.svg: a picture of the body at rest.
-// erl2d render RUN_DIR --generation G -o sheet.svg: every body of generation G in a grid (a
-// contact sheet), each with its id, fitness, segments; the generation's best framed.
+// erl2d render MORPH [-o out.svg]: a picture of the body at rest (default out/NAME.svg).
+// erl2d render RUN_DIR --generation G [-o sheet.svg]: every body of generation G in a grid (a
+// contact sheet), each with its id, fitness, segments; the generation's best framed (default
+// out/sheet_genG.svg). The output's folder is created.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -61,11 +62,13 @@ int run_sheet(const RenderArgs& a) {
   return 0;
 }
 
-int run_render(const RenderArgs& a) {
+int run_render(RenderArgs a) {
   const bool folder = fs::is_directory(a.morph);
   if (folder != (a.generation >= 0))
     throw InputError(folder ? fmt::format("{} is a folder: give --generation G to draw that generation", a.morph)
                             : fmt::format("--generation draws a trial folder's generation; {} is a file", a.morph));
+  a.out = picture_path(a.out, folder ? fmt::format("sheet_gen{}.svg", a.generation)
+                                     : fs::path(a.morph).stem().string() + ".svg");
   if (folder) return run_sheet(a);
   auto body = load_body(a.morph, a.config);
   viz::SvgOptions opt;
@@ -83,7 +86,8 @@ Run setup_render(CLI::App& sub) {
   auto a = std::make_shared<RenderArgs>();
   sub.add_option("morphology", a->morph, "Morphology file (planar MJCF), or a trial/run folder with --generation")
       ->required();
-  sub.add_option("-o,--output", a->out, "SVG file to write")->required();
+  sub.add_option("-o,--output", a->out,
+                 "SVG file to write (default out/sheet_genG.svg for a generation, out/NAME.svg for a body)");
   sub.add_flag("--no-labels", a->no_labels, "Draw shapes and hinges only");
   add_decimal_option(sub, "--generation", a->generation, "Contact sheet of this generation of a trial folder", 0,
                      1000000);

@@ -1,7 +1,8 @@
-// erl2d replay RUN_DIR --generation G [--individual I] -o episode.svg: an individual's last
+// erl2d replay RUN_DIR --generation G [--individual I] [-o episode.svg]: an individual's last
 // episode of generation G, recomputed from the snapshot of the start of G (not from recorded
 // positions), drawn as an animated SVG. The recomputed final x, return and learner hash must
 // equal generations.csv bit for bit: the output says so, and the exit status is 1 if not.
+// Without -o it writes out/walk_genG.svg (out/ is ignored by git); the output's folder is created.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -58,7 +59,8 @@ io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
       dir, g, seen.empty() ? "none" : seen, g + 1, g));
 }
 
-int run_replay(const ReplayArgs& a) {
+int run_replay(ReplayArgs a) {
+  a.out = picture_path(a.out, fmt::format("walk_gen{}.svg", a.generation));
   raster::VideoFormat format{};
   const bool video = raster::video_format_of(a.out, format);
   if (video) raster::require_ffmpeg(a.out);  // before the replay's seconds, not after
@@ -159,7 +161,7 @@ Run setup_replay(CLI::App& sub) {
       ->required();
   add_decimal_option(sub, "--individual", a->individual, "Individual id (default: the generation's best)",
                      std::int64_t{0}, std::numeric_limits<std::int64_t>::max());
-  sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg)")->required();
+  sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg); default out/walk_genG.svg");
   add_decimal_option(sub, "--trial", a->trial, "Trial index when RUN is a run folder (default 0)", 0, 99);
   add_decimal_option(sub, "--every", a->every, "Record a frame every K steps (default 4)", 1, 1000);
   return [a] { return run_replay(*a); };

@@ -49,4 +49,13 @@ std::vector<runfolder::GenerationRow> generation_rows(const std::string& trial_d
   return rows;
 }
 
+std::string picture_path(const std::string& out, const std::string& name) {
+  const std::string path = out.empty() ? "out/" + name : out;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw RuntimeError(fmt::format("{}: cannot create the folder {}: {}", path, parent.string(), ec.message()));
+  return path;
+}
+
 }  // namespace erl2d::cli

@@ -19,4 +19,8 @@ exp::Config trial_config(const std::string& trial_dir);
 // The rows of generation g, in population order; InputError naming the file when it has none.
 std::vector<runfolder::GenerationRow> generation_rows(const std::string& trial_dir, int g);
 
+// A picture's path: `out` when given, else out/`name` (out/ is ignored by git); its folder is
+// created. RuntimeError when it cannot be.
+std::string picture_path(const std::string& out, const std::string& name);
+
 }  // namespace erl2d::cli

@@ -64,13 +64,13 @@ void ProgressDisplay::update(const exp::TrialProgress& p) {
   const std::string whole = run_ ? run_->update(p) : "";
   if (tty_) {
     const std::size_t in_gen = (p.episodes_done - 1) % per_gen + 1;
-    fmt::print("\r  trial {:2}  generation {:3}/{}  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s{}   ",
-               p.trial, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen, per_gen, eta,
-               whole);
+    fmt::print("\r  trial {:2}  generation {:3} ({} of {})  individuals {:3}/{}  episodes {:4}/{}  ETA {:6.0f} s{}   ",
+               p.trial, p.generation, p.generation + 1, p.generations, p.individuals_done, p.population, in_gen,
+               per_gen, eta, whole);
     std::fflush(stdout);
   } else if (p.episodes_done % per_gen == 0) {
-    fmt::print("  trial {} generation {}/{} done ({:.1f} s elapsed, ETA {:.0f} s{})\n", p.trial, p.generation + 1,
-               p.generations, elapsed, eta, whole);
+    fmt::print("  trial {} generation {} done ({} of {}, {:.1f} s elapsed, ETA {:.0f} s{})\n", p.trial, p.generation,
+               p.generation + 1, p.generations, elapsed, eta, whole);
     std::fflush(stdout);
   }
 }
@@ -83,17 +83,17 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
   if (s.ran > 0)
     fmt::print("trial {:2}: {} generation(s) in {:.1f} s; generation {} best fitness {:.3f} m, its last-episode "
                "return {:.1f}, {} segments -> {}\n",
-               trial, s.ran, seconds, s.generations, s.best_fitness, s.best_return, s.best_segments, dir);
+               trial, s.ran, seconds, s.generations - 1, s.best_fitness, s.best_return, s.best_segments, dir);
   if (s.failed > 0)
     fmt::print("trial {:2}: {} evaluation(s) failed with a NaN or infinity; they rank last (see {}/{})\n",
                trial, s.failed, dir, runfolder::kFailuresFile);
   if (s.complete)
-    fmt::print("trial {:2}: complete ({} generations)\n", trial, s.generations);
+    fmt::print("trial {:2}: complete (generations 0-{})\n", trial, s.generations - 1);
   else if (s.stopped && s.episodes_in_generation > 0)
     fmt::print("trial {:2}: stopped inside generation {} ({} of its episodes done) with its snapshot written\n",
-               trial, s.generations + 1, s.episodes_in_generation);
+               trial, s.generations, s.episodes_in_generation);
   else if (s.stopped)
-    fmt::print("trial {:2}: stopped after generation {} with its snapshot written\n", trial, s.generations);
+    fmt::print("trial {:2}: stopped after generation {} with its snapshot written\n", trial, s.generations - 1);
   std::fflush(stdout);
 }
 

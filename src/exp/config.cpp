@@ -292,7 +292,8 @@ std::string config_toml(const Config& c, bool results_only) {
   std::string out;
   visit_sections(c, [&](const char* name, const auto& params) {
     if (results_only && std::string_view(name) == "snapshots") return;
-    out += (out.empty() ? "" : "\n") + section_toml(name, params);
+    if (!out.empty()) out += '\n';
+    out += section_toml(name, params);
   });
   return out;
 }

@@ -335,9 +335,8 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
     if (sorted != o.raw) fail("sorted", c, fmt::format("you returned {}; expected {}", join(o.raw), join(c.survivors)));
     if (o.next_u64 != c.next_u64)
       fail("size", c,
-           fmt::format("after your survivors() the stream's next_u64() is {}; expected {}: you drew a different "
-                       "number of values from rng, or with other arguments, than 3 x rng.below(remaining.size()) per "
-                       "tournament",
+           fmt::format("after your survivors() the stream's next_u64() is {}; expected {}: your survivors() "
+                       "drew another number of values from rng than 3 x rng.below(remaining.size()) per tournament",
                        o.next_u64, c.next_u64));
     if (c.rule != "count" && c.rule != "size" && sorted != c.survivors)
       fail(c.rule, c, fmt::format("survivors (sorted): yours {}; expected {}", join(sorted), join(c.survivors)));

@@ -151,7 +151,7 @@ void MpiDispatcher::serve() {
     for (std::size_t r = 1; r < workers.size(); ++r)
       if (!workers[r].lost && std::any_of(workers[r].flights.begin(), workers[r].flights.end(),
                                           [&](const Flight& f) { return f.call == &c; }))
-        transport.send(static_cast<int>(r), {.kind = Kind::pause, .call = c.id});
+        transport.send(static_cast<int>(r), {.kind = Kind::pause, .call = c.id, .payload = {}});
   };
   auto lose = [&](std::size_t r, const std::string& why) {
     Worker& w = workers[r];
@@ -256,7 +256,7 @@ void MpiDispatcher::serve() {
           lose(r, fmt::format("rank {} sent nothing for {:.0f} s (--mpi-timeout): it died or hangs", r, timeout_s_));
       if (now - last_beat >= std::chrono::seconds(1)) {
         for (std::size_t r = 1; r < workers.size(); ++r)
-          if (!workers[r].lost) transport.send(static_cast<int>(r), {.kind = Kind::heartbeat});
+          if (!workers[r].lost) transport.send(static_cast<int>(r), {.kind = Kind::heartbeat, .payload = {}});
         last_beat = now;
       }
       finish();
@@ -269,7 +269,7 @@ void MpiDispatcher::serve() {
     bool all_live = true;
     for (std::size_t r = 1; r < workers.size(); ++r) {
       if (workers[r].lost) all_live = false;
-      else transport.send(static_cast<int>(r), {.kind = Kind::stop});
+      else transport.send(static_cast<int>(r), {.kind = Kind::stop, .payload = {}});
     }
     if (all_live) transport.flush(timeout_s_);
   } catch (const std::exception& e) {

@@ -80,12 +80,12 @@ class Pool {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
-      Message done{.kind = Kind::result, .call = job.call, .index = job.index};
+      Message done{.kind = Kind::result, .call = job.call, .index = job.index, .payload = {}};
       try {
         const exp::EvaluationResult r = exp::evaluate(
             job.task, *job.config, job.index,
             [&](std::size_t, int episode, bool failed) {
-              post({.kind = Kind::episode, .call = job.call, .index = job.index, .value = episode, .flag = failed});
+              post({.kind = Kind::episode, .call = job.call, .index = job.index, .value = episode, .flag = failed, .payload = {}});
             },
             job.pause.get());
         done.payload = exp::encode_result(r);
@@ -112,7 +112,7 @@ void serve_evaluations(Session& session, int threads, double timeout_s) {
   for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, SIG_IGN);
   const std::string rank0 = fmt::format("rank {} (worker): rank 0", session.rank());
   Transport transport;
-  transport.send(0, {.kind = Kind::hello, .value = threads});
+  transport.send(0, {.kind = Kind::hello, .value = threads, .payload = {}});
   std::map<std::uint64_t, std::shared_ptr<const exp::Config>> configs;  // by config id
   struct CallState {
     std::shared_ptr<exp::PauseFlag> pause = std::make_shared<exp::PauseFlag>(false);
@@ -171,7 +171,7 @@ void serve_evaluations(Session& session, int threads, double timeout_s) {
     transport.progress();
     const auto now = Clock::now();
     if (now - last_sent >= std::chrono::seconds(1)) {
-      transport.send(0, {.kind = Kind::heartbeat});
+      transport.send(0, {.kind = Kind::heartbeat, .payload = {}});
       last_sent = now;
     }
     if (std::chrono::duration<double>(now - last_heard).count() > timeout_s)

@@ -33,7 +33,9 @@ std::string header_line(int version = std::numeric_limits<int>::max()) {
   std::string out;
   Row r{};
   visit_columns(r, [&](const Column& c, const auto&) {
-    if (c.since <= version) out += (out.empty() ? "" : ",") + std::string(c.name);
+    if (c.since > version) return;
+    if (!out.empty()) out += ',';
+    out += c.name;
   });
   return out;
 }

@@ -125,7 +125,7 @@ TEST_CASE("trials stopped inside generations and resumed on other threads equal 
       run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after-episodes 3 --out " + stopped.string());
   INFO(first.output);
   REQUIRE(first.code == 75);
-  CHECK(first.output.find("stopped inside generation 1") != std::string::npos);
+  CHECK(first.output.find("stopped inside generation 0 ") != std::string::npos);
   const fs::path trial = stopped / "trial_00";
   const auto inspect = run_cli("inspect " + (trial / "snapshot.bin").string());
   CHECK(inspect.output.find("\"generation_in_progress\": {\"generation\": 0") != std::string::npos);
@@ -258,9 +258,9 @@ TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][
   const auto r = run_cli("run configs/smoke.toml --trials 0-2 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.code == 0);
-  CHECK(std::regex_search(r.output, std::regex(R"(trial 0 generation 1/3 done \([0-9.]+ s elapsed, ETA [0-9]+ s; run: 0 of 3 trials done, ETA [0-9]+ s\))")));
+  CHECK(std::regex_search(r.output, std::regex(R"(trial 0 generation 0 done \(1 of 3, [0-9.]+ s elapsed, ETA [0-9]+ s; run: 0 of 3 trials done, ETA [0-9]+ s\))")));
   CHECK(r.output.find("; run: 1 of 3 trials done, ETA ") != std::string::npos);
-  CHECK(r.output.find("trial 2 generation 3/3 done") != std::string::npos);
+  CHECK(r.output.find("trial 2 generation 2 done (3 of 3, ") != std::string::npos);
   CHECK(r.output.find("; run: 3 of 3 trials done, ETA 0 s)") != std::string::npos);
   // One trial: its own ETA is the run's, no second one.
   const auto one = run_cli("run configs/smoke.toml --trials 0 --force --out " + out.string());

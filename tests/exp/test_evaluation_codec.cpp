@@ -84,8 +84,13 @@ TEST_CASE("a task sent as bytes evaluates to the same result, and the result sur
   // A failed evaluation's result (no learner, a failure text) and a fresh task (no learner).
   exp::EvaluationResult failed;
   failed.failed = true;
-  failed.episodes.push_back({.episode = 3, .episode_return = -std::nan(""), .final_x = std::nanf(""),
-                             .learner_hash = 9, .update = {}, .failure = "physics: the torso x is not finite"});
+  exp::EpisodeRecord record;  // member by member: an aggregate temporary here draws GCC 12's -Wmaybe-uninitialized
+  record.episode = 3;
+  record.episode_return = -std::nan("");
+  record.final_x = std::nanf("");
+  record.learner_hash = 9;
+  record.failure = "physics: the torso x is not finite";
+  failed.episodes.push_back(record);
   require_same(exp::decode_result(exp::encode_result(failed), "rank 2"), failed);
   const exp::EvaluationTask fresh = baseline_task(c, 2);
   CHECK_FALSE(exp::decode_task(exp::encode_task(fresh), "rank 2").learner.has_value());

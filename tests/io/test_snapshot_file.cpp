@@ -33,7 +33,7 @@ void spit(const std::string& path, const std::string& bytes) {
 // A second snapshot, one generation on from make_snapshot().
 io::TrialSnapshot later(io::TrialSnapshot s) {
   s.next_generation += 1;
-  s.generation_rows.push_back({.generation = 1, .individual = 4});
+  s.generation_rows.push_back({.generation = 1, .individual = 4, .morphology_file = {}});
   return s;
 }
 

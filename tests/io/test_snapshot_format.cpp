@@ -100,7 +100,7 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
     w = std::bit_cast<float>(std::bit_cast<std::uint32_t>(w) ^ 1u);
   }));
   CHECK(changed([](io::TrialSnapshot& t) { t.learners[2].second.minibatch_stream.counter += 1; }));
-  CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows.push_back({.generation = 1, .individual = 4}); }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows.push_back({.generation = 1, .individual = 4, .morphology_file = {}}); }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[0].last_return = 0.0; }));  // was -0.0
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[1].morphology_file += "x"; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.next_id += 1; }));

@@ -21,7 +21,7 @@ TEST_CASE("an MPI message reads back field for field", "[mpi][message]") {
 }
 
 TEST_CASE("a corrupt MPI message is an InputError naming its source", "[mpi][message]") {
-  const std::string bytes = erl2d::mpi::encode_message({.kind = Kind::stop});
+  const std::string bytes = erl2d::mpi::encode_message({.kind = Kind::stop, .payload = {}});
   CHECK_THROWS_WITH(erl2d::mpi::decode_message(bytes.substr(0, bytes.size() - 3), "a message from rank 2"),
                     Catch::Matchers::StartsWith("a message from rank 2: corrupt"));
   std::string unknown = bytes;

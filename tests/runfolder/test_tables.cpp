@@ -164,7 +164,7 @@ TEST_CASE("a float cell's value as a reader of the text gets it", "[runfolder]")
 TEST_CASE("the best of a generation: highest fitness, NaN below every number, ties to the lower id",
           "[runfolder]") {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  auto row = [](std::uint64_t id, float f) { return GenerationRow{.individual = id, .fitness = f}; };
+  auto row = [](std::uint64_t id, float f) { return GenerationRow{.individual = id, .fitness = f, .morphology_file = {}}; };
   CHECK(best_of_generation(std::vector{row(4, 1.0f), row(2, 3.0f), row(7, -1.0f)}) == 1);
   CHECK(best_of_generation(std::vector{row(4, 2.5f), row(1, 2.5f)}) == 1);
   CHECK(best_of_generation(std::vector{row(4, nan), row(9, -100.0f)}) == 1);

@@ -7,7 +7,7 @@
 //
 // Keep make_tournament_selection the only name this file defines outside the anonymous
 // namespace: the course's reference build links its own make_tournament_selection instead of
-// this file (tests/course/CMakeLists.txt).
+// this file (tests/CMakeLists.txt).
 #include <cmath>
 #include <cstddef>
 #include <limits>
