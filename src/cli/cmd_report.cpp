@@ -100,30 +100,28 @@ struct ReportArgs {
 struct Source {
   std::string dir;
   std::string label;
-  bool labelled = false;  // --label gave it
+  bool labelled = false;    // --label gave it
+  std::string config_name;  // the stem of the config its run.json plans ("" without one)
 };
 
 std::vector<Source> sources_of(const ReportArgs& a) {
   std::vector<Source> out;
-  for (const std::string& d : a.dirs) out.push_back({d, "", false});
+  for (const std::string& d : a.dirs) out.push_back({d, "", false, ""});
   for (const std::string& l : a.labels) {
     const auto eq = l.find('=');
     if (eq == 0 || eq == std::string::npos || eq + 1 == l.size())
       throw InputError(fmt::format("--label {}: expected NAME=DIR, e.g. --label mine=runs/mine", l));
-    out.push_back({l.substr(eq + 1), l.substr(0, eq), true});
+    out.push_back({l.substr(eq + 1), l.substr(0, eq), true, ""});
   }
   if (out.empty()) throw InputError("report: name at least one folder (DIR or --label NAME=DIR)");
   return out;
 }
 
-// The default label of an unlabelled folder whose method another folder holds too: its config's
-// name (the stem of the config its run.json plans), else its own name.
-std::string config_name_of(const std::string& dir) {
-  if (const std::optional<runfolder::RunPlan> plan = run_folder_plan(dir)) return fs::path(plan->config).stem().string();
-  return "";
-}
-std::string folder_name_of(const std::string& dir) {
-  fs::path p = fs::path(dir).lexically_normal();
+// The default labels of unlabelled folders whose method another folder holds too: their config's
+// name, else their own name.
+std::string config_name_of(const Source& s) { return s.config_name; }
+std::string folder_name_of(const Source& s) {
+  fs::path p = fs::path(s.dir).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
   return p.filename().string();
 }
@@ -141,9 +139,9 @@ void label_collisions(std::vector<Source>& sources, std::vector<std::vector<repo
     if (idx.size() < 2) continue;
     for (auto name : {config_name_of, folder_name_of}) {
       std::set<std::string> names;
-      for (std::size_t i : idx) names.insert(name(sources[i].dir));
+      for (std::size_t i : idx) names.insert(name(sources[i]));
       if (names.size() == idx.size() && !names.count("")) {
-        for (std::size_t i : idx) sources[i].label = name(sources[i].dir);
+        for (std::size_t i : idx) sources[i].label = name(sources[i]);
         break;
       }
     }
@@ -165,6 +163,7 @@ int run_report(const ReportArgs& a) {
     if (golden::is_golden_set(d)) {
       for (report::TrialTable& t : golden::golden_trial_tables(d)) trials.push_back(std::move(t));
     } else if (const std::optional<runfolder::RunPlan> plan = run_folder_plan(d)) {
+      sources[si].config_name = fs::path(plan->config).stem().string();
       if (planned_present(*plan, d) == 0)
         throw InputError(fmt::format("{}: 0 of {} planned trials present ({} plans them; none has started): "
                                      "`erl2d resume {}` starts them",

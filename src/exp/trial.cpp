@@ -271,20 +271,22 @@ class GenerationLoop {
 
   // Appends generation g's wall-clock time to timing.csv (runfolder::kTimingFile): seconds of
   // this invocation (a generation continued after a resume counts from the resume, resumed 1),
-  // and when it finished (UTC). After the snapshot: a kill in between loses only this row.
-  void record_time(int g, bool resumed, std::chrono::steady_clock::time_point start) const {
+  // and when it finished (UTC). After the snapshot: a kill in between loses only this row. The
+  // file is read once per invocation (a resume appends to the earlier rows), then kept here.
+  void record_time(int g, bool resumed, std::chrono::steady_clock::time_point start) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string file = path(runfolder::kTimingFile);
-    std::string text;
-    std::error_code ec;
-    if (fs::exists(file, ec)) text = read_file(file, 64ull << 20, "timing file");
-    if (text.empty()) text = "generation,seconds,resumed,finished_utc\n";
+    if (timing_.empty()) {
+      std::error_code ec;
+      if (fs::exists(file, ec)) timing_ = read_file(file, 64ull << 20, "timing file");
+      if (timing_.empty()) timing_ = "generation,seconds,resumed,finished_utc\n";
+    }
     const std::time_t now = std::time(nullptr);
     std::tm utc{};
     gmtime_r(&now, &utc);
-    text += fmt::format("{},{:.3f},{},{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z\n", g, seconds, resumed ? 1 : 0,
-                        utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec);
-    write_file_atomically(file, text);
+    timing_ += fmt::format("{},{:.3f},{},{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z\n", g, seconds, resumed ? 1 : 0,
+                           utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec);
+    write_file_atomically(file, timing_);
   }
 
   // The controllers into the state, then results, snapshot and manifest (save_state).
@@ -307,6 +309,7 @@ class GenerationLoop {
   std::atomic<std::size_t> episodes_done_;              // episodes of the trial done, in all invocations
   std::atomic<std::size_t> episodes_this_call_{0};      // episodes done by this invocation
   TrialSummary summary_;
+  std::string timing_;  // timing.csv as written so far (empty until the first generation ends)
 };
 
 TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, const std::string& dir,

@@ -31,6 +31,7 @@ struct MpiDispatcher::Call {
   std::size_t next = 0;                              // the next task not yet sent (MPI thread)
   std::size_t unfinished = 0;                        // tasks not yet answered (MPI thread)
   std::uint64_t config_id = 0;                       // its config as workers know it (MPI thread)
+  const std::string* config_toml = nullptr;          // that config as TOML (a key of serve's config_ids)
   std::uint64_t config_hash = 0;                     // exp::config_hash, checked by the workers
   bool paused = false;                               // the pause went out (MPI thread)
   bool done = false;                                 // every task answered (guarded by mutex_)
@@ -122,8 +123,7 @@ void MpiDispatcher::serve() {
   };
   std::vector<Worker> workers(slots_.size());
   std::vector<Call*> active;                        // calls with tasks unanswered, oldest first
-  std::map<std::string, std::uint64_t> config_ids;  // config TOML -> id
-  std::map<std::uint64_t, std::string> config_text;
+  std::map<std::string, std::uint64_t> config_ids;  // config TOML -> id (its keys outlive every call)
   std::uint64_t next_call = 1;
   Transport transport;
   auto last_beat = Clock::now();
@@ -202,7 +202,7 @@ void MpiDispatcher::serve() {
         if (w.configs.insert(c.config_id).second)
           transport.send(static_cast<int>(r), {.kind = Kind::config, .index = c.config_id,
                                                .value = static_cast<std::int64_t>(c.config_hash),
-                                               .payload = config_text.at(c.config_id)});
+                                               .payload = *c.config_toml});
         const std::size_t i = c.next++;
         transport.send(static_cast<int>(r), {.kind = Kind::task, .call = c.id, .index = i,
                                              .value = static_cast<std::int64_t>(c.config_id),
@@ -233,10 +233,9 @@ void MpiDispatcher::serve() {
       }
       for (Call* c : arrived) {  // number the call and its config
         c->id = next_call++;
-        std::string toml = exp::to_toml(*c->config);
-        const auto [id, fresh] = config_ids.try_emplace(toml, config_ids.size() + 1);
-        if (fresh) config_text[id->second] = std::move(toml);
+        const auto id = config_ids.try_emplace(exp::to_toml(*c->config), config_ids.size() + 1).first;
         c->config_id = id->second;
+        c->config_toml = &id->first;
         c->config_hash = exp::config_hash(*c->config);
         active.push_back(c);
       }

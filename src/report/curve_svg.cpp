@@ -59,7 +59,7 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
 
   // Curves: bands first (under every line), then the dotted edges, then the means on top.
   const PlotArea& p = a.area;
-  c.push_clip(p.left - 4, p.top - 4, p.right - p.left + 8, p.bottom - p.top + 8);  // 4 px slack: edge markers stay whole
+  clip_to_plot(c, p);
   for (int layer = 0; layer < 3; ++layer)
     for (std::size_t mi = 0; mi < summary.methods.size(); ++mi) {
       const MethodSummary& m = summary.methods[mi];
@@ -73,11 +73,7 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
           mean.push_back({a.X(g->generation), a.Y(s.mean)});
         }
         if (layer == 0) {
-          std::vector<draw::Point> band = upper;
-          band.insert(band.end(), lower.rbegin(), lower.rend());
-          draw::Colour fill = colour;
-          fill.alpha = 0.13;
-          c.polygon(band, {.fill = fill, .stroke = {}});
+          fill_band(c, upper, lower, colour, 0.13);
         } else if (layer == 1) {
           c.polyline(upper, {colour, 1.3, {2, 3}});
           c.polyline(lower, {colour, 1.3, {2, 3}});
@@ -91,12 +87,9 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
   c.pop_clip();
 
   // Legend: a swatch per method (mean line over its band), then what solid and dotted mean.
-  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
-  for (std::size_t mi = 0; mi < summary.methods.size(); ++mi) {
-    const MethodSummary& m = summary.methods[mi];
-    rows.push_back({fmt::format("{} ({})", m.method, m.trials.size()), method_colour(m.method, mi), LegendRow::kBandLine});
-  }
-  const double y = draw_legend(c, p, p.top + 8, rows);
+  std::vector<LegendGroup> groups;
+  for (const MethodSummary& m : summary.methods) groups.push_back({m.method, m.trials.size()});
+  const double y = draw_method_legend(c, p, groups);
   const draw::Colour grey = draw::Colour::hex("#444444");
   draw_legend(c, p, y + 10, {{"mean", grey, LegendRow::kLine}, {"mean ± 1 std", grey, LegendRow::kDotted}});
 }

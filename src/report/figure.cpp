@@ -87,4 +87,24 @@ double draw_legend(draw::Canvas& c, const PlotArea& area, double y, const std::v
   return y;
 }
 
+double draw_method_legend(draw::Canvas& c, const PlotArea& area, const std::vector<LegendGroup>& groups) {
+  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    rows.push_back({fmt::format("{} ({})", groups[i].name, groups[i].trials), method_colour(groups[i].name, i),
+                    LegendRow::kBandLine});
+  return draw_legend(c, area, area.top + 8, rows);
+}
+
+void clip_to_plot(draw::Canvas& c, const PlotArea& area) {
+  c.push_clip(area.left - 4, area.top - 4, area.right - area.left + 8, area.bottom - area.top + 8);
+}
+
+void fill_band(draw::Canvas& c, const std::vector<draw::Point>& upper, const std::vector<draw::Point>& lower,
+               draw::Colour colour, double alpha) {
+  std::vector<draw::Point> band = upper;
+  band.insert(band.end(), lower.rbegin(), lower.rend());
+  colour.alpha = alpha;
+  c.polygon(band, {.fill = colour, .stroke = {}});
+}
+
 }  // namespace erl2d::report

@@ -52,4 +52,20 @@ struct LegendRow {
 };
 double draw_legend(draw::Canvas& c, const PlotArea& area, double y, const std::vector<LegendRow>& rows);
 
+// The legend's first block: the heading "Method (trials)" and a swatch per group (its name and
+// trial count), in method_colour order, at the top of the legend column; returns the y after it.
+struct LegendGroup {
+  std::string name;
+  std::size_t trials = 0;
+};
+double draw_method_legend(draw::Canvas& c, const PlotArea& area, const std::vector<LegendGroup>& groups);
+
+// Clips what follows to the plot area with 4 px of slack, so markers on its edges stay whole
+// (pop_clip() ends it).
+void clip_to_plot(draw::Canvas& c, const PlotArea& area);
+
+// A shaded band: `upper` left to right, then `lower` back, filled with `colour` at `alpha`.
+void fill_band(draw::Canvas& c, const std::vector<draw::Point>& upper, const std::vector<draw::Point>& lower,
+               draw::Colour colour, double alpha);
+
 }  // namespace erl2d::report

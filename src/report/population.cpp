@@ -119,6 +119,12 @@ int last_generation(const PopulationSummary& p) {
   return last;
 }
 
+std::vector<LegendGroup> method_groups(const PopulationSummary& p) {
+  std::vector<LegendGroup> groups;
+  for (const MethodPopulation& m : p.methods) groups.push_back({m.method, static_cast<std::size_t>(m.trials)});
+  return groups;
+}
+
 const char* const kGenerationLabel = "Generation (rl-only: one block of PPO episodes, as many as an ERL generation)";
 
 void draw_population(draw::Canvas& c, const PopulationSummary& p) {
@@ -136,7 +142,7 @@ void draw_population(draw::Canvas& c, const PopulationSummary& p) {
             {"Population fitness per generation",
              "Every individual of every trial, pooled per generation. Solid: median; shaded: quartiles; dashed: best",
              kGenerationLabel, "Fitness: final torso x (m)"});
-  c.push_clip(a.area.left - 4, a.area.top - 4, a.area.right - a.area.left + 8, a.area.bottom - a.area.top + 8);
+  clip_to_plot(c, a.area);
   for (int layer = 0; layer < 2; ++layer)
     for (std::size_t mi = 0; mi < p.methods.size(); ++mi) {
       const MethodPopulation& m = p.methods[mi];
@@ -152,13 +158,7 @@ void draw_population(draw::Canvas& c, const PopulationSummary& p) {
       }
       if (layer == 0) {
         const auto upper = runs(gens, q3, a), lower = runs(gens, q1, a);
-        for (std::size_t r = 0; r < upper.size() && r < lower.size(); ++r) {
-          std::vector<draw::Point> band = upper[r];
-          band.insert(band.end(), lower[r].rbegin(), lower[r].rend());
-          draw::Colour fill = colour;
-          fill.alpha = 0.15;
-          c.polygon(band, {.fill = fill, .stroke = {}});
-        }
+        for (std::size_t r = 0; r < upper.size() && r < lower.size(); ++r) fill_band(c, upper[r], lower[r], colour, 0.15);
       } else {
         for (const auto& r : runs(gens, best, a)) c.polyline(r, {colour, 1.6, {6, 4}});
         for (const auto& r : runs(gens, med, a)) {
@@ -169,11 +169,7 @@ void draw_population(draw::Canvas& c, const PopulationSummary& p) {
       }
     }
   c.pop_clip();
-  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
-  for (std::size_t mi = 0; mi < p.methods.size(); ++mi)
-    rows.push_back({fmt::format("{} ({})", p.methods[mi].method, p.methods[mi].trials),
-                    method_colour(p.methods[mi].method, mi), LegendRow::kBandLine});
-  const double y = draw_legend(c, a.area, a.area.top + 8, rows);
+  const double y = draw_method_legend(c, a.area, method_groups(p));
   const draw::Colour grey = draw::Colour::hex("#444444");
   draw_legend(c, a.area, y + 10,
               {{"median", grey, LegendRow::kLine}, {"quartiles (25-75 %)", grey, LegendRow::kBand},
@@ -192,7 +188,7 @@ void draw_body_size(draw::Canvas& c, const PopulationSummary& p) {
              "Every individual of every trial, pooled per generation. Solid: mean segments; shaded: their range; dashed: "
              "mean motors",
              kGenerationLabel, "Body size (segments, motors)"});
-  c.push_clip(a.area.left - 4, a.area.top - 4, a.area.right - a.area.left + 8, a.area.bottom - a.area.top + 8);
+  clip_to_plot(c, a.area);
   for (int layer = 0; layer < 2; ++layer)
     for (std::size_t mi = 0; mi < p.methods.size(); ++mi) {
       const MethodPopulation& m = p.methods[mi];
@@ -208,24 +204,14 @@ void draw_body_size(draw::Canvas& c, const PopulationSummary& p) {
       }
       if (layer == 0) {
         const auto upper = runs(gens, up, a), lower = runs(gens, lo, a);
-        for (std::size_t r = 0; r < upper.size() && r < lower.size(); ++r) {
-          std::vector<draw::Point> band = upper[r];
-          band.insert(band.end(), lower[r].rbegin(), lower[r].rend());
-          draw::Colour fill = colour;
-          fill.alpha = 0.10;
-          c.polygon(band, {.fill = fill, .stroke = {}});
-        }
+        for (std::size_t r = 0; r < upper.size() && r < lower.size(); ++r) fill_band(c, upper[r], lower[r], colour, 0.10);
       } else {
         for (const auto& r : runs(gens, mot, a)) c.polyline(r, {colour, 1.8, {6, 4}});
         for (const auto& r : runs(gens, seg, a)) c.polyline(r, {colour, 2.2, {}, true});
       }
     }
   c.pop_clip();
-  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
-  for (std::size_t mi = 0; mi < p.methods.size(); ++mi)
-    rows.push_back({fmt::format("{} ({})", p.methods[mi].method, p.methods[mi].trials),
-                    method_colour(p.methods[mi].method, mi), LegendRow::kBandLine});
-  const double y = draw_legend(c, a.area, a.area.top + 8, rows);
+  const double y = draw_method_legend(c, a.area, method_groups(p));
   const draw::Colour grey = draw::Colour::hex("#444444");
   draw_legend(c, a.area, y + 10,
               {{"mean segments", grey, LegendRow::kLine}, {"segments min-max", grey, LegendRow::kBand},
@@ -251,7 +237,7 @@ void draw_lineage(draw::Canvas& c, const Lineage& l) {
              fmt::format("{} trial {}: individual {} and its ancestors ({}). Grey: every other individual of the trial",
                          l.method, l.trial, final_best.individual, l.ancestors.size() - 1),
              "Generation", "Fitness: final torso x (m)"});
-  c.push_clip(a.area.left - 4, a.area.top - 4, a.area.right - a.area.left + 8, a.area.bottom - a.area.top + 8);
+  clip_to_plot(c, a.area);
   const draw::Colour cloud = draw::Colour::hex("#888888", 0.6);
   for (std::size_t i = 0; i < l.others_fitness.size(); ++i)
     c.circle({a.X(l.others_generation[i]), a.Y(l.others_fitness[i])}, 2.2, {.fill = cloud, .stroke = {}});

@@ -14,16 +14,15 @@ MeanStd mean_std(std::span<const double> values) {
     return s;
   }
   double sum = 0;
+  bool nan = false;
   s.min = s.max = values.front();
   for (const double v : values) {
     sum += v;
-    if (std::isnan(v) || std::isnan(s.min)) {
-      s.min = s.max = v + s.min;  // NaN from here on
-    } else {
-      s.min = std::min(s.min, v);
-      s.max = std::max(s.max, v);
-    }
+    nan = nan || std::isnan(v);
+    s.min = std::min(s.min, v);
+    s.max = std::max(s.max, v);
   }
+  if (nan) s.min = s.max = std::numeric_limits<double>::quiet_NaN();
   s.mean = sum / static_cast<double>(values.size());
   if (values.size() == 1) {
     s.std = std::isnan(s.mean) ? s.mean : 0.0;
