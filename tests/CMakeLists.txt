@@ -27,8 +27,16 @@ target_compile_definitions(erl2d_tests PRIVATE
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
 erl2d_deterministic(erl2d_tests)
 # Catch2 v2 is one large header: parse it once for all the test files (a good part of the
-# suite's build time in CI, which builds it twice: Release and sanitizers).
-target_precompile_headers(erl2d_tests PRIVATE <catch2/catch.hpp>)
+# suite's build time in CI, which builds it twice: Release and sanitizers). The precompiled
+# header belongs to a target of its own whose sources never change: one on erl2d_tests itself is
+# rebuilt whenever a test file is added or removed, and every test object with it.
+# An executable, like erl2d_tests, so the header is compiled with the same position-independence
+# flags (-fPIE), which a precompiled header must share with its users.
+add_executable(erl2d_tests_pch pch_anchor.cpp)
+target_link_libraries(erl2d_tests_pch PRIVATE Catch2::Catch2)
+target_precompile_headers(erl2d_tests_pch PRIVATE <catch2/catch.hpp>)
+erl2d_deterministic(erl2d_tests_pch)
+target_precompile_headers(erl2d_tests REUSE_FROM erl2d_tests_pch)
 # main.cpp defines CATCH_CONFIG_MAIN before its include, which a precompiled header would precede.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
@@ -44,29 +52,12 @@ endif()
 add_test(NAME configure_refuses_isa_and_fast_math_flags
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_refuses_flags.sh ${PROJECT_SOURCE_DIR})
 
-# The course kit (docs/course/): the reference erl2d is the same CLI with the reference
-# tournament selection (course/reference_tournament.cpp) linked in. Its make_tournament_selection
-# is an object of the executable, so the linker never takes the student's stub
-# (src/evo/plugins/tournament_selection.cpp) out of erl2d_evo's archive.
-add_executable(erl2d_course_reference course/reference_tournament.cpp)
-target_link_libraries(erl2d_course_reference PRIVATE erl2d_cli_main erl2d_cli_objects)
-erl2d_deterministic(erl2d_course_reference)
-# tools/grade with the stub fails with a first-divergence message; with the reference it passes
-# (a 3-generation prefix of the golden each, a few seconds).
-add_test(NAME course_grade_stub_fails_reference_passes
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/grade_test.sh ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_reference> ${CMAKE_CURRENT_BINARY_DIR}/course_grade)
-set_tests_properties(course_grade_stub_fails_reference_passes PROPERTIES LABELS course)
-# Rule-level grading (docs/course/rules/tournament.csv): the reference scores full marks on the
-# rules, and each deliberately wrong tournament (course/wrong_tournaments.cpp, picked by
-# ERL2D_WRONG_TOURNAMENT) loses the points of the rule it breaks (no run: a second or two).
-add_executable(erl2d_course_wrong course/wrong_tournaments.cpp)
-target_link_libraries(erl2d_course_wrong PRIVATE erl2d_cli_main erl2d_cli_objects)
-erl2d_deterministic(erl2d_course_wrong)
-add_test(NAME course_rules_wrong_versions_lose_points
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/rules_test.sh ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:erl2d_course_reference> $<TARGET_FILE:erl2d_course_wrong> ${CMAKE_CURRENT_BINARY_DIR}/course_rules)
-set_tests_properties(course_rules_wrong_versions_lose_points PROPERTIES LABELS course)
+# The course kit's instructor side (tests/course/: the stub graded below full marks, the
+# wrong versions losing points, the solution's own tests). A student's kit
+# (tools/make-student-kit) has no tests/course/, and builds and tests without it.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/course/CMakeLists.txt)
+  add_subdirectory(course)
+endif()
 # The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
 add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>

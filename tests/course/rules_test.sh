@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
-# ctest: rule-level grading of the tournament selection. The reference gets full marks on the
-# rules file and writes it back unchanged; every deliberately wrong version scores below full
+# ctest: rule-level grading of the tournament selection. The solution (the project's erl2d) gets
+# full marks on the rules file and writes it back unchanged; every deliberately wrong version scores below full
 # marks (exit 1) and loses the points of the rule it breaks, named in the report.
-# Usage: rules_test.sh SOURCE_DIR REFERENCE_ERL2D WRONG_ERL2D WORK_DIR
+# Usage: rules_test.sh SOURCE_DIR SOLUTION_ERL2D WRONG_ERL2D WORK_DIR
 set -uo pipefail
-src=$1 reference=$2 wrong=$3 work=$4
+src=$1 solution=$2 wrong=$3 work=$4
 rules=$src/docs/course/rules/tournament.csv
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "rules_test: $*"; exit 1; }
-"$reference" grade --rules "$rules" >"$work/reference.txt" 2>&1; rc=$?
-cat "$work/reference.txt"
-[ $rc -eq 0 ] || fail "the reference should get full marks on the rules, got exit $rc"
-grep -q "^SCORE: 60/60, full marks" "$work/reference.txt" || fail "no full-marks line for the reference"
-# The rules file is what the reference writes (the note line aside).
-"$reference" grade --write-rules "$work/rewritten.csv" --note x >/dev/null || fail "--write-rules failed"
-diff <(tail -n +2 "$rules") <(tail -n +2 "$work/rewritten.csv") >/dev/null || fail "$rules differs from what the reference writes"
+"$solution" grade --rules "$rules" >"$work/solution.txt" 2>&1; rc=$?
+cat "$work/solution.txt"
+[ $rc -eq 0 ] || fail "the solution should get full marks on the rules, got exit $rc"
+grep -q "^SCORE: 60/60, full marks" "$work/solution.txt" || fail "no full-marks line for the solution"
+# The rules file is what the solution writes (the note line aside).
+"$solution" grade --write-rules "$work/rewritten.csv" --note x >/dev/null || fail "--write-rules failed"
+diff <(tail -n +2 "$rules") <(tail -n +2 "$work/rewritten.csv") >/dev/null || fail "$rules differs from what the solution writes"
 ERL2D_WRONG_TOURNAMENT=none "$wrong" grade --rules "$rules" >"$work/none.txt" 2>&1 || { cat "$work/none.txt"; fail "the wrong-versions binary without a mistake should get full marks"; }
 # version: the rules that must lose points
 while read -r version lost; do
@@ -40,6 +40,6 @@ ids fitness removal
 VERSIONS
 # Bad rules files: exit 2 with the file and line named.
 printf '# x\nrule,case,seed,ids,ages,fitness,survivors,next_u64\ncount,c,1,1 2,0 0,1.5 x,0,5\n' >"$work/bad.csv"
-"$reference" grade --rules "$work/bad.csv" >"$work/bad.txt" 2>&1; rc=$?
+"$solution" grade --rules "$work/bad.csv" >"$work/bad.txt" 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "bad.csv:3:" "$work/bad.txt" || { cat "$work/bad.txt"; fail "a malformed rules file should give exit 2 naming bad.csv:3"; }
 echo "rules_test: ok"

@@ -1,8 +1,8 @@
 // Deliberately wrong tournament selections, for the course's rule-level grading
 // (tests/course/rules_test.sh): each breaks one rule of docs/course/assignment.md, chosen by the
-// environment variable ERL2D_WRONG_TOURNAMENT (unset or "none": the rule as stated). Linked, like
-// reference_tournament.cpp, into a test-only erl2d whose make_tournament_selection replaces the
-// student's stub. Instructor side: it contains a solution.
+// environment variable ERL2D_WRONG_TOURNAMENT (unset or "none": the rule as stated). Linked into a
+// test-only erl2d (tests/course/CMakeLists.txt) whose make_tournament_selection replaces the
+// project's. Instructor side: it contains a solution.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

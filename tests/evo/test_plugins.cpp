@@ -11,15 +11,23 @@
 using namespace erl2d;
 using Catch::Matchers::Contains;
 
-TEST_CASE("the tournament stub is registered and keeps the first half without drawing", "[evo][plugins][course]") {
+// The course's operator: only what holds for the student's placeholder and for a solution alike
+// (a student's kit runs this file with either); the solution's own tests are instructor side,
+// tests/course/test_tournament_selection.cpp.
+TEST_CASE("tournament is registered and returns ceil(n / 2) ascending indices", "[evo][plugins][course]") {
   const auto t = evo::make_selection("tournament");
   CHECK(t->name() == "tournament");
-  std::vector<evo::Individual> pop;
-  for (int i = 0; i < 5; ++i) pop.push_back(evo_test::individual(static_cast<std::uint64_t>(i), 0, 5.0 - i));
-  Stream rng(1, Purpose::kTest), untouched(1, Purpose::kTest);
-  // The placeholder the student replaces: deterministic, valid, and not tournament selection.
-  CHECK(t->survivors(pop, rng) == std::vector<std::size_t>{0, 1, 2});
-  CHECK(rng.state() == untouched.state());
+  for (int n = 1; n <= 7; ++n) {
+    std::vector<evo::Individual> pop;
+    for (int i = 0; i < n; ++i) pop.push_back(evo_test::individual(static_cast<std::uint64_t>(i), 0, 5.0 - i));
+    Stream rng(1, Purpose::kTest);
+    const std::vector<std::size_t> kept = t->survivors(pop, rng);
+    REQUIRE(kept.size() == static_cast<std::size_t>((n + 1) / 2));
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      CHECK(kept[k] < static_cast<std::size_t>(n));
+      if (k > 0) CHECK(kept[k - 1] < kept[k]);
+    }
+  }
 }
 
 TEST_CASE("motor-strength scales one motor's gear by 1.25 or 0.8 and changes nothing else", "[evo][plugins]") {

@@ -1,13 +1,12 @@
-// Tournament selection, registered as "tournament": the course assignment (docs/course/assignment.md).
-//
-// THIS IS THE STUDENT'S FILE. The body of survivors() below is a placeholder that keeps the
-// first half of the population and draws nothing: it compiles and runs, and `tools/grade`
-// reports where its results first leave the golden. Replace it with tournament selection
-// exactly as the handout specifies (tournament size, the order of the draws, ties).
-//
-// Keep make_tournament_selection the only name this file defines outside the anonymous
-// namespace: the course's reference build links its own make_tournament_selection instead of
-// this file (tests/CMakeLists.txt).
+// Tournament selection, registered as "tournament": three contestants drawn with replacement
+// from the not-yet-selected individuals, the best (higher fitness, NaN lowest; then lower age;
+// then lower index) survives, m = ceil(n / 2) times (docs/evolution.md). It is also the course
+// assignment's solution (docs/course/assignment.md): a student's kit (tools/make-student-kit)
+// carries docs/course/student-kit/src/evo/plugins/tournament_selection.cpp, a placeholder, in
+// this file's place. golden/course/tournament.csv and docs/course/rules/tournament.csv were made
+// with this code (when it was tests/course/reference_tournament.cpp, linked into a test-only
+// erl2d; its code moved here unchanged).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -19,20 +18,38 @@
 namespace erl2d::evo {
 namespace {
 
-[[maybe_unused]] constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament (for your code)
+constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament
+
+double ranked(double fitness) { return std::isnan(fitness) ? -std::numeric_limits<double>::infinity() : fitness; }
+
+// Whether a beats b: higher fitness (NaN lowest), then lower age, then lower index.
+bool beats(std::span<const Individual> pop, std::size_t a, std::size_t b) {
+  const double fa = ranked(pop[a].fitness), fb = ranked(pop[b].fitness);
+  if (fa != fb) return fa > fb;
+  if (pop[a].age != pop[b].age) return pop[a].age < pop[b].age;
+  return a < b;
+}
 
 class Tournament final : public Selection {
  public:
   std::string_view name() const override { return "tournament"; }
 
-  // pop: the evaluated population (fitness set, NaN = failed). rng: the generation's selection
-  // stream; draw from it only with rng.below(n). Return the survivors' indices, ascending.
   std::vector<std::size_t> survivors(std::span<const Individual> pop, Stream& rng) const override {
-    (void)rng;
-    // TODO(student): replace this placeholder (it keeps individuals 0 .. ceil(n/2) - 1).
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < (pop.size() + 1) / 2; ++i) keep.push_back(i);
-    return keep;
+    std::vector<std::size_t> remaining(pop.size());  // not yet selected, ascending
+    for (std::size_t i = 0; i < pop.size(); ++i) remaining[i] = i;
+    std::vector<std::size_t> chosen;
+    const std::size_t wanted = (pop.size() + 1) / 2;
+    while (chosen.size() < wanted) {
+      std::size_t winner_pos = static_cast<std::size_t>(rng.below(remaining.size()));
+      for (std::size_t c = 1; c < kTournamentSize; ++c) {
+        const std::size_t pos = static_cast<std::size_t>(rng.below(remaining.size()));
+        if (beats(pop, remaining[pos], remaining[winner_pos])) winner_pos = pos;
+      }
+      chosen.push_back(remaining[winner_pos]);
+      remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(winner_pos));
+    }
+    std::sort(chosen.begin(), chosen.end());
+    return chosen;
   }
 };
 
