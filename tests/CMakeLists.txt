@@ -67,6 +67,15 @@ add_test(NAME course_rules_wrong_versions_lose_points
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/rules_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:erl2d_course_reference> $<TARGET_FILE:erl2d_course_wrong> ${CMAKE_CURRENT_BINARY_DIR}/course_rules)
 set_tests_properties(course_rules_wrong_versions_lose_points PROPERTIES LABELS course)
+# The course's Python track (docs/course/python.md): tools/grade --python grades the Python stub
+# below full marks and course/reference_tournament.py at full marks (3-generation prefix), and each
+# deliberately wrong Python version (course/wrong_tournament.py) loses its rule's points.
+if(TARGET erl2d_python)
+  add_test(NAME course_python_grade_stub_fails_reference_passes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/python_grade_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/course_python_grade)
+  set_tests_properties(course_python_grade_stub_fails_reference_passes PROPERTIES LABELS "course;python")
+endif()
 # The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
 add_test(NAME course_pictures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>

@@ -9,9 +9,7 @@
 // tools/grade runs the assignment and calls this.
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <string>
-#include <vector>
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
@@ -19,12 +17,11 @@
 #include "core/file_io.h"
 #include "evo/registry.h"
 #include "golden/course_golden.h"
+#include "golden/course_grade.h"
 #include "golden/course_rules.h"
 
 namespace erl2d::cli {
 namespace {
-
-constexpr int kTrialPoints = 40;  // the rules carry the other 60 (golden/course_rules.cpp)
 
 struct GradeArgs {
   std::string dir;
@@ -52,45 +49,10 @@ int run_grade(const GradeArgs& a) {
   if (a.dir.empty() && a.rules.empty())
     throw InputError("erl2d grade: give TRIAL --golden FILE, --rules FILE, or both (or --write-golden / --write-rules)");
   if (!a.dir.empty() && a.golden.empty()) throw InputError("erl2d grade: give --golden FILE with the trial folder");
-  int earned = 0, points = 0;
-  std::vector<std::string> lost;
-  if (!a.rules.empty()) {
-    const auto selection = evo::make_selection("tournament");
-    const golden::RulesResult r = golden::grade_course_rules(*selection, a.rules);
-    fmt::print("{}", r.message);
-    earned += r.earned;
-    points += r.points;
-    for (const auto& s : r.rules)
-      if (s.earned < s.rule->points) lost.push_back(s.rule->key);
-  }
-  if (!a.dir.empty()) {
-    const golden::GradeResult g = golden::grade_against_course_golden(a.dir, a.golden, a.generations);
-    const int trial = g.pass ? kTrialPoints
-                      : g.generations > 1 ? kTrialPoints * std::max(0, g.matched - 1) / (g.generations - 1)
-                                          : 0;
-    const std::string matched = g.pass ? std::string("every generation equal bit for bit")
-                                       : fmt::format("{} of generations 1-{} equal before the first difference",
-                                                     std::max(0, g.matched - 1), g.generations - 1);
-    fmt::print("trial ({}, generations 0-{}{}): {}/{}, {}\n{}\n", a.golden, g.generations - 1,
-               a.generations > 0 ? ", a prefix" : "", trial, kTrialPoints, matched, g.message);
-    earned += trial;
-    points += kTrialPoints;
-    if (!g.pass) lost.push_back("trial");
-  }
-  std::string lost_words;
-  for (const auto& k : lost) {
-    if (!lost_words.empty()) lost_words += ", ";
-    lost_words += k;
-  }
-  const char* partial = a.dir.empty()   ? " (rules only: the trial is graded by tools/grade)"
-                        : a.rules.empty() ? " (trial only)"
-                        : a.generations > 0 ? " (the trial compared on a prefix only: tools/grade without --generations grades it all)"
-                                            : "";
-  if (earned == points)
-    fmt::print("SCORE: {}/{}, full marks{}\n", earned, points, partial);
-  else
-    fmt::print("SCORE: {}/{}{}; points lost in: {}\n", earned, points, partial, lost_words);
-  return earned == points ? 0 : 1;
+  const auto selection = evo::make_selection("tournament");
+  const golden::CourseScore s = golden::grade_course(*selection, a.rules, a.dir, a.golden, a.generations);
+  fmt::print("{}", s.report);
+  return s.full_marks() ? 0 : 1;
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <map>
+#include <mutex>
+
 #include "core/error.h"
 #include "evo/add_remove_segment.h"
 #include "evo/afpo_selection.h"
@@ -66,9 +69,35 @@ auto make(const Entry (&table)[N], const std::string& name, const char* key, con
   return decltype(table[0].make()){};  // not reached: require_config(false, ...) throws
 }
 
+// The live SelectionOverrides by name (make_selection runs on trial threads: under a lock).
+std::mutex overrides_mutex;
+std::map<std::string, std::function<std::unique_ptr<Selection>()>>& overrides() {
+  static std::map<std::string, std::function<std::unique_ptr<Selection>()>> m;
+  return m;
+}
+
 }  // namespace
 
+SelectionOverride::SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make)
+    : name_(std::move(name)) {
+  make_selection(name_);  // InputError naming the known selections when it is not registered
+  const std::lock_guard lock(overrides_mutex);
+  if (!overrides().emplace(name_, std::move(make)).second)
+    throw RuntimeError(fmt::format("selection '{}' is already overridden (one override per name at a time)", name_));
+}
+
+SelectionOverride::~SelectionOverride() {
+  const std::lock_guard lock(overrides_mutex);
+  overrides().erase(name_);
+}
+
 std::unique_ptr<Selection> make_selection(const std::string& name) {
+  std::function<std::unique_ptr<Selection>()> stand_in;
+  {
+    const std::lock_guard lock(overrides_mutex);
+    if (const auto it = overrides().find(name); it != overrides().end()) stand_in = it->second;
+  }
+  if (stand_in) return stand_in();
   return make(kSelections, name, "experiment.selection", "selection");
 }
 

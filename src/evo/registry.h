@@ -2,6 +2,7 @@
 // Selection and mutation operators by name. Each operator lives in its own .cpp file and has one
 // registration line: built-ins in registry.cpp, plug-ins (plugins/*.cpp) in plugins/plugins.def
 // (docs/course/extending.md).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,22 @@ namespace erl2d::evo {
 std::unique_ptr<Selection> make_selection(const std::string& name);
 // The mutation registered as name; unknown -> InputError naming experiment.mutation.
 std::unique_ptr<Mutation> make_mutation(const std::string& name);
+
+// A scoped stand-in for a registered selection: while it lives, make_selection(name) returns
+// make()'s operator instead of the registered one (everywhere in the process: config validation,
+// every trial), so a config naming it runs unchanged. The Python module's survivors functions
+// use it (erl2d.run(..., selection_override=...), src/python/course.cpp). `name` must be
+// registered (InputError otherwise) and have no other override alive (RuntimeError).
+class SelectionOverride {
+ public:
+  SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make);
+  ~SelectionOverride();
+  SelectionOverride(const SelectionOverride&) = delete;
+  SelectionOverride& operator=(const SelectionOverride&) = delete;
+
+ private:
+  std::string name_;
+};
 
 // The registered names, in registration order.
 std::vector<std::string> selection_names();

@@ -32,6 +32,7 @@
 #include "core/rng.h"
 #include "env/walker_env.h"
 #include "exp/scripted_run.h"
+#include "python/course.h"
 #include "python/libm_route.h"
 #include "python/train.h"
 #include "runfolder/csv_table.h"
@@ -374,6 +375,7 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_main", &main_command, py::arg("args"));
   m.def("_read_generations", &read_table<runfolder::GenerationRow>, py::arg("file"));
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
+  add_course(m);  // the course's Python track (python/course.h)
   m.def("_libm_routed_calls", &det::routed_libm_calls,
         "Box2D's libm calls routed to SLEEF on this thread (python/libm_route.h).");
 }

@@ -16,10 +16,11 @@ import re as _re
 import numpy as _np
 
 from . import _erl2d
-from ._erl2d import Body, InputError, RuntimeError, random_actions  # noqa: A004 (erl2d.RuntimeError)
+from ._erl2d import Body, Individual, InputError, RuntimeError, SelectionStream, random_actions  # noqa: A004
 
-__all__ = ["Body", "Box", "InputError", "RuntimeError", "Stopped", "WalkerEnv", "load_body", "random_actions",
-           "read_run", "resume", "run", "simulate", "train", "main", "data_dir"]
+__all__ = ["Body", "Box", "CourseScore", "Individual", "InputError", "RuntimeError", "SelectionStream", "Stopped",
+           "WalkerEnv", "load_body", "random_actions", "read_run", "resume", "run", "simulate", "train", "main",
+           "data_dir", "grade"]
 __version__ = _erl2d.__version__
 build = _erl2d.build
 
@@ -157,8 +158,38 @@ def train(body_path, episodes=10, seed=1, config=None):
     return _json.loads(_erl2d._train_json(_path(body_path), int(episodes), int(seed), _path(config)))
 
 
-def _command(args, run_dir):
-    code, stopped, by_signal, message = _erl2d._run_command([str(a) for a in args])
+def _label(fn):
+    """How errors name a Python function: "survivors() (tournament.py:20)"."""
+    code = getattr(fn, "__code__", None)
+    name = getattr(fn, "__qualname__", None) or getattr(fn, "__name__", None)
+    if code is None or name is None:
+        return repr(fn)
+    path = code.co_filename
+    try:
+        rel = _os.path.relpath(path)
+        path = rel if not rel.startswith("..") else path
+    except ValueError:
+        pass
+    return f"{name}() ({path}:{code.co_firstlineno})"
+
+
+def _command(args, run_dir, selection_override=None):
+    overrides = []
+    try:
+        for name, fn in dict(selection_override or {}).items():
+            if not callable(fn):
+                raise InputError(f"selection_override[{name!r}]: {fn!r} is not callable (a function survivors(pop, rng))")
+            overrides.append(_erl2d._SelectionOverride(str(name), fn, _label(fn)))
+        try:
+            code, stopped, by_signal, message = _erl2d._run_command([str(a) for a in args])
+        except RuntimeError as e:
+            cause = next((o.error for o in overrides if o.error is not None), None)
+            if cause is None:
+                raise
+            raise RuntimeError(str(e)) from cause
+    finally:
+        for o in overrides:
+            o.close()
     if stopped and by_signal:
         raise Stopped(message, run_dir)
     if code != 0 and not stopped:
@@ -167,12 +198,19 @@ def _command(args, run_dir):
 
 
 def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_after=None,  # noqa: A002
-        stop_after_episodes=None, stop_after_seconds=None, parallel_trials=None):
+        stop_after_episodes=None, stop_after_seconds=None, parallel_trials=None, selection_override=None):
     """`erl2d run CONFIG --trials TRIALS --threads THREADS [--out OUT] ...` in this process, the GIL
     released. Returns the run folder (OUT, default runs/<config's name>). Ctrl-C stops it as it
     stops the command (every evaluation finishes its episode, snapshots written) and raises
     erl2d.Stopped; erl2d.resume(run_folder) continues. A stop asked for by stop_after* returns
-    the run folder with the trials resumable."""
+    the run folder with the trials resumable.
+
+    selection_override: {registered selection name: function survivors(pop, rng)}: for this run the
+    function stands in for the C++ operator of that name, config unchanged (docs/course/python.md).
+    It gets the population (erl2d.Individual: id, age, fitness) and the generation's selection stream
+    (erl2d.SelectionStream: below(n)), and returns ascending indices into pop; an exception in it, or
+    a bad return value, stops the run with erl2d.RuntimeError naming the function (the exception
+    chained as its __cause__)."""
     config = _path(config)
     out = _path(out) or _os.path.join("runs", _os.path.splitext(_os.path.basename(config))[0])
     args = ["run", config, "--trials", str(trials), "--threads", str(threads), "--out", out]
@@ -184,16 +222,97 @@ def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_aft
                     ("--stop-after-seconds", stop_after_seconds), ("--parallel-trials", parallel_trials)):
         if v is not None:
             args += [name, str(v)]
-    return _command(args, out)
+    return _command(args, out, selection_override)
 
 
-def resume(run_dir, threads=2, stop_after_seconds=None):
-    """`erl2d resume RUN_DIR --threads THREADS` in this process (as erl2d.run). Returns RUN_DIR."""
+def resume(run_dir, threads=2, stop_after_seconds=None, selection_override=None):
+    """`erl2d resume RUN_DIR --threads THREADS` in this process (as erl2d.run; a run made with a
+    selection_override needs the same one to resume it the same). Returns RUN_DIR."""
     run_dir = _path(run_dir)
     args = ["resume", run_dir, "--threads", str(threads)]
     if stop_after_seconds is not None:
         args += ["--stop-after-seconds", str(stop_after_seconds)]
-    return _command(args, run_dir)
+    return _command(args, run_dir, selection_override)
+
+
+class CourseScore:
+    """erl2d.grade's result: earned and points (of 100 for rules and trial), lost (the keys of the
+    rules that lost points, then "trial"), report (the text `erl2d grade` prints), full_marks."""
+
+    def __init__(self, report, earned, points, lost):
+        self.report, self.earned, self.points, self.lost = report, earned, points, list(lost)
+
+    @property
+    def full_marks(self):
+        return self.earned == self.points
+
+    def __repr__(self):
+        return f"CourseScore({self.earned}/{self.points}, lost={self.lost})"
+
+
+def _course_file(*parts):
+    """A course file of the checkout or the installed data (None when neither has it)."""
+    for root in (_os.environ.get("ERL2D_SOURCE_DIR"), data_dir()):
+        if root and _os.path.isfile(_os.path.join(root, *parts)):
+            return _os.path.join(root, *parts)
+    return None
+
+
+def grade(survivors, rules=None, golden=None, config=None, trial=True, generations=None, threads=2,
+          out=_os.path.join("out", "grade"), log=None, verbose=True):
+    """The course's grading (docs/course/python.md) of a Python tournament selection
+    survivors(pop, rng): erl2d grade's rules and trial parts, computed by the same C++ grader.
+
+    The rules (rules: docs/course/rules/tournament.csv by default): survivors runs on each synthetic
+    population. The trial (unless trial=False): config (configs/course-assignment.toml, unchanged)
+    runs as trial 0 into `out` with survivors standing in for the selection "tournament" (its
+    output goes to `log`, default OUT.log), then is compared with golden
+    (golden/course/tournament.csv); generations=N compares generations 0..N-1 only.
+    Prints the report (unless verbose=False) and returns an erl2d.CourseScore. A run that fails
+    (an exception in survivors, a bad return) raises erl2d.RuntimeError, as erl2d.run does."""
+    if not callable(survivors):
+        raise InputError(f"erl2d.grade: {survivors!r} is not callable (a function survivors(pop, rng))")
+    rules = _path(rules) if rules is not None else _course_file("docs", "course", "rules", "tournament.csv")
+    if rules is None:
+        raise InputError("erl2d.grade: no rules file found (docs/course/rules/tournament.csv): give rules=PATH "
+                         "or set ERL2D_SOURCE_DIR to the checkout")
+    trial_dir = ""
+    if trial:
+        golden = _path(golden) if golden is not None else _course_file("golden", "course", "tournament.csv")
+        config = _path(config) if config is not None else _course_file("configs", "course-assignment.toml")
+        if golden is None or config is None:
+            raise InputError("erl2d.grade: golden/course/tournament.csv or configs/course-assignment.toml not "
+                             "found: give golden= and config=, or set ERL2D_SOURCE_DIR to the checkout")
+        out = _path(out)
+        parent = _os.path.dirname(_os.path.abspath(out))
+        _os.makedirs(parent, exist_ok=True)
+        log = _path(log) or out + ".log"
+        import sys
+        sys.stdout.flush()
+        sys.stderr.flush()
+        saved = (_os.dup(1), _os.dup(2))
+        try:
+            with open(log, "w") as f:
+                _os.dup2(f.fileno(), 1)
+                _os.dup2(f.fileno(), 2)
+                try:
+                    run(config, trials="0", threads=threads, out=out, force=True,
+                        stop_after=generations if generations else None,
+                        selection_override={"tournament": survivors})
+                finally:
+                    sys.stdout.flush()
+                    sys.stderr.flush()
+                    _os.dup2(saved[0], 1)
+                    _os.dup2(saved[1], 2)
+        finally:
+            _os.close(saved[0])
+            _os.close(saved[1])
+        trial_dir = _os.path.join(out, "trial_00")
+    report, earned, points, lost = _erl2d._grade_course(survivors, _label(survivors), rules, trial_dir,
+                                                        _path(golden) if trial else "", int(generations or 0))
+    if verbose:
+        print(report, end="", flush=True)
+    return CourseScore(report, earned, points, lost)
 
 
 def main(argv=None):
