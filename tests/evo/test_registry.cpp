@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,4 +27,24 @@ TEST_CASE("an unknown operator name is an input error naming the key and the kno
                         Contains("keep-best-half"));
   CHECK_THROWS_WITH(make_mutation("crossover"),
                     Contains("experiment.mutation") && Contains("'crossover'") && Contains("add-remove-segment"));
+}
+
+namespace {
+class Named final : public Selection {
+ public:
+  std::string_view name() const override { return "stand-in"; }
+  std::vector<std::size_t> survivors(std::span<const Individual>, erl2d::Stream&) const override { return {0}; }
+};
+}  // namespace
+
+TEST_CASE("a SelectionOverride stands in for a registered selection while it lives", "[evo][registry]") {
+  {
+    const SelectionOverride o("keep-best-half", [] { return std::make_unique<Named>(); });
+    CHECK(make_selection("keep-best-half")->name() == "stand-in");
+    CHECK(make_selection("afpo")->name() == "afpo");
+    CHECK_THROWS_AS(SelectionOverride("keep-best-half", [] { return std::make_unique<Named>(); }), erl2d::RuntimeError);
+  }
+  CHECK(make_selection("keep-best-half")->name() == "keep-best-half");
+  CHECK_THROWS_WITH(SelectionOverride("roulette", [] { return std::make_unique<Named>(); }),
+                    Contains("experiment.selection") && Contains("'roulette'"));
 }

@@ -49,7 +49,7 @@ def test_a_python_selection_runs_as_the_registered_one(tmp_path):
 
 def test_an_exception_in_the_function_stops_the_run_naming_it(tmp_path):
     def boom(pop, rng):
-        return 1 // 0
+        return 1 / 0
 
     with pytest.raises(erl2d.RuntimeError) as e:
         smoke(tmp_path / "boom", boom)
@@ -127,7 +127,10 @@ def test_grade_rules_of_the_stub_as_the_handout_shows():
         raise ValueError("not yet")
 
     score = erl2d.grade(raises, trial=False, verbose=False)
-    assert score.earned == 0 and "your survivors() threw: selection 'tournament': raises() (" in score.report
+    # Every rule with populations of its own loses its points (sorted has none: the grader checks
+    # it on the others' returns, and a function that raises returns nothing).
+    assert score.lost == ["count", "size", "fitness", "replacement", "removal", "tie-age", "tie-index", "nan"]
+    assert "your survivors() threw: selection 'tournament': raises() (" in score.report
     assert "raised ValueError: not yet" in score.report
 
 

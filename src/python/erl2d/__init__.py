@@ -161,7 +161,7 @@ def train(body_path, episodes=10, seed=1, config=None):
 def _label(fn):
     """How errors name a Python function: "survivors() (tournament.py:20)"."""
     code = getattr(fn, "__code__", None)
-    name = getattr(fn, "__qualname__", None) or getattr(fn, "__name__", None)
+    name = getattr(fn, "__name__", None)
     if code is None or name is None:
         return repr(fn)
     path = code.co_filename
