@@ -251,8 +251,9 @@ class CourseScore:
 
 
 def _course_file(*parts):
-    """A course file of the checkout or the installed data (None when neither has it)."""
-    for root in (_os.environ.get("ERL2D_SOURCE_DIR"), data_dir()):
+    """A course file of the checkout ($ERL2D_SOURCE_DIR), the installed data or the current folder
+    (None when none has it)."""
+    for root in (_os.environ.get("ERL2D_SOURCE_DIR"), data_dir(), _os.getcwd()):
         if root and _os.path.isfile(_os.path.join(root, *parts)):
             return _os.path.join(root, *parts)
     return None
@@ -274,15 +275,15 @@ def grade(survivors, rules=None, golden=None, config=None, trial=True, generatio
         raise InputError(f"erl2d.grade: {survivors!r} is not callable (a function survivors(pop, rng))")
     rules = _path(rules) if rules is not None else _course_file("docs", "course", "rules", "tournament.csv")
     if rules is None:
-        raise InputError("erl2d.grade: no rules file found (docs/course/rules/tournament.csv): give rules=PATH "
-                         "or set ERL2D_SOURCE_DIR to the checkout")
+        raise InputError("erl2d.grade: no rules file found (docs/course/rules/tournament.csv): give rules=PATH, "
+                         "run from the checkout or set ERL2D_SOURCE_DIR to it")
     trial_dir = ""
     if trial:
         golden = _path(golden) if golden is not None else _course_file("golden", "course", "tournament.csv")
         config = _path(config) if config is not None else _course_file("configs", "course-assignment.toml")
         if golden is None or config is None:
             raise InputError("erl2d.grade: golden/course/tournament.csv or configs/course-assignment.toml not "
-                             "found: give golden= and config=, or set ERL2D_SOURCE_DIR to the checkout")
+                             "found: give golden= and config=, run from the checkout or set ERL2D_SOURCE_DIR to it")
         out = _path(out)
         parent = _os.path.dirname(_os.path.abspath(out))
         _os.makedirs(parent, exist_ok=True)
