@@ -28,6 +28,16 @@ add_test(NAME course_rules_wrong_versions_lose_points
                  $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_wrong> ${CMAKE_CURRENT_BINARY_DIR}/rules)
 set_tests_properties(course_rules_wrong_versions_lose_points PROPERTIES LABELS course)
 
+# The Python track (docs/course/python.md): tools/grade --python grades the Python stub below full
+# marks and reference_tournament.py at full marks (3-generation prefix), and each deliberately
+# wrong Python version (wrong_tournament.py) loses its rule's points.
+if(TARGET erl2d_python)
+  add_test(NAME course_python_grade_stub_fails_reference_passes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_grade_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/python_grade)
+  set_tests_properties(course_python_grade_stub_fails_reference_passes PROPERTIES LABELS "course;python")
+endif()
+
 # tools/make-student-kit: the kit holds no solution, carries the stub in the solution's place,
 # and its own tests/CMakeLists.txt configures without this folder (a configure, no build: the
 # kit's build and test suite are the documented `student-kit` check, docs/course/instructor/README.md).
