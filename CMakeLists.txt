@@ -18,7 +18,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(cmake/Determinism.cmake)
 include(cmake/Layering.cmake)
 
+# Box2D 2.4.1: Debian's libbox2d (libbox2d-dev), checked for fused multiply-adds before anything
+# links it (cmake/Box2DFmaCheck.cmake: an FMA rounds once where the goldens' multiply-then-add
+# rounds twice; docs/building.md).
+option(ERL2D_ALLOW_FMA_BOX2D "Configure against a Box2D that contains FMA instructions; the build is marked non-reproducible" OFF)
+include(cmake/Box2DFmaCheck.cmake)
 find_package(box2d 2.4.1 EXACT REQUIRED)
+erl2d_check_box2d_fma(box2d::box2d)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)

@@ -44,6 +44,13 @@ endif()
 add_test(NAME configure_refuses_isa_and_fast_math_flags
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_refuses_flags.sh ${PROJECT_SOURCE_DIR})
 
+# The Box2D FMA check (cmake/Box2DFmaCheck.cmake): configuring against a Box2D that contains
+# fused multiply-adds (x86-64 built with -mfma; Debian's arm64 library or an aarch64 sample) fails
+# with the explanation; ERL2D_ALLOW_FMA_BOX2D marks the fingerprint; the scan is cached (~15 s).
+add_test(NAME configure_refuses_a_box2d_with_fma
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/box2d/configure_refuses_fma_box2d.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(configure_refuses_a_box2d_with_fma PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
+
 # The course kit (docs/course/): the reference erl2d is the same CLI with the reference
 # tournament selection (course/reference_tournament.cpp) linked in. Its make_tournament_selection
 # is an object of the executable, so the linker never takes the student's stub

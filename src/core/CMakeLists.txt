@@ -2,6 +2,11 @@
 # Depends on nothing else of erl2d.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 string(JOIN " " ERL2D_FINGERPRINT_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} ${ERL2D_DETERMINISM_FLAGS})
+# A Box2D with FMA instructions, allowed by ERL2D_ALLOW_FMA_BOX2D (cmake/Box2DFmaCheck.cmake), marks
+# every manifest, snapshot and golden this build writes: its results are not the reproducible ones.
+if(ERL2D_BOX2D_HAS_FMA)
+  string(APPEND ERL2D_FINGERPRINT_FLAGS " box2d-fma")
+endif()
 # The commit at configure time (reconfigure to refresh it); "unknown" outside a git checkout.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE ERL2D_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
