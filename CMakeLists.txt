@@ -20,11 +20,17 @@ include(cmake/Layering.cmake)
 
 # Box2D 2.4.1: Debian's libbox2d (libbox2d-dev), checked for fused multiply-adds before anything
 # links it (cmake/Box2DFmaCheck.cmake: an FMA rounds once where the goldens' multiply-then-add
-# rounds twice; docs/building.md).
+# rounds twice), or built here from Debian's source package with erl2d's flags
+# (cmake/Box2DFromSource.cmake). docs/building.md.
+option(ERL2D_BOX2D_FROM_SOURCE "Build Box2D 2.4.1 from Debian's source package (ERL2D_BOX2D_SOURCE_DIR) with erl2d's flags" OFF)
 option(ERL2D_ALLOW_FMA_BOX2D "Configure against a Box2D that contains FMA instructions; the build is marked non-reproducible" OFF)
 include(cmake/Box2DFmaCheck.cmake)
-find_package(box2d 2.4.1 EXACT REQUIRED)
-erl2d_check_box2d_fma(box2d::box2d)
+if(ERL2D_BOX2D_FROM_SOURCE)
+  include(cmake/Box2DFromSource.cmake)
+else()
+  find_package(box2d 2.4.1 EXACT REQUIRED)
+  erl2d_check_box2d_fma(box2d::box2d)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
@@ -116,6 +122,9 @@ if(ERL2D_MPI)
   add_subdirectory(src/mpi)
 endif()
 add_subdirectory(src/cli)
+if(TARGET erl2d_box2d_fma_check)  # the from-source Box2D is checked before anything links it
+  add_dependencies(erl2d_sim erl2d_box2d_fma_check)
+endif()
 # Each module's headers on the include path of what links it, and nowhere else (cmake/Layering.cmake).
 foreach(_module core draw raster runfolder nn morph evo sim env rl viz io exp report golden)
   erl2d_module_headers(erl2d_${_module} ${_module})

@@ -23,6 +23,10 @@
 # so results of such a build are never taken for reproducible ones. It exists to measure how far
 # such a build diverges (docs/goldens.md), not to run experiments.
 
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  set(ERL2D_OBJDUMP "" CACHE FILEPATH "The disassembler of the Box2D FMA check (empty: the toolchain's or the first that reads the library)")
+endif()
+
 # Mnemonics of every fused multiply-add family, as objdump (GNU or LLVM) prints them:
 #   x86-64  FMA3 vfmadd/vfmsub/vfnmadd/vfnmsub{132,213,231}{ps,pd,ss,sd,ph,sh}, vfmaddsub*/vfmsubadd*;
 #           FMA4 vfmaddps, vfnmsubsd, ...; AVX512_4FMAPS v4fmaddps, v4fnmaddss; AVX512-FP16's complex

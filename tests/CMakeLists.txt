@@ -50,6 +50,18 @@ add_test(NAME configure_refuses_isa_and_fast_math_flags
 add_test(NAME configure_refuses_a_box2d_with_fma
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/box2d/configure_refuses_fma_box2d.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(configure_refuses_a_box2d_with_fma PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
+# A from-source Box2D (-DERL2D_BOX2D_FROM_SOURCE=ON) gives Debian's binary's bits: this build's erl2d
+# with its own libbox2d and with Debian's (LD_LIBRARY_PATH): simulate hashes, layer goldens and the
+# smoke trials, all equal to golden/ (tests/box2d/from_source_same_bits.sh). Skipped in other builds.
+if(ERL2D_BOX2D_FROM_SOURCE)
+  add_test(NAME box2d_from_source_gives_debians_bits
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/box2d/from_source_same_bits.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
+                   /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+else()
+  add_test(NAME box2d_from_source_gives_debians_bits
+           COMMAND sh -c "echo 'note: this build links the Debian libbox2d; configure with -DERL2D_BOX2D_FROM_SOURCE=ON to compare: skipped'; exit 3")
+endif()
+set_tests_properties(box2d_from_source_gives_debians_bits PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
 
 # The course kit (docs/course/): the reference erl2d is the same CLI with the reference
 # tournament selection (course/reference_tournament.cpp) linked in. Its make_tournament_selection

@@ -19,5 +19,9 @@ foreach(_f ${ERL2D_PY_FILES})
   configure_file("${_f}" "${CMAKE_BINARY_DIR}/python/erl2d/${_n}" COPYONLY)
 endforeach()
 
+if(ERL2D_BOX2D_FROM_SOURCE)  # the installed module finds the libbox2d.so installed in PREFIX/lib
+  file(RELATIVE_PATH _to_lib "/prefix/${ERL2D_PYTHON_INSTALL_DIR}/erl2d" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+  set_target_properties(erl2d_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
+endif()
 install(TARGETS erl2d_python LIBRARY DESTINATION ${ERL2D_PYTHON_INSTALL_DIR}/erl2d)
 install(FILES ${ERL2D_PY_FILES} DESTINATION ${ERL2D_PYTHON_INSTALL_DIR}/erl2d)
