@@ -52,17 +52,31 @@ endif()
 add_test(NAME configure_refuses_isa_and_fast_math_flags
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/configure_refuses_flags.sh ${PROJECT_SOURCE_DIR})
 
+# The Box2D FMA check (cmake/Box2DFmaCheck.cmake): configuring against a Box2D that contains
+# fused multiply-adds (x86-64 built with -mfma; Debian's arm64 library or an aarch64 sample) fails
+# with the explanation; ERL2D_ALLOW_FMA_BOX2D marks the fingerprint; the scan is cached (~15 s).
+add_test(NAME configure_refuses_a_box2d_with_fma
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/box2d/configure_refuses_fma_box2d.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(configure_refuses_a_box2d_with_fma PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
+# A from-source Box2D (-DERL2D_BOX2D_FROM_SOURCE=ON) gives Debian's binary's bits: this build's erl2d
+# with its own libbox2d and with Debian's (LD_LIBRARY_PATH): simulate hashes, layer goldens and the
+# smoke trials, all equal to golden/ (tests/box2d/from_source_same_bits.sh). Skipped in other builds.
+if(ERL2D_BOX2D_FROM_SOURCE)
+  add_test(NAME box2d_from_source_gives_debians_bits
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/box2d/from_source_same_bits.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
+                   /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+else()
+  add_test(NAME box2d_from_source_gives_debians_bits
+           COMMAND sh -c "echo 'note: this build links the Debian libbox2d; configure with -DERL2D_BOX2D_FROM_SOURCE=ON to compare: skipped'; exit 3")
+endif()
+set_tests_properties(box2d_from_source_gives_debians_bits PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
+
 # The course kit's instructor side (tests/course/: the stub graded below full marks, the
 # wrong versions losing points, the solution's own tests). A student's kit
 # (tools/make-student-kit) has no tests/course/, and builds and tests without it.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/course/CMakeLists.txt)
   add_subdirectory(course)
 endif()
-# The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
-add_test(NAME course_pictures_in_chromium
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/course/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
-                 ${CMAKE_CURRENT_BINARY_DIR}/course_pictures)
-set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
 # The report's SVG figures (draw's SVG backend) in headless Chromium: non-blank, 900 x 540.
 add_test(NAME report_figures_in_chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/screenshot_figures.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>

@@ -28,6 +28,12 @@ add_test(NAME course_rules_wrong_versions_lose_points
                  $<TARGET_FILE:erl2d> $<TARGET_FILE:erl2d_course_wrong> ${CMAKE_CURRENT_BINARY_DIR}/rules)
 set_tests_properties(course_rules_wrong_versions_lose_points PROPERTIES LABELS course)
 
+# The course pictures in headless Chromium (tools/screenshot); skipped where chromium is absent.
+add_test(NAME course_pictures_in_chromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>
+                 ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+set_tests_properties(course_pictures_in_chromium PROPERTIES LABELS "course;chromium" SKIP_RETURN_CODE 3)
+
 # The Python track (docs/course/python.md): tools/grade --python grades the Python stub below full
 # marks and reference_tournament.py at full marks (3-generation prefix), and each deliberately
 # wrong Python version (wrong_tournament.py) loses its rule's points.
