@@ -29,7 +29,9 @@ erl2d_deterministic(erl2d_tests)
 # Catch2 v2 is one large header: parse it once for all the test files (a good part of the
 # suite's build time in CI, which builds it twice: Release and sanitizers). The precompiled
 # header belongs to a target of its own whose sources never change: one on erl2d_tests itself is
-# rebuilt whenever a test file is added or removed, and every test object with it.
+# rebuilt whenever a test file is added or removed (measured with CMake's Makefiles). Then only
+# the new file compiles under Ninja (tools/build's generator); Makefiles still recompile every
+# test object, since their flags file lists each source.
 # An executable, like erl2d_tests, so the header is compiled with the same position-independence
 # flags (-fPIE), which a precompiled header must share with its users.
 add_executable(erl2d_tests_pch pch_anchor.cpp)
