@@ -38,6 +38,13 @@ age-first fitness
 extra-draw size
 ids fitness removal
 VERSIONS
+# A crash in the student's code: tools/grade says so in words (exit 1), for the rules and the trial.
+for mode in --rules-only --generations; do
+  extra=(); [ $mode = --generations ] && extra=(2 --out "$work/crash-run")
+  ERL2D_WRONG_TOURNAMENT=crash "$src/tools/grade" --erl2d "$wrong" $mode "${extra[@]}" >"$work/crash.txt" 2>&1; rc=$?
+  [ $rc -eq 1 ] && grep -q "^FAIL: erl2d crashed (signal 11)" "$work/crash.txt" ||
+    { cat "$work/crash.txt"; fail "a crash in survivors() ($mode) should give exit 1 and the crash message, got exit $rc"; }
+done
 # Bad rules files: exit 2 with the file and line named.
 printf '# x\nrule,case,seed,ids,ages,fitness,survivors,next_u64\ncount,c,1,1 2,0 0,1.5 x,0,5\n' >"$work/bad.csv"
 "$solution" grade --rules "$work/bad.csv" >"$work/bad.txt" 2>&1; rc=$?

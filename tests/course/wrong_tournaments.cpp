@@ -5,6 +5,7 @@
 // project's. Instructor side: it contains a solution.
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstddef>
 #include <cstdlib>
 #include <limits>
@@ -41,6 +42,7 @@ class WrongTournament final : public Selection {
   }
 
   std::vector<std::size_t> survivors(std::span<const Individual> pop, Stream& rng) const override {
+    if (v_ == "crash") std::raise(SIGSEGV);  // what an index past the end often ends in
     std::vector<std::size_t> remaining(pop.size());
     for (std::size_t i = 0; i < pop.size(); ++i) remaining[i] = i;
     std::vector<std::size_t> chosen;
