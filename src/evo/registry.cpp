@@ -70,19 +70,24 @@ auto make(const Entry (&table)[N], const std::string& name, const char* key, con
 }
 
 // The live SelectionOverrides by name (make_selection runs on trial threads: under a lock).
+struct LiveOverride {
+  std::function<std::unique_ptr<Selection>()> make;  // the stand-in's factory
+  std::string label;                                 // what it is, in words
+};
 std::mutex overrides_mutex;
-std::map<std::string, std::function<std::unique_ptr<Selection>()>>& overrides() {
-  static std::map<std::string, std::function<std::unique_ptr<Selection>()>> m;
+std::map<std::string, LiveOverride>& overrides() {
+  static std::map<std::string, LiveOverride> m;
   return m;
 }
 
 }  // namespace
 
-SelectionOverride::SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make)
+SelectionOverride::SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make,
+                                     std::string label)
     : name_(std::move(name)) {
   make_selection(name_);  // InputError naming the known selections when it is not registered
   const std::lock_guard lock(overrides_mutex);
-  if (!overrides().emplace(name_, std::move(make)).second)
+  if (!overrides().emplace(name_, LiveOverride{std::move(make), std::move(label)}).second)
     throw RuntimeError(fmt::format("selection '{}' is already overridden (one override per name at a time)", name_));
 }
 
@@ -95,7 +100,7 @@ std::unique_ptr<Selection> make_selection(const std::string& name) {
   std::function<std::unique_ptr<Selection>()> stand_in;
   {
     const std::lock_guard lock(overrides_mutex);
-    if (const auto it = overrides().find(name); it != overrides().end()) stand_in = it->second;
+    if (const auto it = overrides().find(name); it != overrides().end()) stand_in = it->second.make;
   }
   if (stand_in) return stand_in();
   return make(kSelections, name, "experiment.selection", "selection");
@@ -103,6 +108,12 @@ std::unique_ptr<Selection> make_selection(const std::string& name) {
 
 std::unique_ptr<Mutation> make_mutation(const std::string& name) {
   return make(kMutations, name, "experiment.mutation", "mutation");
+}
+
+std::string selection_override_label(const std::string& name) {
+  const std::lock_guard lock(overrides_mutex);
+  const auto it = overrides().find(name);
+  return it == overrides().end() ? std::string() : it->second.label;
 }
 
 std::vector<std::string> selection_names() { return names(kSelections); }

@@ -25,7 +25,10 @@ std::unique_ptr<Mutation> make_mutation(const std::string& name);
 // registered (InputError otherwise) and have no other override alive (RuntimeError).
 class SelectionOverride {
  public:
-  SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make);
+  // label: what stands in, in words for messages and the trial folder's record, e.g.
+  // "survivors() (tournament.py:3)".
+  SelectionOverride(std::string name, std::function<std::unique_ptr<Selection>()> make,
+                    std::string label = "a stand-in operator");
   ~SelectionOverride();
   SelectionOverride(const SelectionOverride&) = delete;
   SelectionOverride& operator=(const SelectionOverride&) = delete;
@@ -33,6 +36,9 @@ class SelectionOverride {
  private:
   std::string name_;
 };
+
+// The label of the live override of selection `name`; empty when it has none.
+std::string selection_override_label(const std::string& name);
 
 // The registered names, in registration order.
 std::vector<std::string> selection_names();

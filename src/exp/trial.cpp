@@ -327,6 +327,9 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   auto path = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
   evo::make_selection(ex.selection);  // unknown operator names fail before any file is written
   evo::make_mutation(ex.mutation);
+  if (const std::string stand_in = evo::selection_override_label(ex.selection); !stand_in.empty())
+    write_file_atomically(path(runfolder::kSelectionOverrideFile),
+                          fmt::format("selection '{}' of this trial is {}\n", ex.selection, stand_in));
   // Without file name and line numbers: the trial's state must not depend on where the file lies.
   const morph::Morphology base = morph::without_locations(morph::read_morphology(ex.morphology_path(), config.morph));
 
@@ -361,6 +364,17 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
     throw InputError(fmt::format("{}: the snapshot's config does not match its recorded hash (written by another "
                                  "erl2d version?); cannot resume it exactly",
                                  loaded.path));
+  // A trial run with a stand-in selection resumes only with one (the same function is the user's to
+  // give: it cannot be stored).
+  const fs::path marker = fs::path(dir) / runfolder::kSelectionOverrideFile;
+  if (std::error_code ec; fs::exists(marker, ec) && evo::selection_override_label(config.experiment.selection).empty()) {
+    std::string what = read_file(marker.string(), 4096, "selection override record");
+    while (!what.empty() && (what.back() == '\n' || what.back() == '\r')) what.pop_back();
+    throw InputError(fmt::format("{}: {}: resuming it with the registered operator would give other results; "
+                                 "resume from Python with the same function: erl2d.resume(..., "
+                                 "selection_override={{'{}': survivors}})",
+                                 marker.string(), what, config.experiment.selection));
+  }
   for (const auto& [id, learner] : state.learners)  // before any worker starts: the message names the file
     if (learner.algorithm != config.experiment.learner)
       throw InputError(fmt::format("{}: individual {}'s learner was made by '{}', but the config's experiment.learner "

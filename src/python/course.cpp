@@ -169,10 +169,11 @@ class PythonSelection final : public evo::Selection {
 class Override {
  public:
   Override(const std::string& name, py::object fn, std::string label)
-      : c_(make_callable(std::move(fn), std::move(label))) {
+      : c_(make_callable(std::move(fn), label)) {
     auto c = c_;
     o_ = std::make_unique<evo::SelectionOverride>(
-        name, [name, c] { return std::make_unique<PythonSelection>(name, c, true); });
+        name, [name, c] { return std::make_unique<PythonSelection>(name, c, true); },
+        fmt::format("the Python function {}", label));
   }
   void close() { o_.reset(); }
   py::object error() const { return c_->error; }

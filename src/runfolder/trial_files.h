@@ -10,6 +10,8 @@
 //   trial_KK/morphologies/ind_NNNN.xml  every individual's body, written when it is created
 //   trial_KK/best/gen_GGG.xml       the best body of each generation
 //   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state before generation GGG
+//   trial_KK/selection_override.txt only when the config's selection was a stand-in (Python's
+//                                   erl2d.run(..., selection_override=...)): what it was, in words
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -29,6 +31,10 @@ inline constexpr const char* kSnapshotHistoryFolder = "snapshots";
 // Wall-clock seconds per generation: the one file of a trial folder that is not reproducible
 // (it differs between any two runs), so goldens and byte-identity checks leave it out.
 inline constexpr const char* kTimingFile = "timing.csv";
+// Written when the trial's selection was overridden (evo::SelectionOverride): a resume without the
+// same stand-in would go on with the registered operator and silently give other results, so
+// resume refuses it.
+inline constexpr const char* kSelectionOverrideFile = "selection_override.txt";
 
 // "trial_07": the folder of trial k in a run folder.
 std::string trial_folder_name(int k);

@@ -7,7 +7,7 @@ import os
 import pytest
 
 import erl2d
-from conftest import SOURCE
+from conftest import SOURCE, cli
 
 SMOKE = os.path.join(SOURCE, "configs", "smoke.toml")
 KBH = ["experiment.selection=keep-best-half"]
@@ -45,6 +45,21 @@ def test_a_python_selection_runs_as_the_registered_one(tmp_path):
     # The override ends with the run: the same config runs the C++ operator again.
     again = erl2d.run(SMOKE, trials="0", threads=2, out=tmp_path / "again", set=KBH)
     assert generations_csv(again) == generations_csv(cxx)
+
+
+def test_a_trial_run_with_a_python_selection_resumes_only_with_one(tmp_path):
+    cxx = erl2d.run(SMOKE, trials="0", threads=2, out=tmp_path / "cxx", set=KBH)
+    run = erl2d.run(SMOKE, trials="0", threads=2, out=tmp_path / "py", set=KBH, stop_after=1,
+                    selection_override={"keep-best-half": keep_best_half})
+    marker = os.path.join(run, "trial_00", "selection_override.txt")
+    assert "keep_best_half()" in open(marker).read()
+    # The command line would go on with the C++ operator: refused, naming the record and the remedy.
+    code, _, err = cli("resume", run, check=False)
+    assert code == 2 and "selection_override.txt" in err and "erl2d.resume" in err
+    erl2d.resume(run, threads=2, selection_override={"keep-best-half": keep_best_half})
+    assert generations_csv(run) == generations_csv(cxx)
+    # A run without a stand-in writes no record.
+    assert not os.path.exists(os.path.join(cxx, "trial_00", "selection_override.txt"))
 
 
 def test_an_exception_in_the_function_stops_the_run_naming_it(tmp_path):
