@@ -317,6 +317,7 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
                             "      {}",
                             c.name, rules_path, c.line, c.ids.size(), c.seed, population_words(c), what);
   };
+  bool order_seen = false;  // some population returned the right count, so its order was checked
   for (const RuleCase& c : cases) {
     const Outcome o = run_case(selection, c);
     if (!o.error.empty()) {
@@ -330,6 +331,7 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
                                    c.survivors.size(), join(c.survivors)));
       continue;
     }
+    order_seen = true;
     std::vector<std::size_t> sorted = o.raw;
     std::sort(sorted.begin(), sorted.end());
     if (sorted != o.raw) fail("sorted", c, fmt::format("you returned {}; expected {}", join(o.raw), join(c.survivors)));
@@ -341,6 +343,10 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
     if (c.rule != "count" && c.rule != "size" && sorted != c.survivors)
       fail(c.rule, c, fmt::format("survivors (sorted): yours {}; expected {}", join(sorted), join(c.survivors)));
   }
+  // Points are for evidence: a survivors() that threw or miscounted everywhere showed no order.
+  if (!order_seen)
+    fail("sorted", cases.front(),
+         "no population got survivors of the right count from your survivors(), so their order could not be checked");
   std::string lines;
   for (const RuleScore& s : res.rules) {
     res.earned += s.earned;

@@ -37,6 +37,7 @@ first-drawn tie-index
 age-first fitness
 extra-draw size
 ids fitness removal
+throws count size fitness replacement removal tie-age tie-index nan sorted
 VERSIONS
 # A crash in the student's code: tools/grade says so in words (exit 1), for the rules and the trial.
 for mode in --rules-only --generations; do

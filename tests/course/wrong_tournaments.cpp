@@ -43,6 +43,7 @@ class WrongTournament final : public Selection {
 
   std::vector<std::size_t> survivors(std::span<const Individual> pop, Stream& rng) const override {
     if (v_ == "crash") std::raise(SIGSEGV);  // what an index past the end often ends in
+    if (v_ == "throws") throw RuntimeError("not written yet");  // earns nothing, the order included
     std::vector<std::size_t> remaining(pop.size());
     for (std::size_t i = 0; i < pop.size(); ++i) remaining[i] = i;
     std::vector<std::size_t> chosen;
