@@ -142,9 +142,10 @@ def test_grade_rules_of_the_stub_as_the_handout_shows():
         raise ValueError("not yet")
 
     score = erl2d.grade(raises, trial=False, verbose=False)
-    # Every rule with populations of its own loses its points (sorted has none: the grader checks
-    # it on the others' returns, and a function that raises returns nothing).
-    assert score.lost == ["count", "size", "fitness", "replacement", "removal", "tie-age", "tie-index", "nan"]
+    # Every rule loses its points, sorted too: a function that raises shows no order.
+    assert score.lost == ["count", "size", "fitness", "replacement", "removal", "tie-age", "tie-index", "nan",
+                          "sorted"]
+    assert (score.earned, score.full_marks) == (0, False)
     assert "your survivors() threw: selection 'tournament': raises() (" in score.report
     assert "raised ValueError: not yet" in score.report
 
