@@ -6,11 +6,12 @@
 
 namespace erl2d::cli {
 
-std::unique_ptr<LoadedBody> load_body(const std::string& morph_path, const std::string& config_path) {
+std::unique_ptr<LoadedBody> load_body(const std::string& morph_path, const std::string& config_path,
+                                      std::uint64_t terrain_seed) {
   auto b = std::make_unique<LoadedBody>();
   if (!config_path.empty()) b->config = exp::load_config(config_path);
   b->morphology = morph::read_morphology(morph_path, b->config.morph, &b->warnings);
-  b->model = sim::compile(b->morphology, b->config.sim);
+  b->model = sim::compile(b->morphology, b->config.sim, terrain_seed);
   return b;
 }
 

@@ -15,6 +15,8 @@
 #include "core/file_io.h"
 #include "morph/mjcf_reader.h"
 #include "runfolder/best_of_generation.h"
+#include "runfolder/manifest.h"
+#include "runfolder/trial_files.h"
 #include "viz/body_svg.h"
 #include "viz/contact_sheet.h"
 
@@ -38,12 +40,15 @@ int run_sheet(const RenderArgs& a) {
   const exp::Config config = trial_config(dir);
   const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
   const std::size_t best = runfolder::best_of_generation(rows);
+  // The trial's seed keys its rough terrain (the ground the cells stand on).
+  const std::uint64_t seed =
+      std::stoull(runfolder::read_manifest((fs::path(dir) / runfolder::kManifestFile).string()).seed, nullptr, 16);
   std::vector<std::unique_ptr<sim::Model>> models;
   std::vector<viz::SheetCell> cells;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const runfolder::GenerationRow& r = rows[i];
     const std::string file = (fs::path(dir) / r.morphology_file).string();
-    models.push_back(std::make_unique<sim::Model>(sim::compile(morph::read_morphology(file, config.morph), config.sim)));
+    models.push_back(std::make_unique<sim::Model>(sim::compile(morph::read_morphology(file, config.morph), config.sim, seed)));
     viz::SheetCell c;
     c.model = models.back().get();
     c.lines = {fmt::format("#{}{}", r.individual, i == best ? "  (best)" : ""),

@@ -23,7 +23,7 @@ struct SimulateArgs {
 };
 
 int run_simulate(const SimulateArgs& a) {
-  auto body = load_body(a.morph, a.config);
+  auto body = load_body(a.morph, a.config, a.seed);
   env::WalkerEnv env(body->model, body->config.env);
   const int steps = a.steps > 0 ? a.steps : body->config.env.episode_steps;
   const exp::ScriptedResult r = exp::run_scripted(env, exp::parse_scripted_actions(a.actions), a.seed, steps);

@@ -33,7 +33,7 @@ std::string csv_row(const exp::EpisodeRecord& r) {
 }
 
 int run_train(const TrainArgs& a) {
-  auto body = load_body(a.morph, a.config);
+  auto body = load_body(a.morph, a.config, a.seed);
   // Individual 0 of "trial" a.seed: the streams a trial's individual 0 would use.
   exp::Evaluator ev(body->model, body->config, a.seed, 0, std::nullopt);
   const env::WalkerEnv& env = ev.env();

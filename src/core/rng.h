@@ -23,6 +23,7 @@ enum class Purpose : std::uint32_t {
   kMinibatch = 5,       // PPO minibatch permutations
   kMutation = 6,        // morphology mutation
   kSelection = 7,       // parent choice and selection tie-breaks
+  kTerrain = 8,         // the rough terrain of a trial (sim/terrain.cpp), keyed by the trial seed alone
 };
 
 // The complete, serialisable state of a stream.

@@ -70,7 +70,7 @@ void WalkerEnv::observe() {
   if (params_.observe_torso) {
     const sim::LinkState torso = world_->link_state(0);
     float* o = obs_.data() + 2 * nj + act_dim_;
-    o[0] = torso.y;
+    o[0] = world_->root_height();  // torso.y on flat ground; above the ground under it otherwise
     det::sincos(torso.angle, &o[1], &o[2]);
     o[3] = torso.vx;
     o[4] = torso.vy;

@@ -27,6 +27,7 @@
 #include "runfolder/csv_table.h"
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
+#include "sim/terrain.h"
 
 namespace erl2d::exp {
 namespace {
@@ -49,6 +50,7 @@ runfolder::Manifest trial_manifest(const Config& c, int trial, std::uint64_t see
   m.trial = trial;
   m.seed = fmt::format("{:016x}", seed);
   m.config_hash = hex64(config_hash(c));
+  m.terrain = sim::describe_terrain(c.sim);
   m.planned_generations = c.experiment.generations;
   m.population = c.experiment.population;
   m.generations_done = generations_done;

@@ -19,6 +19,12 @@ const std::vector<Layer>& layers() {
        [](const std::string&) { return make_det_math_golden(); }},
       {"rng", "Philox streams: words, uniform, normal, below, split", [](const std::string&) { return make_rng_golden(); }},
       {"physics", "antwalker under random (seed 7) and sine actions, 3000 steps", make_physics_golden},
+      {"terrain-slope", "the physics scripts on a 5 degree slope",
+       [](const std::string& root) { return make_terrain_golden(root, sim::Terrain::kSlope); }},
+      {"terrain-steps", "the physics scripts on 5 cm steps every metre",
+       [](const std::string& root) { return make_terrain_golden(root, sim::Terrain::kSteps); }},
+      {"terrain-rough", "the physics scripts on rough ground (amplitude 5 cm, wavelength 1 m)",
+       [](const std::string& root) { return make_terrain_golden(root, sim::Terrain::kRough); }},
       {"ppo_update", "two PPO updates on a fixed synthetic batch", [](const std::string&) { return make_ppo_update_golden(); }},
       {"train", "erl2d train antwalker --episodes 3 --seed 1", make_train_golden},
   };

@@ -6,10 +6,17 @@
 #include <string>
 
 #include "golden/table.h"
+#include "sim/sim_params.h"
 
 namespace erl2d::golden {
 
 // ROOT: the source tree (it holds morphologies/).
 GoldenFile make_physics_golden(const std::string& root);
+
+// Layer goldens "terrain-slope", "terrain-steps", "terrain-rough": the same scripts on that
+// terrain with its default parameters (golden/terrain-NAME.csv). The torso's z is its world y;
+// the return's height term is above the ground under it. Rough ground is keyed by each
+// script's seed (7 and 1), as `erl2d simulate --seed S` keys it.
+GoldenFile make_terrain_golden(const std::string& root, sim::Terrain terrain);
 
 }  // namespace erl2d::golden

@@ -195,7 +195,7 @@ std::string simulate_json(const std::string& morph, int steps, const std::string
   const exp::ScriptedActions kind = exp::parse_scripted_actions(actions);
   if (steps < 0 || steps > 10000000) throw InputError("--steps: must be in 1..10000000 (0: env.episode_steps)");
   py::gil_scoped_release release;
-  auto body = cli::load_body(morph, config);
+  auto body = cli::load_body(morph, config, seed);  // the seed keys a rough terrain, as the CLI's
   env::WalkerEnv env(body->model, body->config.env);
   const int n = steps > 0 ? steps : body->config.env.episode_steps;
   const exp::ScriptedResult r = exp::run_scripted(env, kind, seed, n);

@@ -24,7 +24,7 @@ std::string train_json(const std::string& morph, int episodes, std::uint64_t see
   std::unique_ptr<exp::Evaluator> ev;
   {
     py::gil_scoped_release release;
-    body = cli::load_body(morph, config);
+    body = cli::load_body(morph, config, seed);  // the seed keys a rough terrain, as erl2d train's
     ev = std::make_unique<exp::Evaluator>(body->model, body->config, seed, 0, std::nullopt);
   }
   Json rows = Json::array();

@@ -58,7 +58,7 @@ std::string manifest_json(const Manifest& m) {
                   {"compiler", m.compiler.value_or("")}, {"build_type", m.build_type}, {"flags", m.flags.value_or("")},
                   {"box2d", m.box2d}, {"eigen", m.eigen}, {"sleef", m.sleef}, {"isa", m.isa},
                   {"method", m.method}, {"trial", m.trial}, {"seed", m.seed}, {"config_hash", m.config_hash},
-                  {"generations", m.planned_generations}, {"population", m.population},
+                  {"terrain", m.terrain}, {"generations", m.planned_generations}, {"population", m.population},
                   {"generations_done", m.generations_done}, {"complete", m.complete}};
   return json_text(j, {.expanded_levels = 1}) + "\n";
 }
@@ -94,6 +94,7 @@ Manifest read_manifest(const std::string& path) {
   m.eigen = text("eigen").value_or("");
   m.sleef = text("sleef").value_or("");
   m.isa = text("isa").value_or("");
+  m.terrain = text("terrain").value_or("");
   if (d.value.contains("generations_done")) m.generations_done = int_field(d, "generations_done", 0);
   for (const auto& part : {m.compiler, m.flags})
     if (part) m.build += (m.build.empty() ? "" : " ") + *part;

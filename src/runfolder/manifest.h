@@ -21,6 +21,8 @@ struct Manifest {
   int trial = 0;                // trial index within the method (>= 0)
   std::string seed;             // the trial's seed, 16 hex digits as written
   std::string config_hash;      // hash of the resolved config, 16 hex digits ("" when the manifest has none)
+  std::string terrain;          // the ground, in words (sim::describe_terrain: "flat", "rough amplitude 0.05 m ...");
+                                // optional when read ("" in manifests written before terrains)
   int planned_generations = 0;  // generations the run was asked for (key "generations", >= 0)
   int population = 0;           // individuals per generation (>= 1)
   int generations_done = 0;     // generations finished so far

@@ -125,10 +125,11 @@ struct Compiler {
 
 }  // namespace
 
-Model compile(const morph::Morphology& m, const SimParams& params) {
+Model compile(const morph::Morphology& m, const SimParams& params, std::uint64_t terrain_seed) {
   validate(params);
   Compiler c{m, params, {}, {}};
   c.model.params = params;
+  c.model.ground = make_ground(params, terrain_seed);
   LinkModel root;
   root.name = m.root.name;
   root.origin = {static_cast<float>(m.root.pos.x), static_cast<float>(m.root.pos.z)};

@@ -16,6 +16,7 @@
 
 #include "morph/morphology.h"
 #include "sim/sim_params.h"
+#include "sim/terrain.h"
 
 namespace erl2d::sim {
 
@@ -69,9 +70,12 @@ struct Model {
   std::vector<JointModel> joints;  // hinges in depth-first file order
   std::vector<MotorModel> motors;  // in actuator order = action order
   float total_mass = 0;            // kg
+  Ground ground;                   // the terrain its worlds stand on (sim/terrain.h)
 };
 
 // Compiles a validated morphology; throws InputError for geometry Box2D cannot represent.
-Model compile(const morph::Morphology& m, const SimParams& params);
+// `terrain_seed` keys the rough terrain's stream: a trial passes its trial seed (so every
+// individual of a trial walks on the same ground); the other terrains ignore it.
+Model compile(const morph::Morphology& m, const SimParams& params, std::uint64_t terrain_seed = 0);
 
 }  // namespace erl2d::sim

@@ -36,7 +36,7 @@ World::World(const Model& model) : model_(model), inv_dt_(1.0f / model.params.dt
   world_->SetAllowSleeping(false);  // a sleeping body would freeze a slow gait
   world_->SetContinuousPhysics(true);
 
-  build_terrain(*world_, p);  // first body created, as it always was: creation order is part of the bits
+  build_terrain(*world_, p, model.ground);  // first body created, as it always was: creation order is part of the bits
 
   for (const LinkModel& lm : model.links) {
     b2BodyDef bd;
@@ -117,7 +117,11 @@ LinkState World::link_state(int link) const {
 
 float World::root_x() const { return links_[0]->GetPosition().x; }
 
-float World::root_height() const { return links_[0]->GetPosition().y; }
+float World::root_height() const {
+  const b2Vec2& p = links_[0]->GetPosition();
+  if (model_.ground.terrain == Terrain::kFlat) return p.y;  // the thesis' p_z, bit for bit
+  return p.y - model_.ground.height_at(p.x);
+}
 
 float World::root_vx() const { return links_[0]->GetLinearVelocity().x; }
 

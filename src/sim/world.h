@@ -45,7 +45,8 @@ class World {
   float motor_torque(int m) const;    // torque applied in the last step, N m (q convention)
   LinkState link_state(int link) const;
   float root_x() const;               // torso link origin x, m (the fitness)
-  float root_height() const;          // torso link origin height above the ground, m
+  float root_height() const;          // torso link origin height above the ground under it, m (on
+                                      // flat ground its y; else y - model.ground.height_at(x))
   float root_vx() const;              // torso centre-of-mass x velocity, m/s
   int ground_contacts() const;        // touching robot-ground contact points now
 

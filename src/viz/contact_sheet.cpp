@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/xml_text.h"
+#include "viz/ground.h"
 #include "viz/link_shapes.h"
 
 namespace erl2d::viz {
@@ -55,8 +56,19 @@ std::string render_contact_sheet(std::span<const SheetCell> cells, const std::st
                        "stroke-width=\"{}\"/>\n",
                        kCellW - 6, cell_h - 6, c.highlight ? "#fff8e6" : "#f7f7f7",
                        c.highlight ? "#e69500" : "#cccccc", c.highlight ? 3 : 1);
-    out += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#777\" stroke-width=\"2\"/>\n",
-                       kPad, m.Y(0), kCellW - kPad, m.Y(0));
+    if (c.model->ground.terrain == sim::Terrain::kFlat) {
+      out += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#777\" stroke-width=\"2\"/>\n",
+                         kPad, m.Y(0), kCellW - kPad, m.Y(0));
+    } else {  // the terrain under the cell's width (level near the start, where bodies rest)
+      std::string line;
+      const float wx0 = m.x0 + kPad / k, wx1 = m.x0 + (kCellW - kPad) / k;
+      for (const GroundPoint& p : ground_profile(c.model->ground, wx0, wx1)) {
+        const float py = std::clamp(m.Y(p.y), 3.0f, cell_h - 3.0f);  // inside the cell's frame
+        line += fmt::format("{:.1f},{:.1f} ", m.X(p.x), py);
+      }
+      line.pop_back();
+      out += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#777\" stroke-width=\"2\"/>\n", line);
+    }
     const std::vector<sim::LinkState> pose = rest_pose(*c.model);
     for (std::size_t l = 0; l < c.model->links.size(); ++l)
       out += fmt::format("<g fill=\"{}\" fill-opacity=\"0.85\">\n{}</g>\n", link_colour(l),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viz/ground.h"
 #include "viz/link_frame.h"
 #include "viz/link_shapes.h"
 
@@ -18,22 +19,25 @@ struct Layout {
   float top_m = 0;      // world y at the top of the scene, m
   float caption_h = 0;  // px
   float scene_h = 0;    // px
+  float low = 0;        // the lowest ground the camera sees in any frame, m (0 on flat ground)
   Bounds all;           // everything any frame draws, m
 };
+
+int even_up(float v) {
+  const int i = static_cast<int>(std::ceil(v));
+  return i + (i & 1);
+}
 
 Layout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                  const EpisodeSvgOptions& o) {
   Layout l;
   for (const auto& f : frames) l.all.grow(body_bounds(model, f));
   l.top_m = std::max(l.all.y1, 0.5f) + 0.25f;
-  l.scene_h = (l.top_m + 0.3f) * o.pixels_per_metre;
+  const float half = static_cast<float>(even_up(o.width)) / 2 / o.pixels_per_metre + 2;  // what the camera can see
+  l.low = ground_low(model.ground, l.all.x0 - half, l.all.x1 + half);
+  l.scene_h = (l.top_m - l.low + 0.3f) * o.pixels_per_metre;
   l.caption_h = kCaptionLineH * static_cast<float>(o.caption.size()) + 14;
   return l;
-}
-
-int even_up(float v) {
-  const int i = static_cast<int>(std::ceil(v));
-  return i + (i & 1);
 }
 
 }  // namespace
@@ -64,18 +68,32 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
   // Ground with a tick every 0.5 m and a label every metre, over what the camera sees.
   const double half = w / 2 / k;
   const double gx0 = std::floor(cam - half) - 1, gx1 = std::ceil(cam + half) + 1;
-  c.rect(X(gx0), Y(0), (gx1 - gx0) * k, 0.3 * k, {.fill = draw::Colour::hex("#d9ccb3"), .stroke = {}});
-  c.line({X(gx0), Y(0)}, {X(gx1), Y(0)}, {draw::Colour::hex("#555555"), 2});
+  const sim::Ground& ground = model.ground;
+  const bool flat = ground.terrain == sim::Terrain::kFlat;
+  if (flat) {
+    c.rect(X(gx0), Y(0), (gx1 - gx0) * k, 0.3 * k, {.fill = draw::Colour::hex("#d9ccb3"), .stroke = {}});
+    c.line({X(gx0), Y(0)}, {X(gx1), Y(0)}, {draw::Colour::hex("#555555"), 2});
+  } else {  // the terrain's profile, filled down to the bottom of the scene
+    std::vector<draw::Point> line;
+    for (const GroundPoint& p : ground_profile(ground, static_cast<float>(gx0), static_cast<float>(gx1)))
+      line.push_back({X(p.x), Y(p.y)});
+    std::vector<draw::Point> fill = line;
+    fill.push_back({X(gx1), Y(l.low - 0.3)});
+    fill.push_back({X(gx0), Y(l.low - 0.3)});
+    c.polygon(fill, {.fill = draw::Colour::hex("#d9ccb3"), .stroke = {}});
+    c.polyline(line, {draw::Colour::hex("#555555"), 2});
+  }
   for (double gx = gx0; gx <= gx1; gx += 0.5) {
     const bool metre = std::fmod(gx, 1.0) == 0;
-    c.line({X(gx), Y(0)}, {X(gx), Y(0) + (metre ? 10 : 5)}, {draw::Colour::hex("#555555"), 1});
+    const double gy = flat ? Y(0) : Y(ground.height_at(static_cast<float>(gx)));
+    c.line({X(gx), gy}, {X(gx), gy + (metre ? 10 : 5)}, {draw::Colour::hex("#555555"), 1});
     if (metre)
-      c.text({X(gx), Y(0) + 25}, fmt::format("{:.0f} m", gx + 0.0), {.size = 13, .anchor = draw::Anchor::kMiddle, .colour = ink});
+      c.text({X(gx), gy + 25}, fmt::format("{:.0f} m", gx + 0.0), {.size = 13, .anchor = draw::Anchor::kMiddle, .colour = ink});
   }
   c.line({X(0), Y(l.top_m)}, {X(0), Y(0)}, {draw::Colour::hex("#22aa77"), 2, {6, 4}});
   const double last_x = frames.back()[0].x;
   const draw::Colour red = draw::Colour::hex("#cc3333");
-  c.line({X(last_x), Y(l.top_m)}, {X(last_x), Y(0)}, {red, 2, {6, 4}});
+  c.line({X(last_x), Y(l.top_m)}, {X(last_x), Y(flat ? 0.0 : ground.height_at(static_cast<float>(last_x)))}, {red, 2, {6, 4}});
   c.text({X(last_x) + 5, Y(l.top_m) + 16}, fmt::format("final x {:.3f} m", last_x), {.size = 13, .colour = red});
   // The torso's path so far.
   std::vector<draw::Point> path;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/xml_text.h"
+#include "viz/ground.h"
 #include "viz/link_shapes.h"
 
 namespace erl2d::viz {
@@ -23,7 +24,11 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
   Bounds all;  // everything any frame draws
   for (const auto& f : frames) all.grow(body_bounds(model, f));
   const float top_m = std::max(all.y1, 0.5f) + 0.25f;  // world y at the top of the scene
-  const float scene_h = (top_m + 0.3f) * k;            // down to 0.3 m below the ground
+  const float gx0 = std::floor(all.x0) - 4, gx1 = std::ceil(all.x1) + 4;  // the ground drawn, m
+  const sim::Ground& ground = model.ground;
+  const bool flat = ground.terrain == sim::Terrain::kFlat;
+  const float low = ground_low(ground, gx0, gx1);      // 0 on flat ground
+  const float scene_h = (top_m - low + 0.3f) * k;      // down to 0.3 m below the lowest ground
   const float caption_h = kCaptionLineH * static_cast<float>(o.caption.size()) + 14;
   const float h = caption_h + scene_h + kBarH;
   const float seconds = std::max(1e-3f, static_cast<float>(steps.back()) * o.seconds_per_step);
@@ -51,18 +56,36 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
                      "repeatCount=\"indefinite\" values=\"{}\"/>\n", dur, camera);
 
   // Ground with a tick every 0.5 m and a label every metre, past both ends of the walk.
-  const float gx0 = std::floor(all.x0) - 4, gx1 = std::ceil(all.x1) + 4;
-  out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#d9ccb3\"/>\n", m.X(gx0),
-                     m.Y(0), (gx1 - gx0) * k, 0.3f * k);
-  out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{2:.1f}\" x2=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" stroke-width=\"2\"/>\n",
-                     m.X(gx0), m.X(gx1), m.Y(0));
-  for (float gx = gx0; gx <= gx1; gx += 0.5f) {
-    const bool metre = std::fmod(gx, 1.0f) == 0;
-    out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" stroke-width=\"1\"/>\n",
-                       m.X(gx), m.Y(0), m.Y(0) + (metre ? 10 : 5));
-    if (metre)
-      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\" fill=\"#333\" text-anchor=\"middle\">{:.0f} m</text>\n",
-                         m.X(gx), m.Y(0) + 25, gx + 0.0f);  // + 0.0f turns -0 into 0
+  if (flat) {
+    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#d9ccb3\"/>\n", m.X(gx0),
+                       m.Y(0), (gx1 - gx0) * k, 0.3f * k);
+    out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{2:.1f}\" x2=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" stroke-width=\"2\"/>\n",
+                       m.X(gx0), m.X(gx1), m.Y(0));
+    for (float gx = gx0; gx <= gx1; gx += 0.5f) {
+      const bool metre = std::fmod(gx, 1.0f) == 0;
+      out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" stroke-width=\"1\"/>\n",
+                         m.X(gx), m.Y(0), m.Y(0) + (metre ? 10 : 5));
+      if (metre)
+        out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\" fill=\"#333\" text-anchor=\"middle\">{:.0f} m</text>\n",
+                           m.X(gx), m.Y(0) + 25, gx + 0.0f);  // + 0.0f turns -0 into 0
+    }
+  } else {
+    // The terrain's profile, filled down to the bottom of the scene; ticks on the ground under them.
+    std::string line;
+    for (const GroundPoint& p : ground_profile(ground, gx0, gx1)) line += fmt::format("{:.1f},{:.1f} ", m.X(p.x), m.Y(p.y));
+    line.pop_back();
+    out += fmt::format("<polygon points=\"{} {:.1f},{:.1f} {:.1f},{:.1f}\" fill=\"#d9ccb3\"/>\n", line, m.X(gx1),
+                       m.Y(low - 0.3f), m.X(gx0), m.Y(low - 0.3f));
+    out += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#555\" stroke-width=\"2\"/>\n", line);
+    for (float gx = gx0; gx <= gx1; gx += 0.5f) {
+      const bool metre = std::fmod(gx, 1.0f) == 0;
+      const float gy = m.Y(ground.height_at(gx));
+      out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" stroke-width=\"1\"/>\n",
+                         m.X(gx), gy, gy + (metre ? 10 : 5));
+      if (metre)
+        out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\" fill=\"#333\" text-anchor=\"middle\">{:.0f} m</text>\n",
+                           m.X(gx), gy + 25, gx + 0.0f);
+    }
   }
   out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#2a7\" stroke-width=\"2\" "
                      "stroke-dasharray=\"6,4\"/>\n",
@@ -71,7 +94,7 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
   out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#c33\" stroke-width=\"2\" "
                      "stroke-dasharray=\"6,4\"/>\n<text x=\"{3:.1f}\" y=\"{4:.1f}\" font-size=\"13\" fill=\"#c33\">"
                      "final x {5:.3f} m</text>\n",
-                     m.X(last_x), m.Y(top_m), m.Y(0), m.X(last_x) + 5, m.Y(top_m) + 16, last_x);
+                     m.X(last_x), m.Y(top_m), m.Y(ground.height_at(last_x)), m.X(last_x) + 5, m.Y(top_m) + 16, last_x);
   // The torso's path over the whole episode.
   std::string path;
   for (const auto& f : frames) path += fmt::format("{:.1f},{:.1f} ", m.X(f[0].x), m.Y(f[0].y));

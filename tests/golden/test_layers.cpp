@@ -26,6 +26,9 @@ std::uint64_t final_hash(const GoldenFile& g, const char* section, const char* c
 TEST_CASE("golden det_math: deterministic math on a grid", "[golden][layers]") { check("det_math"); }
 TEST_CASE("golden rng: Philox streams and their distributions", "[golden][layers]") { check("rng"); }
 TEST_CASE("golden physics: the baseline under scripted actions", "[golden][layers]") { check("physics"); }
+TEST_CASE("golden terrain-slope: the physics scripts on a slope", "[golden][layers][terrain]") { check("terrain-slope"); }
+TEST_CASE("golden terrain-steps: the physics scripts on steps", "[golden][layers][terrain]") { check("terrain-steps"); }
+TEST_CASE("golden terrain-rough: the physics scripts on rough ground", "[golden][layers][terrain]") { check("terrain-rough"); }
 TEST_CASE("golden ppo_update: two PPO updates on a fixed batch", "[golden][layers]") { check("ppo_update"); }
 TEST_CASE("golden train: three PPO episodes on the baseline", "[golden][layers]") { check("train"); }
 

@@ -24,7 +24,8 @@ void check_layers(const std::string& prefix, const std::vector<std::string>& lay
   INFO(prefix << "\n" << r.output);
   CHECK(r.code == 0);
   for (const std::string& layer : layers)
-    CHECK(r.output.find(layer + std::string(12 - layer.size(), ' ') + "identical") != std::string::npos);
+    CHECK(r.output.find(layer + std::string(layer.size() < 11 ? 12 - layer.size() : 1, ' ') + "identical") !=
+          std::string::npos);
 }
 
 bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0; }
@@ -32,7 +33,8 @@ bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") 
 }  // namespace
 
 TEST_CASE("the layer goldens hold under the glibc hwcaps mask", "[golden][other_machine]") {
-  check_layers(kMask, {"det_math", "rng", "physics", "ppo_update", "train"});
+  check_layers(kMask, {"det_math", "rng", "physics", "terrain-slope", "terrain-steps", "terrain-rough", "ppo_update",
+                       "train"});
 }
 
 TEST_CASE("a smoke trial under the glibc hwcaps mask equals its golden", "[golden][other_machine]") {
@@ -51,5 +53,5 @@ TEST_CASE("the layer goldens hold under qemu -cpu Nehalem", "[golden][other_mach
   if (!have_qemu()) ERL2D_SKIP("qemu-x86_64 (Debian package qemu-user) is not installed");
   // train is left out to keep ctest short (about 15 s of emulation); tests/cli runs erl2d train
   // under Nehalem, and tools/cross-check runs every layer under Nehalem and qemu64.
-  check_layers("qemu-x86_64 -cpu Nehalem", {"det_math", "rng", "physics", "ppo_update"});
+  check_layers("qemu-x86_64 -cpu Nehalem", {"det_math", "rng", "physics", "terrain-rough", "ppo_update"});
 }
