@@ -46,7 +46,7 @@ void validate(const SimParams& p) {
                  "sim.rough_wavelength", "must be in [0.2, 100] m; typical 1");
   // The vertex count of the ground Box2D builds at every episode's reset.
   const double features = p.terrain == Terrain::kSteps   ? 2.0 * p.terrain_length / p.step_spacing
-                          : p.terrain == Terrain::kRough ? 8.0 * p.terrain_length / p.rough_wavelength
+                          : p.terrain == Terrain::kRough ? 4.0 * p.terrain_length / p.rough_wavelength
                                                          : 0.0;
   require_config(features <= kMaxGroundVertices, "sim.terrain_length",
                  fmt::format("gives {:.0f} ground vertices with this {}; at most {}: shorten terrain_length or lengthen "

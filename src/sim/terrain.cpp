@@ -59,7 +59,7 @@ Ground make_ground(const SimParams& p, std::uint64_t terrain_seed) {
       return Ground{p.terrain, std::move(v.x), std::move(v.y)};
     }
     case Terrain::kRough: {
-      constexpr int kSub = 4;  // samples per knot interval (every wavelength / 8)
+      constexpr int kSub = 2;  // samples per knot interval (every wavelength / 4)
       const double half = 0.5 * p.rough_wavelength, amp = p.rough_amplitude;
       const int knots = std::max(1, static_cast<int>(len / half));  // intervals
       Stream rng(terrain_seed, Purpose::kTerrain);

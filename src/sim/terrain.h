@@ -16,7 +16,7 @@
 //          height 0, the others uniform in [-rough_amplitude, rough_amplitude] from the stream
 //          Stream(terrain_seed, Purpose::kTerrain) (the trial's seed: one ground per trial, the
 //          same for every individual and episode, on every machine), joined by smoothstep
-//          (3t^2 - 2t^3) curves sampled every rough_wavelength / 8; then level.
+//          (3t^2 - 2t^3) curves sampled every rough_wavelength / 4; then level.
 // Non-flat grounds are one Box2D chain (one-sided, normal up, smooth over its vertices).
 #include <cstdint>
 #include <string>

@@ -132,8 +132,8 @@ TEST_CASE("rough terrain is a function of its seed: the same for a seed, another
   CHECK(same_bits(a.y, b.y));
   CHECK(same_bits(a.x, c.x));  // the same knots and samples
   CHECK(!same_bits(a.y, c.y));
-  // Knots every half wavelength sampled 4 times: 8 vertices per wavelength, plus both ends.
-  CHECK(a.x.size() == static_cast<std::size_t>(8 * p.terrain_length / p.rough_wavelength) + 3);
+  // Knots every half wavelength sampled twice: 4 vertices per wavelength, plus both ends.
+  CHECK(a.x.size() == static_cast<std::size_t>(4 * p.terrain_length / p.rough_wavelength) + 3);
   float lo = 0, hi = 0;
   for (const float y : a.y) {
     lo = std::min(lo, y);
