@@ -42,7 +42,10 @@ VERSIONS
 # A crash in the student's code: tools/grade says so in words (exit 1), for the rules and the trial.
 for mode in --rules-only --generations; do
   extra=(); [ $mode = --generations ] && extra=(2 --out "$work/crash-run")
-  ERL2D_WRONG_TOURNAMENT=crash "$src/tools/grade" --erl2d "$wrong" $mode "${extra[@]}" >"$work/crash.txt" 2>&1; rc=$?
+  # handle_segv=0: a sanitizer build (tools/run-tests' second pass) would catch the signal and
+  # exit 1 itself; the test is of what a student's plain build does.
+  ERL2D_WRONG_TOURNAMENT=crash ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0" \
+    "$src/tools/grade" --erl2d "$wrong" $mode "${extra[@]}" >"$work/crash.txt" 2>&1; rc=$?
   [ $rc -eq 1 ] && grep -q "^FAIL: erl2d crashed (signal 11)" "$work/crash.txt" ||
     { cat "$work/crash.txt"; fail "a crash in survivors() ($mode) should give exit 1 and the crash message, got exit $rc"; }
 done
