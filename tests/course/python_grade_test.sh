@@ -10,6 +10,7 @@ src=$1 build=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 export ERL2D_GRADE_BUILD_DIR=$build  # this build's module; tools/grade builds nothing
 fail() { echo "python_grade_test: $*"; exit 1; }
+. "$(dirname "$0")/lost_rules.sh"
 grade() { "$src/tools/grade" --python "$@"; }
 
 grade "$src/docs/course/python/tournament.py" --generations 3 --threads 2 --out "$work/stub" >"$work/stub.txt" 2>&1
@@ -34,12 +35,8 @@ grep -q "^SCORE: 60/60, full marks" "$work/none.txt" || { cat "$work/none.txt"; 
 while read -r version lost; do
   ERL2D_WRONG_TOURNAMENT=$version grade "$src/tests/course/wrong_tournament.py" --rules-only >"$work/$version.txt" 2>&1
   rc=$?
-  echo "$version: $(grep '^SCORE' "$work/$version.txt")"
-  [ $rc -eq 1 ] || { cat "$work/$version.txt"; fail "$version should score below full marks (exit 1), got exit $rc"; }
-  for rule in $lost; do
-    grep -qE "^ +0/[0-9]+ +$rule:" "$work/$version.txt" ||
-      { cat "$work/$version.txt"; fail "$version should lose the points of rule $rule"; }
-  done
+  # shellcheck disable=SC2086 # $lost: the rule names, one word each
+  expect_lost "$version" $rc "$work/$version.txt" $lost
 done <<'VERSIONS'
 older-wins tie-age
 nan-gt nan

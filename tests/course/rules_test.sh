@@ -8,6 +8,7 @@ src=$1 solution=$2 wrong=$3 work=$4
 rules=$src/docs/course/rules/tournament.csv
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "rules_test: $*"; exit 1; }
+. "$(dirname "$0")/lost_rules.sh"
 "$solution" grade --rules "$rules" >"$work/solution.txt" 2>&1; rc=$?
 cat "$work/solution.txt"
 [ $rc -eq 0 ] || fail "the solution should get full marks on the rules, got exit $rc"
@@ -19,12 +20,8 @@ ERL2D_WRONG_TOURNAMENT=none "$wrong" grade --rules "$rules" >"$work/none.txt" 2>
 # version: the rules that must lose points
 while read -r version lost; do
   ERL2D_WRONG_TOURNAMENT=$version "$wrong" grade --rules "$rules" >"$work/$version.txt" 2>&1; rc=$?
-  score=$(grep '^SCORE' "$work/$version.txt")
-  echo "$version: $score"
-  [ $rc -eq 1 ] || { cat "$work/$version.txt"; fail "$version should score below full marks (exit 1), got exit $rc"; }
-  for rule in $lost; do
-    grep -qE "^ +0/[0-9]+ +$rule:" "$work/$version.txt" || { cat "$work/$version.txt"; fail "$version should lose the points of rule $rule"; }
-  done
+  # shellcheck disable=SC2086 # $lost: the rule names, one word each
+  expect_lost "$version" $rc "$work/$version.txt" $lost
 done <<'VERSIONS'
 older-wins tie-age
 nan-gt nan
