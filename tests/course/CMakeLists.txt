@@ -49,11 +49,11 @@ endif()
 # kit's build and test suite are the documented `student-kit` check, docs/course/instructor/README.md).
 add_test(NAME course_student_kit_has_no_solution
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/student_kit_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kit)
-set_tests_properties(course_student_kit_has_no_solution PROPERTIES LABELS course)
+set_tests_properties(course_student_kit_has_no_solution PROPERTIES LABELS course SKIP_RETURN_CODE 3)
 
 # The kit used as a student would: its tools/run-tests with the placeholder and with a correct
 # solution, then its tools/grade at full marks (about 20 minutes: ctest -L student-kit; tools/run-tests
 # leaves it out of its default run).
 add_test(NAME course_student_kit_builds_and_passes_its_tests
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kit_full_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kit-full)
-set_tests_properties(course_student_kit_builds_and_passes_its_tests PROPERTIES LABELS student-kit TIMEOUT 3600)
+set_tests_properties(course_student_kit_builds_and_passes_its_tests PROPERTIES LABELS student-kit TIMEOUT 3600 SKIP_RETURN_CODE 3)

@@ -9,6 +9,8 @@ set -uo pipefail
 src=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "kit_full_check: $*"; exit 1; }
+git -C "$src" rev-parse --git-dir >/dev/null 2>&1 ||
+  { echo "kit_full_check: skipped: $src is not a git checkout (the kit is made from its tracked files)"; exit 3; }
 "$src/tools/make-student-kit" "$work/kit" >/dev/null || fail "make-student-kit failed"
 cd "$work/kit" || fail "no kit"
 # The project's ccache, if any, serves the kit's build too (same sources, other folder).

@@ -7,6 +7,16 @@ set -uo pipefail
 src=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "student_kit_test: $*"; exit 1; }
+# The kit is made from the project's tracked files, so it needs a git checkout. A copy without
+# .git (a `git archive` tarball, as a fresh-machine check unpacks) gets the tool's clear refusal
+# (exit 1, naming the reason), and the rest of this test is skipped (exit 3) instead of failing.
+if ! git -C "$src" rev-parse --git-dir >/dev/null 2>&1; then
+  "$src/tools/make-student-kit" "$work/kit" >"$work/no-git.txt" 2>&1; rc=$?
+  [ $rc -eq 1 ] && grep -q "is not a git checkout" "$work/no-git.txt" ||
+    { cat "$work/no-git.txt"; fail "outside a git checkout make-student-kit should refuse with exit 1 and say why"; }
+  echo "student_kit_test: skipped: $src is not a git checkout (make-student-kit refuses it, as it should)"
+  exit 3
+fi
 "$src/tools/make-student-kit" "$work/kit" || fail "make-student-kit failed"
 kit=$work/kit
 for gone in tests/course docs/course/instructor docs/course/student-kit tools/make-student-kit; do
