@@ -86,9 +86,9 @@ add_test(NAME report_figures_in_chromium
 set_tests_properties(report_figures_in_chromium PROPERTIES LABELS "report;chromium" SKIP_RETURN_CODE 3)
 
 # MuJoCo as the outside check of the body format (tests/mujoco/mujoco_check.cpp): the baseline,
-# the Gymnasium bodies of ../shared/mjcf that erl2d accepts and every body of 1,000 seeded mutation
-# sequences load and step in MuJoCo and agree with erl2d (and `erl2d check`) on bodies, joints,
-# actuators and masses. Debian's libmujoco-dev (2.2.2); without it the test is skipped with a note.
+# the other bodies of morphologies/ (Gymnasium's Hopper, Walker2d, HalfCheetah) and every body of
+# 1,000 seeded mutation sequences load and step in MuJoCo and agree with erl2d (and `erl2d check`)
+# on bodies, joints, actuators and masses. Debian's libmujoco-dev (2.2.2); without it the test is skipped with a note.
 # Found by header and library, not by Debian's mujocoConfig.cmake: that names
 # /usr/include/libqhull_r/ as an include path, which exists only with libqhull-dev installed.
 find_path(ERL2D_MUJOCO_INCLUDE mujoco/mujoco.h)
@@ -99,7 +99,7 @@ if(ERL2D_MUJOCO_INCLUDE AND ERL2D_MUJOCO_LIBRARY)
   target_link_libraries(erl2d_mujoco_check PRIVATE erl2d_evo erl2d_sim erl2d_morph erl2d_core ${ERL2D_MUJOCO_LIBRARY})
   erl2d_deterministic(erl2d_mujoco_check)
   add_test(NAME mujoco_loads_every_body_erl2d_writes
-           COMMAND erl2d_mujoco_check ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/mjcf $<TARGET_FILE:erl2d>
+           COMMAND erl2d_mujoco_check ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/morphologies $<TARGET_FILE:erl2d>
                    ${CMAKE_CURRENT_BINARY_DIR}/mujoco_check)
 else()
   add_test(NAME mujoco_loads_every_body_erl2d_writes
@@ -150,5 +150,5 @@ if(ERL2D_HAVE_PYTHON)
   add_test(NAME python_pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_pytest PROPERTIES LABELS python ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERL2D_CLI=$<TARGET_FILE:erl2d>;ERL2D_SOURCE_DIR=${PROJECT_SOURCE_DIR};ERL2D_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared")
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERL2D_CLI=$<TARGET_FILE:erl2d>;ERL2D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

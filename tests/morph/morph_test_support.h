@@ -14,7 +14,12 @@ inline std::string source_path(const std::string& relative) {
 
 inline std::string antwalker_path() { return source_path("morphologies/antwalker.xml"); }
 
-// The Gymnasium models live beside the project (../shared/mjcf); a user's clone has none.
+// Gymnasium's Hopper, Walker2d and HalfCheetah as morphologies/ holds them (byte-identical copies;
+// walker2d.xml is Gymnasium's walker2d_v5.xml).
+inline std::string gymnasium_path(const std::string& name) { return source_path("morphologies/" + name); }
+
+// The 3D Ant, which erl2d must refuse, lives beside the project only (../shared/mjcf); a user's
+// clone has none.
 inline std::string shared_mjcf(const std::string& name) {
   return std::string(ERL2D_SHARED_DIR) + "/mjcf/" + name;
 }

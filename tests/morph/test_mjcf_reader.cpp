@@ -111,14 +111,10 @@ TEST_CASE("antwalker.xml loads as the 13-part baseline", "[morph][reader]") {
   }
 }
 
-TEST_CASE("the Gymnasium planar models import", "[morph][reader][shared]") {
-  if (!morph_test::have_shared_mjcf()) {
-    WARN("skipped: " << ERL2D_SHARED_DIR << "/mjcf does not exist");
-    return;
-  }
+TEST_CASE("the Gymnasium planar models import", "[morph][reader]") {
   SECTION("hopper") {
     std::vector<std::string> warnings;
-    const Morphology m = read_morphology(morph_test::shared_mjcf("hopper.xml"), {}, &warnings);
+    const Morphology m = read_morphology(morph_test::gymnasium_path("hopper.xml"), {}, &warnings);
     CHECK(count_segments(m.root) == 4);
     CHECK(m.motors.size() == 3);
     CHECK(m.motors[0].gear == 200);
@@ -150,10 +146,10 @@ TEST_CASE("the Gymnasium planar models import", "[morph][reader][shared]") {
     CHECK(count("'timestep'") == 1);
     CHECK(count("'ctrllimited'") == 1);
     CHECK(count("floor") == 1);
-    for (const std::string& w : warnings) CHECK_THAT(w, StartsWith(morph_test::shared_mjcf("hopper.xml") + ":"));
+    for (const std::string& w : warnings) CHECK_THAT(w, StartsWith(morph_test::gymnasium_path("hopper.xml") + ":"));
   }
   SECTION("walker2d_v5") {
-    const Morphology m = read_morphology(morph_test::shared_mjcf("walker2d_v5.xml"));
+    const Morphology m = read_morphology(morph_test::gymnasium_path("walker2d.xml"));
     CHECK(count_segments(m.root) == 7);
     CHECK(hinge_count(m) == 6);
     CHECK(m.motors.size() == 6);
@@ -161,7 +157,7 @@ TEST_CASE("the Gymnasium planar models import", "[morph][reader][shared]") {
     CHECK(body_named(m, "thigh").geoms[0].friction == 0.9);  // own value over the default .7
   }
   SECTION("half_cheetah") {
-    const Morphology m = read_morphology(morph_test::shared_mjcf("half_cheetah.xml"));
+    const Morphology m = read_morphology(morph_test::gymnasium_path("half_cheetah.xml"));
     CHECK_FALSE(m.degrees);
     CHECK(m.total_mass == 14);
     CHECK(count_segments(m.root) == 7);

@@ -71,11 +71,7 @@ Morphology built_in_code() {
 
 std::vector<std::string> round_trip_files() {
   std::vector<std::string> files = {morph_test::antwalker_path()};
-  if (morph_test::have_shared_mjcf())
-    for (const char* f : {"hopper.xml", "walker2d_v5.xml", "half_cheetah.xml"})
-      files.push_back(morph_test::shared_mjcf(f));
-  else
-    WARN("Gymnasium models skipped: " << ERL2D_SHARED_DIR << "/mjcf does not exist");
+  for (const char* f : {"hopper.xml", "walker2d.xml", "half_cheetah.xml"}) files.push_back(morph_test::gymnasium_path(f));
   return files;
 }
 

@@ -2,8 +2,8 @@
 // format. Every body below is loaded by mj_loadXML from a file exactly as it is, stepped, and
 // compared with what erl2d reads from the same file:
 //   - the baseline morphologies/antwalker.xml, and the canonical text erl2d writes for it;
-//   - the Gymnasium models of SHARED_MJCF (../shared/mjcf) that erl2d accepts, as they are and
-//     as erl2d rewrites them (skipped with a note when the folder is absent);
+//   - every other body of BODIES_DIR (morphologies/: Gymnasium's Hopper, Walker2d and
+//     HalfCheetah), as they are and as erl2d rewrites them;
 //   - every body of 1,000 seeded random mutation sequences (experiment.mutation's default,
 //     add-remove-segment, applied kSteps times to the baseline), as erl2d saves them.
 // Agreement: MuJoCo's body count, its joints (3 root joints + erl2d's hinges, each hinge by name),
@@ -12,7 +12,7 @@
 // bodies and every 250th mutant, also the figures `erl2d check` prints (bodies, hinges, motors, the
 // 3D mass to its 6 printed decimals).
 //
-// Usage: erl2d_mujoco_check SOURCE_DIR SHARED_MJCF ERL2D SCRATCH_DIR. Exit 0 when every body
+// Usage: erl2d_mujoco_check SOURCE_DIR BODIES_DIR ERL2D SCRATCH_DIR. Exit 0 when every body
 // agrees, 1 otherwise (each disagreement printed).
 #include <mujoco/mujoco.h>
 
@@ -221,10 +221,10 @@ void check_as_read_and_written(const std::string& label, const std::string& file
 
 int main(int argc, char** argv) {
   if (argc != 5) {
-    fmt::print(stderr, "usage: erl2d_mujoco_check SOURCE_DIR SHARED_MJCF ERL2D SCRATCH_DIR\n");
+    fmt::print(stderr, "usage: erl2d_mujoco_check SOURCE_DIR BODIES_DIR ERL2D SCRATCH_DIR\n");
     return 2;
   }
-  const fs::path source = argv[1], shared = argv[2], scratch = argv[4];
+  const fs::path source = argv[1], bodies = argv[2], scratch = argv[4];
   const std::string erl2d = argv[3];
   fs::create_directories(scratch);
   fmt::print("MuJoCo {}\n", mj_version());
@@ -234,18 +234,16 @@ int main(int argc, char** argv) {
     check_as_read_and_written("baseline", baseline, scratch, erl2d, t);
     check_refused_without_autolimits(morph::read_morphology(baseline), scratch, t);
 
-    if (!fs::is_directory(shared)) {
-      fmt::print("note: {} is absent: the Gymnasium bodies are skipped\n", shared.string());
-    } else {
+    {
       std::vector<fs::path> files;
-      for (const auto& e : fs::directory_iterator(shared))
-        if (e.path().extension() == ".xml") files.push_back(e.path());
+      for (const auto& e : fs::directory_iterator(bodies))
+        if (e.path().extension() == ".xml" && e.path().filename() != "antwalker.xml") files.push_back(e.path());
       std::sort(files.begin(), files.end());
       for (const fs::path& f : files) {
         try {
           (void)morph::read_morphology(f.string());
         } catch (const InputError& e) {
-          fmt::print("note: erl2d does not accept {} (so it is not compared): {}\n", f.filename().string(), e.what());
+          t.fail(fmt::format("erl2d refuses {}, a body of morphologies/: {}", f.filename().string(), e.what()));
           continue;
         }
         check_as_read_and_written(f.filename().string(), f.string(), scratch, erl2d, t);

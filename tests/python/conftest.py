@@ -11,7 +11,6 @@ import pytest
 
 SOURCE = os.environ.get("ERL2D_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
 CLI = os.environ.get("ERL2D_CLI", os.path.join(SOURCE, "build", "src", "cli", "erl2d"))
-SHARED = os.environ.get("ERL2D_SHARED_DIR", os.path.join(SOURCE, "..", "shared"))
 BASELINE = os.path.join(SOURCE, "morphologies", "antwalker.xml")
 
 

@@ -80,10 +80,8 @@ def test_bad_action_raises_input_error(bad, what):
 
 def test_hopper_from_gymnasium_loads_and_steps():
     import os
-    from conftest import SHARED
-    hopper = os.path.join(SHARED, "mjcf", "hopper.xml")
-    if not os.path.exists(hopper):
-        pytest.skip(f"{hopper} not present")
+    from conftest import SOURCE
+    hopper = os.path.join(SOURCE, "morphologies", "hopper.xml")
     env = erl2d.WalkerEnv(hopper)
     obs, _ = env.reset(seed=0)
     for _ in range(100):
