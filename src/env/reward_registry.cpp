@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "env/forward_velocity_reward.h"
+#include "env/standing_height_reward.h"
 
 namespace erl2d::env {
 
@@ -23,6 +24,7 @@ struct RewardEntry {
 // Built-ins first, then the plug-ins in plugins.def order. Never rename one: configs name them.
 constexpr RewardEntry kRewards[] = {
     {"forward-velocity", make_forward_velocity_reward},
+    {"standing-height", make_standing_height_reward},
 #define ERL2D_REWARD(name, factory) {name, factory},
 #include "env/plugins/plugins.def"
 #undef ERL2D_REWARD

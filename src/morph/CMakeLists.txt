@@ -9,6 +9,7 @@ add_library(erl2d_morph STATIC
   mjcf_writer.cpp
   validate.cpp
   without_locations.cpp
-  solid_mass.cpp)
+  solid_mass.cpp
+  standing_height.cpp)
 target_link_libraries(erl2d_morph PUBLIC erl2d_core PRIVATE pugixml::pugixml)
 erl2d_deterministic(erl2d_morph)

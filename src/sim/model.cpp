@@ -5,6 +5,7 @@
 
 #include "core/det_math.h"
 #include "core/error.h"
+#include "morph/standing_height.h"
 
 namespace erl2d::sim {
 namespace {
@@ -156,6 +157,7 @@ Model compile(const morph::Morphology& m, const SimParams& params, std::uint64_t
                                    link.name, central));
   }
   c.model.total_mass = static_cast<float>(total * scale);
+  c.model.stand_height = static_cast<float>(morph::standing_height(m));
 
   for (const morph::Motor& mo : m.motors) {
     MotorModel mm;

@@ -70,6 +70,9 @@ struct Model {
   std::vector<JointModel> joints;  // hinges in depth-first file order
   std::vector<MotorModel> motors;  // in actuator order = action order
   float total_mass = 0;            // kg
+  float stand_height = 0;          // torso origin height above the body's lowest point at its start pose (joint
+                                   // angles 0), m: where the torso stands when that pose rests on level ground
+                                   // (Hopper 1.21, AntWalker 0.75); read by the standing-height reward
   Ground ground;                   // the terrain its worlds stand on (sim/terrain.h)
 };
 
