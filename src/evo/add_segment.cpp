@@ -1,7 +1,9 @@
 #include "evo/add_segment.h"
 
+#include <algorithm>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -68,7 +70,8 @@ const morph::Motor* motor_of(const Morphology& m, const std::string& joint) {
   return nullptr;
 }
 
-// The new segment: B's capsule repeated beyond B's distal end, with B's hinge and motor settings.
+// The new segment: B's capsule (oriented by outward()) repeated beyond B's distal end, with B's
+// hinge and motor settings.
 MutationResult attach(const Morphology& parent, const BodySite& site, const Geom& cap, const std::string& name) {
   const Body& b = *site.body;
   Body c;
@@ -112,12 +115,53 @@ MutationResult attach(const Morphology& parent, const BodySite& site, const Geom
   return r;
 }
 
+// B's capsule with `to` at its distal end: the end farther from B's hinge (from B's origin when B
+// has none). The AntWalker's capsules, and every segment this edit adds, start at the hinge
+// (from = (0, 0)) and stay as they are; Gymnasium's are given by centre and half-length, which
+// the reader turns into end points along the capsule's local +z, so a hanging thigh's `to` is its
+// hip end and the HalfCheetah's feet point back up their legs.
+Geom outward(const Geom& cap, const Body& b) {
+  const Vec2 anchor = b.joint ? b.joint->pos : Vec2{0, 0};
+  const auto d2 = [&](Vec2 p) {
+    const double x = p.x - anchor.x, z = p.z - anchor.z;
+    return x * x + z * z;
+  };
+  Geom g = cap;
+  if (d2(cap.from) > d2(cap.to)) std::swap(g.from, g.to);
+  return g;
+}
+
+bool same_shape(const Geom& a, const Geom& b) {
+  return a.type == b.type && a.from == b.from && a.to == b.to && a.pos == b.pos && a.angle == b.angle &&
+         a.radius == b.radius && a.half_x == b.half_x && a.half_z == b.half_z;
+}
+
+// Whether two bodies coincide at rest: the same origin and the same geoms, names aside. The
+// Walker2d's two legs do: the 3D robot's legs stand side by side, and the plane holds both.
+bool coincide(const BodySite& p, const BodySite& q) {
+  if (!(p.origin == q.origin) || p.body->geoms.size() != q.body->geoms.size()) return false;
+  for (std::size_t g = 0; g < p.body->geoms.size(); ++g)
+    if (!same_shape(p.body->geoms[g], q.body->geoms[g])) return false;
+  return true;
+}
+
+bool in_subtree(const BodySite& s, const BodySite& top) {
+  return s.path.size() >= top.path.size() && std::equal(top.path.begin(), top.path.end(), s.path.begin());
+}
+
 // Whether the new capsule (attached at site) overlaps any geom of a body other than B, at rest.
+// A body coinciding with B (its twin) and the twin's subtree do not count: the new segment may
+// lie where the twin's copy of it would (bodies of one robot never collide with each other).
 bool overlaps_others(const Morphology& m, const std::vector<BodySite>& sites, std::size_t at, const Geom& cap) {
   const Vec2 a{sites[at].origin.x + cap.to.x, sites[at].origin.z + cap.to.z};
   const Capsule fresh{a, {a.x + (cap.to.x - cap.from.x), a.z + (cap.to.z - cap.from.z)}, cap.radius};
+  std::vector<std::size_t> twins;
+  for (std::size_t i = 1; i < sites.size(); ++i)
+    if (i != at && coincide(sites[i], sites[at])) twins.push_back(i);
   for (std::size_t i = 0; i < sites.size(); ++i) {
     if (i == at) continue;
+    if (std::any_of(twins.begin(), twins.end(), [&](std::size_t t) { return in_subtree(sites[i], sites[t]); }))
+      continue;
     for (const Geom& g : sites[i].body->geoms)
       if (capsules_overlap(fresh, geom_capsule(g, sites[i].origin, m.degrees))) return true;
   }
@@ -130,8 +174,9 @@ std::optional<MutationResult> try_add(const Morphology& parent, const std::vecto
   const Geom* cap = first_capsule(*sites[at].body);
   if (cap == nullptr) return std::nullopt;
   if (static_cast<int>(sites.size()) + 1 > limits.max_segments) return std::nullopt;
-  if (overlaps_others(parent, sites, at, *cap)) return std::nullopt;
-  return attach(parent, sites[at], *cap, extension_name(sites[at].body->name, used_names(parent)));
+  const Geom oriented = outward(*cap, *sites[at].body);
+  if (overlaps_others(parent, sites, at, oriented)) return std::nullopt;
+  return attach(parent, sites[at], oriented, extension_name(sites[at].body->name, used_names(parent)));
 }
 
 }  // namespace

@@ -18,9 +18,11 @@ inline constexpr int kDefaultAxisSign = -1;         // new hinge axis 0 -1 0 whe
 inline constexpr double kDefaultGear = 150;         // new motor gear when the copied body has no motor, N m per unit control
 
 // Adds a copy of body `body_name`'s first capsule as a new child body of it, hinged and motorized
-// at the capsule's distal end (`to`). Nothing when there is no such body, it is the root, it has
-// no capsule, the new capsule would overlap a geom of any other body (at rest), or the tree
-// already has limits.max_segments bodies.
+// at the capsule's distal end (the end farther from the body's hinge: `to` unless `from` is
+// strictly farther). Nothing when there is no such body, it is the root, it has no capsule, the
+// new capsule would overlap a geom of any other body (at rest; bodies coinciding with it, as the
+// Walker2d's two legs do, and their subtrees aside), or the tree already has limits.max_segments
+// bodies.
 std::optional<MutationResult> add_segment_to(const morph::Morphology& parent, const std::string& body_name,
                                              const morph::MorphLimits& limits);
 
