@@ -24,6 +24,13 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"course-rough.toml", "44006cbc9e635996"},
       {"smoke-rl-only.toml", "9c984b3d0e282ecd"},     {"smoke.toml", "a65b5201d53ec5fb"},
       {"thesis-erl.toml", "ab2fbcc553a25f9c"},        {"thesis-rl-only.toml", "05e161a2a14b070e"},
+      // Gymnasium's robots (morphologies/), course-sized and smoke-sized, standing-height reward.
+      {"hopper.toml", "723f3b84a2d540a6"},            {"hopper-rl-only.toml", "6c984d29cf65058c"},
+      {"walker2d.toml", "c3633846cda657ca"},          {"walker2d-rl-only.toml", "213b8231d1ad9d60"},
+      {"half-cheetah.toml", "24d4e3a2ea9bec3a"},      {"half-cheetah-rl-only.toml", "45c0fe19410c50dc"},
+      {"smoke-hopper.toml", "dedf2c2ce6fc16de"},      {"smoke-hopper-rl-only.toml", "ef5a584e7f6df6c4"},
+      {"smoke-walker2d.toml", "3801af572a50321e"},    {"smoke-walker2d-rl-only.toml", "63314b745b4e10c4"},
+      {"smoke-half-cheetah.toml", "bf57e032dfa384d2"}, {"smoke-half-cheetah-rl-only.toml", "b272ec980ec8731c"},
   };
   int seen = 0;
   for (const auto& e : fs::directory_iterator(ERL2D_SOURCE_DIR "/configs")) {

@@ -1,4 +1,4 @@
-// erl2d verify: smoke trials against their goldens, a reward constant changed (the divergence
+// erl2d verify: smoke trials (the AntWalker's, the Hopper's) against their goldens, a reward constant changed (the divergence
 // is named), a run edited by one bit, and bad input (exit 2 naming the file and line).
 #include <catch2/catch.hpp>
 
@@ -17,6 +17,7 @@ namespace {
 
 const std::string kGoldenErl = "golden/trial-smoke-erl.csv";
 const std::string kGoldenRlOnly = "golden/trial-smoke-rl-only.csv";
+const std::string kGoldenHopper = "golden/trial-smoke-hopper.csv";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
@@ -58,6 +59,20 @@ TEST_CASE("smoke ERL and RL-only trials equal their goldens", "[golden][trials]"
   CHECK(c.output.find("note: method differs for trial 0") != std::string::npos);
   fs::remove_all(erl);
   fs::remove_all(rl);
+}
+
+TEST_CASE("the Hopper's smoke ERL trials (standing-height reward) equal their golden", "[golden][trials][robots]") {
+  const fs::path hopper = smoke_run("configs/smoke-hopper.toml", "hopper");
+  const auto a = run_cli("verify " + hopper.string() + " --golden " + kGoldenHopper);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);
+  // Not the AntWalker's golden: another body, another reward.
+  const auto b = run_cli("verify " + hopper.string() + " --golden " + kGoldenErl);
+  INFO(b.output);
+  CHECK(b.code == 1);
+  CHECK(b.output.find("note: config_hash differs for trial 0") != std::string::npos);
+  fs::remove_all(hopper);
 }
 
 TEST_CASE("changing one reward constant makes verify fail at generation 0 naming episode_return", "[golden][trials]") {
