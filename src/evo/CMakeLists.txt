@@ -4,10 +4,19 @@
 file(GLOB ERL2D_EVO_PLUGINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*.cpp)
 add_library(erl2d_evo STATIC
   body_sites.cpp
+  body_names.cpp
+  weighted_pick.cpp
+  finish_mutant.cpp
+  geom_overlaps.cpp
+  part_shapes.cpp
+  mutation_params.cpp
   segment_geometry.cpp
   add_segment.cpp
   remove_segment.cpp
   add_remove_segment.cpp
+  reshape.cpp
+  grow_limb.cpp
+  body_edit.cpp
   afpo_selection.cpp
   keep_best_half_selection.cpp
   registry.cpp

@@ -1,12 +1,12 @@
 #include "evo/add_segment.h"
 
-#include <set>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "core/det_math.h"
+#include "evo/body_names.h"
 #include "evo/body_sites.h"
 #include "evo/segment_geometry.h"
 
@@ -20,39 +20,12 @@ using morph::GeomType;
 using morph::Morphology;
 using morph::Vec2;
 
-// The names already taken, one ordered set per kind (validate wants each kind unique on its own).
-struct UsedNames {
-  std::set<std::string> bodies;  // every body name
-  std::set<std::string> joints;  // hinge names and the three root joint names
-  std::set<std::string> geoms;   // named geoms
-  std::set<std::string> motors;  // named motors
-};
-
-void collect_names(const Body& b, UsedNames& used) {
-  used.bodies.insert(b.name);
-  if (b.joint) used.joints.insert(b.joint->name);
-  for (const Geom& g : b.geoms)
-    if (!g.name.empty()) used.geoms.insert(g.name);
-  for (const Body& c : b.children) collect_names(c, used);
-}
-
-UsedNames used_names(const Morphology& m) {
-  UsedNames used;
-  used.joints = {m.root_joints.slide_x, m.root_joints.slide_z, m.root_joints.hinge_y};
-  collect_names(m.root, used);
-  for (const morph::Motor& mo : m.motors)
-    if (!mo.name.empty()) used.motors.insert(mo.name);
-  return used;
-}
-
 // "<B>_ext<k>" with the smallest k >= 1 whose body, "<body>_joint", "<body>_geom" and motor
 // "<body>" names are all free.
 std::string extension_name(const std::string& base, const UsedNames& used) {
   for (int k = 1;; ++k) {
     const std::string name = fmt::format("{}_ext{}", base, k);
-    if (!used.bodies.contains(name) && !used.joints.contains(name + "_joint") &&
-        !used.geoms.contains(name + "_geom") && !used.motors.contains(name))
-      return name;
+    if (segment_name_free(name, used)) return name;
   }
 }
 

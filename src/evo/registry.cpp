@@ -9,7 +9,10 @@
 #include "core/error.h"
 #include "evo/add_remove_segment.h"
 #include "evo/afpo_selection.h"
+#include "evo/body_edit.h"
+#include "evo/grow_limb.h"
 #include "evo/keep_best_half_selection.h"
+#include "evo/reshape.h"
 
 namespace erl2d::evo {
 
@@ -29,7 +32,8 @@ struct SelectionEntry {
 
 struct MutationEntry {
   const char* name;                       // value of experiment.mutation
-  std::unique_ptr<Mutation> (*make)();    // factory, defined in the operator's own file
+  std::unique_ptr<Mutation> (*make)();    // factory, defined in the operator's own file (or null)
+  std::unique_ptr<Mutation> (*make_with)(const MutationParams&) = nullptr;  // a factory reading [mutation] (or null)
 };
 
 // One line per operator, in the order names are listed: the built-ins, then the plug-ins in
@@ -45,9 +49,12 @@ constexpr SelectionEntry kSelections[] = {
 #undef ERL2D_MUTATION
 
 #define ERL2D_SELECTION(name, factory)
-#define ERL2D_MUTATION(name, factory) {name, factory},
+#define ERL2D_MUTATION(name, factory) {name, factory, nullptr},
 constexpr MutationEntry kMutations[] = {
-    {"add-remove-segment", make_add_remove_segment},
+    {"add-remove-segment", make_add_remove_segment, nullptr},
+    {"reshape", nullptr, make_reshape},
+    {"grow-limb", nullptr, make_grow_limb},
+    {"body-edit", nullptr, make_body_edit},
 #include "evo/plugins/plugins.def"
 };
 #undef ERL2D_SELECTION
@@ -106,8 +113,12 @@ std::unique_ptr<Selection> make_selection(const std::string& name) {
   return make(kSelections, name, "experiment.selection", "selection");
 }
 
-std::unique_ptr<Mutation> make_mutation(const std::string& name) {
-  return make(kMutations, name, "experiment.mutation", "mutation");
+std::unique_ptr<Mutation> make_mutation(const std::string& name, const MutationParams& params) {
+  for (const MutationEntry& e : kMutations)
+    if (name == e.name) return e.make_with ? e.make_with(params) : e.make();
+  require_config(false, "experiment.mutation", fmt::format("unknown mutation '{}'; known mutations: {}", name,
+                                                           fmt::join(names(kMutations), ", ")));
+  return nullptr;  // not reached: require_config(false, ...) throws
 }
 
 std::string selection_override_label(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "evo/mutation.h"
+#include "evo/mutation_params.h"
 #include "evo/selection.h"
 
 namespace erl2d::evo {
@@ -15,8 +16,10 @@ namespace erl2d::evo {
 // The selection registered as name; an unknown name throws erl2d::InputError naming the config
 // key experiment.selection and listing the known names.
 std::unique_ptr<Selection> make_selection(const std::string& name);
-// The mutation registered as name; unknown -> InputError naming experiment.mutation.
-std::unique_ptr<Mutation> make_mutation(const std::string& name);
+// The mutation registered as name; unknown -> InputError naming experiment.mutation. The shape
+// operators (reshape, grow-limb, body-edit) take their settings from `params` (config section
+// [mutation]); add-remove-segment and the plug-ins ignore it.
+std::unique_ptr<Mutation> make_mutation(const std::string& name, const MutationParams& params = {});
 
 // A scoped stand-in for a registered selection: while it lives, make_selection(name) returns
 // make()'s operator instead of the registered one (everywhere in the process: config validation,

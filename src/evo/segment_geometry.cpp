@@ -30,16 +30,6 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 
 bool opposite(double u, double v) { return (u > 0 && v < 0) || (u < 0 && v > 0); }
 
-// The box's own x and z axes in its body's frame (a rotation by theta about +y maps local +z to
-// (sin, cos) and local +x to (cos, -sin)).
-void box_axes(const morph::Geom& g, bool degrees, Vec2& ux, Vec2& uz) {
-  double s = 0, c = 1;
-  // An unrotated box (the common case) needs no trigonometry at all.
-  if (g.angle != 0) det::sincos(degrees ? g.angle * (det::kPi / 180.0) : g.angle, &s, &c);
-  ux = {c, -s};
-  uz = {s, c};
-}
-
 double geom_lowest(const morph::Geom& g, Vec2 origin, bool degrees) {
   switch (g.type) {
     case morph::GeomType::kCapsule:
@@ -78,6 +68,14 @@ double lowest_relative(const morph::Morphology& m) {
 }
 
 }  // namespace
+
+void box_axes(const morph::Geom& g, bool degrees, Vec2& ux, Vec2& uz) {
+  double s = 0, c = 1;
+  // An unrotated box (the common case) needs no trigonometry at all.
+  if (g.angle != 0) det::sincos(degrees ? g.angle * (det::kPi / 180.0) : g.angle, &s, &c);
+  ux = {c, -s};
+  uz = {s, c};
+}
 
 double segment_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   // Crossing segments touch; otherwise the closest pair includes an end point (planar case).

@@ -14,6 +14,10 @@ struct Capsule {
   double radius = 0;  // m
 };
 
+// A box geom's own x and z axes in its body's frame (a rotation by theta about +y maps local +z
+// to (sin, cos) and local +x to (cos, -sin)); degrees: the morphology's angle unit.
+void box_axes(const morph::Geom& g, bool degrees, morph::Vec2& ux, morph::Vec2& uz);
+
 // Shortest distance between segments a0-a1 and b0-b1 (either may have zero length), m.
 double segment_distance(morph::Vec2 a0, morph::Vec2 a1, morph::Vec2 b0, morph::Vec2 b1);
 
