@@ -36,7 +36,7 @@ int run_mutate(const MutateArgs& a) {
   exp::Config config;
   if (!a.config.empty()) config = exp::load_config(a.config);
   const std::string name = a.mutation.empty() ? config.experiment.mutation : a.mutation;
-  const auto mutation = evo::make_mutation(name);
+  const auto mutation = evo::make_mutation(name, config.mutation);
   // As a trial reads its bodies: without file name and line numbers.
   const morph::Morphology parent = morph::without_locations(morph::read_morphology(a.morph, config.morph));
   Stream rng = Stream(a.seed, Purpose::kMutation, {a.generation}).split(a.slot);
@@ -76,7 +76,7 @@ Run setup_mutate(CLI::App& sub) {
                                             "add-remove-segment)");
   add_decimal_option(sub, "--generation", a->generation, "Generation index of the stream (default 0)");
   add_decimal_option(sub, "--slot", a->slot, "Offspring slot of the stream (default 0)");
-  sub.add_option("--config", a->config, "TOML config file ([experiment] mutation, [morph] limits)");
+  sub.add_option("--config", a->config, "TOML config file ([experiment] mutation, [morph] limits, [mutation] settings)");
   return [a] { return run_mutate(*a); };
 }
 

@@ -231,6 +231,7 @@ Config parse_config(std::string_view text, const std::string& source, const std:
     env::validate(c.env);
     rl::validate(c.ppo);
     validate(c.snapshots);
+    evo::validate(c.mutation);
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.
     require_config(c.morph.max_segments >= 1 && c.morph.max_segments <= 256, "morph.max_segments",
                    "must be in [1, 256]; default 64");
@@ -271,20 +272,22 @@ std::string num(T v) {
   return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
 }
 
-// One section as the resolved config writes it: "[name]" and a line per key.
+// One section as the resolved config writes it: "[name]" and a line per key; empty when it states no key.
 template <class P>
 std::string section_toml(const char* name, const P& params) {
   std::vector<std::string> defaults;  // each key's default, as text, in visit order
   const P fresh;
   visit_fields(fresh, [&](const FieldInfo&, const auto& value) { defaults.push_back(toml_value(value)); });
-  std::string out = fmt::format("[{}]\n", name);
+  std::string keys;
   std::size_t i = 0;
   visit_fields(params, [&](const FieldInfo& f, const auto& value) {
     const std::string text = toml_value(value);
-    if (!(f.omit_when_default && text == defaults[i])) out += fmt::format("{} = {}\n", f.key, text);
+    if (!(f.omit_when_default && text == defaults[i])) keys += fmt::format("{} = {}\n", f.key, text);
     ++i;
   });
-  return out;
+  // A section with nothing to say (one whose keys all came after published configs, at their
+  // defaults) is left out, header and all, so those configs keep their text and hash.
+  return keys.empty() ? std::string() : fmt::format("[{}]\n", name) + keys;
 }
 
 // Every section, a blank line between them; `results_only` leaves out [snapshots] (the hash's text).
@@ -292,8 +295,10 @@ std::string config_toml(const Config& c, bool results_only) {
   std::string out;
   visit_sections(c, [&](const char* name, const auto& params) {
     if (results_only && std::string_view(name) == "snapshots") return;
+    const std::string text = section_toml(name, params);
+    if (text.empty()) return;
     if (!out.empty()) out += '\n';
-    out += section_toml(name, params);
+    out += text;
   });
   return out;
 }

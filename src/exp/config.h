@@ -1,5 +1,5 @@
 #pragma once
-// The run configuration: one TOML file, sections [experiment], [sim], [env], [ppo], [morph], [snapshots]. Every key has a
+// The run configuration: one TOML file, sections [experiment], [sim], [env], [ppo], [morph], [mutation], [snapshots]. Every key has a
 // default (the struct initialisers), so an empty file is a valid config; an unknown key, a
 // wrong type or an out-of-range value is refused with FILE:LINE and the key's name.
 #include <concepts>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "env/env_params.h"
+#include "evo/mutation_params.h"
 #include "exp/experiment_params.h"
 #include "exp/snapshot_params.h"
 #include "morph/morphology.h"
@@ -24,6 +25,7 @@ struct Config {
   env::EnvParams env;        // [env]
   rl::PpoParams ppo;         // [ppo]
   morph::MorphLimits morph;  // [morph]
+  evo::MutationParams mutation;  // [mutation] (the shape operators' settings; left out of the text while all default)
   SnapshotParams snapshots;  // [snapshots] (not in config_hash: it never changes results)
 };
 
@@ -37,6 +39,7 @@ void visit_sections(C& c, V&& v) {
   v("env", c.env);
   v("ppo", c.ppo);
   v("morph", c.morph);
+  v("mutation", c.mutation);
   v("snapshots", c.snapshots);
 }
 
@@ -64,7 +67,7 @@ Config parse_config(std::string_view text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 // The resolved config as TOML text with every key (those marked omit_when_default only when they
 // differ from the default, so configs older than them keep their hash), in visit order (for run
-// folders). Paths
+// folders); a section that states no key ([mutation] at its defaults) is left out, header too. Paths
 // are written as the file states them, so the text (and config_hash) is the same on every
 // machine and in every checkout folder.
 std::string to_toml(const Config& c);

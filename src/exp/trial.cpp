@@ -102,7 +102,7 @@ class GenerationLoop {
                  EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop)
       : config_(config), ex_(config.experiment), state_(state), dir_(dir), dispatcher_(dispatcher),
         progress_(progress), stop_(stop), selection_(evo::make_selection(ex_.selection)),
-        mutation_(evo::make_mutation(ex_.mutation)), learners_(state.learners.begin(), state.learners.end()),
+        mutation_(evo::make_mutation(ex_.mutation, config.mutation)), learners_(state.learners.begin(), state.learners.end()),
         per_generation_(static_cast<std::size_t>(ex_.population) * ex_.episodes_per_generation),
         episodes_done_(static_cast<std::size_t>(state.next_generation) * per_generation_ +
                        io::episodes_in_progress(state, ex_.episodes_per_generation)) {
