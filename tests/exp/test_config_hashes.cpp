@@ -21,7 +21,8 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
   const std::map<std::string, std::string> pinned = {
       {"course-assignment.toml", "b6b4822527ad6280"}, {"course-rl-only.toml", "95b3aaa2ece071e3"},
       {"course.toml", "5e942a1b73402cd9"},            {"default.toml", "ab2fbcc553a25f9c"},
-      {"course-rough.toml", "44006cbc9e635996"},
+      {"course-rough.toml", "44006cbc9e635996"},       {"course-body-edit.toml", "7f66a11bb2303788"},
+      {"smoke-body-edit.toml", "3355771e653a03d9"},
       {"smoke-rl-only.toml", "9c984b3d0e282ecd"},     {"smoke.toml", "a65b5201d53ec5fb"},
       {"thesis-erl.toml", "ab2fbcc553a25f9c"},        {"thesis-rl-only.toml", "05e161a2a14b070e"},
   };
