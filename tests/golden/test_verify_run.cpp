@@ -17,6 +17,7 @@ namespace {
 
 const std::string kGoldenErl = "golden/trial-smoke-erl.csv";
 const std::string kGoldenRlOnly = "golden/trial-smoke-rl-only.csv";
+const std::string kGoldenBodyEdit = "golden/trial-smoke-body-edit.csv";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
@@ -36,6 +37,20 @@ fs::path smoke_run(const std::string& config, const std::string& name) {
 }
 
 }  // namespace
+
+TEST_CASE("the body-edit smoke trial (every shape operator and part shape, rough ground) equals its golden",
+          "[golden][trials][body-edit]") {
+  const fs::path run = smoke_run("configs/smoke-body-edit.toml", "body_edit");
+  const auto a = run_cli("verify " + run.string() + " --golden " + kGoldenBodyEdit);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);
+  // The plain smoke golden is not this run's: the config differs, and is named first.
+  const auto b = run_cli("verify " + run.string() + " --golden " + kGoldenErl);
+  INFO(b.output);
+  CHECK(b.code == 1);
+  fs::remove_all(run);
+}
 
 TEST_CASE("smoke ERL and RL-only trials equal their goldens", "[golden][trials]") {
   const fs::path erl = smoke_run("configs/smoke.toml", "erl");
