@@ -14,7 +14,7 @@ using Names = std::vector<std::string>;
 
 TEST_CASE("the registry lists and makes the built-in operators and the plug-ins", "[evo][registry]") {
   CHECK(selection_names() == Names{"afpo", "keep-best-half", "tournament"});
-  CHECK(mutation_names() == Names{"add-remove-segment", "motor-strength"});
+  CHECK(mutation_names() == Names{"add-remove-segment", "reshape", "grow-limb", "body-edit", "motor-strength"});
   for (const std::string& n : selection_names()) CHECK(make_selection(n)->name() == n);
   for (const std::string& n : mutation_names()) CHECK(make_mutation(n)->name() == n);
 }
