@@ -4,8 +4,12 @@
 //   - the baseline morphologies/antwalker.xml, and the canonical text erl2d writes for it;
 //   - the Gymnasium models of SHARED_MJCF (../shared/mjcf) that erl2d accepts, as they are and
 //     as erl2d rewrites them (skipped with a note when the folder is absent);
-//   - every body of 1,000 seeded random mutation sequences (experiment.mutation's default,
-//     add-remove-segment, applied kSteps times to the baseline), as erl2d saves them.
+//   - every body of 1,000 seeded random mutation sequences of each operator that changes shapes
+//     (experiment.mutation's default, add-remove-segment, applied kSteps times to the baseline;
+//     and reshape, grow-limb and body-edit with every part shape on, [mutation]
+//     part_*_weight = 1 and reshape_box_weight = 1, starting from the baseline in even sequences
+//     and from tests/data/bodies/parts.xml, a body of boxes, spheres and capsules, in odd ones),
+//     as erl2d saves them.
 // Agreement: MuJoCo's body count, its joints (3 root joints + erl2d's hinges, each hinge by name),
 // its actuators (joint, gear, ctrlrange, ctrllimited) and every body's mass (relative 1e-9 of
 // morph::solid_body_masses, the 3D masses of the file's solids); for the baseline, the Gymnasium
@@ -252,22 +256,41 @@ int main(int argc, char** argv) {
       }
     }
 
-    const auto mutation = evo::make_mutation("add-remove-segment");
     const morph::Morphology base = morph::without_locations(morph::read_morphology(baseline));
+    const std::string parts_file = (source / "tests" / "data" / "bodies" / "parts.xml").string();
+    check_as_read_and_written("parts", parts_file, scratch, erl2d, t);
+    const morph::Morphology parts = morph::without_locations(morph::read_morphology(parts_file));
+    evo::MutationParams every_shape;  // every part shape a mutation can make
+    every_shape.part_box_weight = 1;
+    every_shape.part_sphere_weight = 1;
+    every_shape.reshape_box_weight = 1;
     const std::string file = (scratch / "mutant.xml").string();
     int mutants = 0;
-    for (int seq = 0; seq < kSequences; ++seq) {
-      morph::Morphology body = base;
-      for (int step = 0; step < kSteps; ++step) {
-        Stream rng = Stream(static_cast<std::uint64_t>(seq), Purpose::kMutation, {static_cast<std::uint64_t>(step)});
-        body = mutation->mutate(body, rng, morph::MorphLimits{}).child;
-        write_text(file, morph::write_morphology(body));  // save_morphology's bytes, without its fsyncs
-        const std::string label = fmt::format("sequence {} step {}", seq, step);
-        check_file(label, file, morph::read_morphology(file), true, mutants % kCliEvery == 0, erl2d, t);
-        ++mutants;
+    for (const char* name : {"add-remove-segment", "reshape", "grow-limb", "body-edit"}) {
+      const auto mutation = evo::make_mutation(name, every_shape);
+      const bool thesis = std::string(name) == "add-remove-segment";  // its sequences as they always were
+      int changed = 0, boxes = 0, spheres = 0;
+      for (int seq = 0; seq < kSequences; ++seq) {
+        morph::Morphology body = thesis || seq % 2 == 0 ? base : parts;
+        for (int step = 0; step < kSteps; ++step) {
+          Stream rng = Stream(static_cast<std::uint64_t>(seq), Purpose::kMutation, {static_cast<std::uint64_t>(step)});
+          const evo::MutationResult r = mutation->mutate(body, rng, morph::MorphLimits{});
+          if (r.description != "no valid mutation") ++changed;
+          body = r.child;
+          const std::string text = morph::write_morphology(body);  // save_morphology's bytes, without its fsyncs
+          if (text.find("type=\"box\"") != std::string::npos) ++boxes;
+          if (text.find("type=\"sphere\"") != std::string::npos) ++spheres;
+          write_text(file, text);
+          const std::string label = thesis ? fmt::format("sequence {} step {}", seq, step)
+                                           : fmt::format("{} sequence {} step {}", name, seq, step);
+          check_file(label, file, morph::read_morphology(file), true, mutants % kCliEvery == 0, erl2d, t);
+          ++mutants;
+        }
       }
+      fmt::print("{}: {} sequences x {} mutations ({} changed the body; {} bodies with a box, {} with a sphere)\n",
+                 name, kSequences, kSteps, changed, boxes, spheres);
     }
-    fmt::print("{} mutants of {} sequences x {} mutations\n", mutants, kSequences, kSteps);
+    fmt::print("{} mutants in all\n", mutants);
   } catch (const std::exception& e) {
     t.fail(fmt::format("error: {}", e.what()));
   }

@@ -6,7 +6,7 @@ read, write back, validate, simulate, render, erl2d check, mutate) and a startin
 MuJoCo check's mutation sequences (tests/mujoco/mujoco_check.cpp).
 -->
 <mujoco model="parts">
-  <compiler angle="degree"/>
+  <compiler angle="degree" autolimits="true"/>
   <worldbody>
     <body name="torso" pos="0 0 0.7">
       <joint name="rootx" type="slide" axis="1 0 0" limited="false"/>
@@ -14,22 +14,22 @@ MuJoCo check's mutation sequences (tests/mujoco/mujoco_check.cpp).
       <joint name="rooty" type="hinge" axis="0 1 0" limited="false"/>
       <geom name="torso_geom" type="box" size="0.3 0.1 0.08" density="800"/>
       <body name="front_thigh" pos="0.25 0 -0.08">
-        <joint name="front_thigh_joint" type="hinge" axis="0 -1 0" range="-35 35"/>
+        <joint name="front_thigh_joint" type="hinge" axis="0 -1 0" limited="true" range="-35 35"/>
         <geom name="front_thigh_geom" type="capsule" size="0.05" fromto="0 0 0 0 0 -0.22"/>
         <body name="front_shin" pos="0 0 -0.22">
-          <joint name="front_shin_joint" type="hinge" axis="0 -1 0" range="-35 35"/>
+          <joint name="front_shin_joint" type="hinge" axis="0 -1 0" limited="true" range="-35 35"/>
           <geom name="front_shin_geom" type="box" size="0.04 0.04 0.1" pos="0 0 -0.1" axisangle="0 1 0 10"/>
           <body name="front_foot" pos="0 0 -0.2">
-            <joint name="front_foot_joint" type="hinge" axis="0 -1 0" range="-30 30"/>
+            <joint name="front_foot_joint" type="hinge" axis="0 -1 0" limited="true" range="-30 30"/>
             <geom name="front_foot_geom" type="sphere" size="0.05" pos="0 0 -0.05" friction="1.5"/>
           </body>
         </body>
       </body>
       <body name="back_thigh" pos="-0.25 0 -0.08">
-        <joint name="back_thigh_joint" type="hinge" axis="0 -1 0" range="-35 35"/>
+        <joint name="back_thigh_joint" type="hinge" axis="0 -1 0" limited="true" range="-35 35"/>
         <geom name="back_thigh_geom" type="sphere" size="0.07" pos="0 0 -0.07"/>
         <body name="back_shin" pos="0 0 -0.14">
-          <joint name="back_shin_joint" type="hinge" axis="0 -1 0" range="-35 35"/>
+          <joint name="back_shin_joint" type="hinge" axis="0 -1 0" limited="true" range="-35 35"/>
           <geom name="back_shin_geom" type="capsule" size="0.05" fromto="0 0 0 0 0 -0.4"/>
         </body>
       </body>
