@@ -3,6 +3,8 @@
 // positions), drawn as an animated SVG. The recomputed final x, return and learner hash must
 // equal generations.csv bit for bit: the output says so, and the exit status is 1 if not.
 // Without -o it writes out/walk_genG.svg (out/ is ignored by git); the output's folder is created.
+// With several controllers per body it replays the individual's best controller (the one
+// generations.csv reports), or --controller K, checked against its last row of controllers.csv.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -18,6 +20,8 @@
 #include "raster/cairo_canvas.h"
 #include "raster/video.h"
 #include "runfolder/best_of_generation.h"
+#include "runfolder/controller_row.h"
+#include "runfolder/csv_table.h"
 #include "runfolder/trial_files.h"
 #include "viz/episode_frame.h"
 #include "viz/episode_svg.h"
@@ -32,6 +36,7 @@ struct ReplayArgs {
   std::string out;
   int generation = 0;
   std::int64_t individual = -1;  // -1: the generation's best
+  int controller = -1;           // -1: the individual's best controller (the only one when K = 1)
   int trial = 0;
   int every = 4;
 };
@@ -92,8 +97,38 @@ int run_replay(ReplayArgs a) {
   if (!found)
     throw InputError(fmt::format("{}: individual {} is not in its population (the snapshot belongs to another run?)",
                                  loaded.path, row.individual));
-  for (const auto& [id, learner] : s.learners)
-    if (id == row.individual) task.learner = learner;
+  // Which controller, and the record it must reproduce: generations.csv's row for the best one.
+  const int controllers = config.experiment.controllers_per_body;
+  if (a.controller >= controllers)
+    throw InputError(fmt::format("--controller {}: the trial has {} controller{} per body (0 to {})", a.controller,
+                                 controllers, controllers == 1 ? "" : "s", controllers - 1));
+  float expect_x = row.fitness;
+  double expect_return = row.last_return;
+  std::uint64_t expect_hash = row.learner_hash;
+  task.controller = 0;
+  if (controllers > 1) {
+    const std::string file = (fs::path(dir) / runfolder::kControllersFile).string();
+    const auto table = runfolder::parse_table<runfolder::ControllerRow>(read_file(file, 256u << 20, "results file"), file);
+    const runfolder::ControllerRow* last = nullptr;  // the chosen controller's last episode of the generation
+    for (const runfolder::ControllerRow& c : table.rows) {
+      if (c.generation != a.generation || c.individual != row.individual) continue;
+      if (a.controller < 0 ? c.best == 1 : c.controller == a.controller) last = &c;
+    }
+    if (!last)
+      throw InputError(fmt::format("{}: no row of individual {}'s controller{} in generation {}", file, row.individual,
+                                   a.controller < 0 ? "s" : fmt::format(" {}", a.controller), a.generation));
+    task.controller = last->controller;
+    expect_x = last->final_x;
+    expect_return = last->episode_return;
+    expect_hash = last->learner_hash;
+  }
+  if (task.controller == 0) {
+    for (const auto& [id, learner] : s.learners)
+      if (id == row.individual) task.learner = learner;
+  } else {
+    for (const io::ControllerLearner& c : s.controller_learners)
+      if (c.individual == row.individual && c.controller == task.controller) task.learner = c.learner;
+  }
 
   sim::initialize_box2d_globals();
   const exp::Replay r = exp::replay_evaluation(task, config, a.every);
@@ -101,8 +136,9 @@ int run_replay(ReplayArgs a) {
   const std::string final_x = fmt::format("{}", last.final_x), ret = fmt::format("{}", last.episode_return),
                     hash = hex64(last.learner_hash);
   // Shortest round-trip decimals: equal text is equal bits (and any NaN matches "nan").
-  const std::string row_fitness = fmt::format("{}", row.fitness), row_return = fmt::format("{}", row.last_return),
-                    row_hash = hex64(row.learner_hash);
+  const std::string row_fitness = fmt::format("{}", expect_x), row_return = fmt::format("{}", expect_return),
+                    row_hash = hex64(expect_hash);
+  const char* record = controllers > 1 ? "controllers.csv" : "generations.csv";
   const bool same = final_x == row_fitness && ret == row_return && hash == row_hash;
 
   std::vector<std::vector<sim::LinkState>> poses;
@@ -117,9 +153,10 @@ int run_replay(ReplayArgs a) {
       fmt::format("generation {}, individual {} (parent {}, age {}; {} segments, {} motors): episode {} of {}",
                   a.generation, row.individual, row.parent, row.age, row.segments, row.motors, task.episodes,
                   task.episodes),
-      fmt::format("final x {} m, return {:.1f}: {}", final_x, last.episode_return,
-                  same ? "recomputed from the snapshot, equal to generations.csv bit for bit"
-                       : "recomputed from the snapshot, DIFFERENT from generations.csv"),
+      fmt::format("final x {} m, return {:.1f}{}: {}", final_x, last.episode_return,
+                  controllers > 1 ? fmt::format(", controller {} of {}", task.controller, controllers) : "",
+                  same ? fmt::format("recomputed from the snapshot, equal to {} bit for bit", record)
+                       : fmt::format("recomputed from the snapshot, DIFFERENT from {}", record)),
       fmt::format("{} ({} seed {:016x})", dir, config_name(config.experiment.method), s.seed)};
   std::string what = "animated SVG";
   if (video) {
@@ -139,11 +176,15 @@ int run_replay(ReplayArgs a) {
     write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
   }
 
-  fmt::print("replayed generation {} individual {} from {}: {} episodes, the last recorded every {} steps ({} frames)\n",
-             a.generation, row.individual, loaded.path, task.episodes, a.every, r.frames.size());
-  fmt::print("  final x      {} m (generations.csv {})\n  return       {} (generations.csv {})\n"
-             "  learner hash {} (generations.csv {})\n",
-             final_x, row_fitness, ret, row_return, hash, row_hash);
+  fmt::print("replayed generation {} individual {}{} from {}: {} episodes, the last recorded every {} steps ({} frames)\n",
+             a.generation, row.individual,
+             controllers > 1 ? fmt::format(" controller {} ({})", task.controller,
+                                           a.controller < 0 ? "its best" : "as asked")
+                             : "",
+             loaded.path, task.episodes, a.every, r.frames.size());
+  fmt::print("  final x      {} m ({} {})\n  return       {} ({} {})\n"
+             "  learner hash {} ({} {})\n",
+             final_x, record, row_fitness, ret, record, row_return, hash, record, row_hash);
   fmt::print("{}\nwrote {} ({})\n",
              same ? "bit-identical: the recomputed episode equals the trial's record"
                   : "MISMATCH: the recomputed episode differs from the trial's record (another build or machine "
@@ -162,6 +203,8 @@ Run setup_replay(CLI::App& sub) {
   add_decimal_option(sub, "--individual", a->individual, "Individual id (default: the generation's best)",
                      std::int64_t{0}, std::numeric_limits<std::int64_t>::max());
   sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg); default out/walk_genG.svg");
+  add_decimal_option(sub, "--controller", a->controller,
+                     "With several controllers per body: which one (default: the individual's best)", 0, 15);
   add_decimal_option(sub, "--trial", a->trial, "Trial index when RUN is a run folder (default 0)", 0, 99);
   add_decimal_option(sub, "--every", a->every, "Record a frame every K steps (default 4)", 1, 1000);
   return [a] { return run_replay(*a); };

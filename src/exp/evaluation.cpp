@@ -16,7 +16,8 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
                           const EpisodeProgress& progress, const PauseFlag* pause) {
   EvaluationResult r;
   if (task.episodes < 1 || (pause && pause->load())) return r;
-  Evaluator ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, task.learner);
+  Evaluator ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, task.learner,
+               task.controller);
   r.episodes.reserve(task.episodes);
   for (int e = 0; e < task.episodes; ++e) {
     if (e > 0 && pause && pause->load()) break;

@@ -29,6 +29,8 @@ struct EvaluationTask {
   morph::Morphology morphology;              // the body
   std::optional<rl::LearnerState> learner;   // the controller so far; none = a fresh one
   int episodes = 0;                          // PPO episodes to run (at most: see `pause`)
+  int controller = 0;                        // which of the individual's controllers (experiment.controllers_per_body):
+                                             // keys a fresh learner's streams and the reset noise; 0 = the only one when K = 1
 };
 
 struct EvaluationResult {

@@ -8,40 +8,48 @@
 namespace erl2d::exp {
 namespace {
 
-constexpr std::uint32_t kTaskVersion = 1;    // layout of a task's bytes; bump on any change
+constexpr std::uint32_t kTaskVersion = 2;    // layout of a task's bytes; bump on any change. 2 appended the
+                                             // controller (written only when not 0: such tasks keep version 1's bytes)
 constexpr std::uint32_t kResultVersion = 1;  // layout of a result's bytes
 constexpr std::uint64_t kMinEpisodeRecordBytes = 80;  // smaller than any encoded EpisodeRecord
 
-void check_version(io::ValueReader& r, std::uint32_t newest, const char* what, const std::string& source) {
+std::uint64_t check_version(io::ValueReader& r, std::uint32_t newest, const char* what, const std::string& source) {
   const auto v = r.u64();
   if (v == 0 || v > newest)
     throw InputError(fmt::format("{}: {} of layout version {}, this build reads versions 1 to {}", source, what, v,
                                  newest));
+  return v;
 }
 
 }  // namespace
 
 std::string encode_task(const EvaluationTask& task) {
   io::ValueWriter w;
-  w.u64(kTaskVersion);
+  w.u64(task.controller == 0 ? 1 : kTaskVersion);
   w.u64(task.trial_seed);
   w.u64(task.individual);
   w.morphology(task.morphology);
   w.boolean(task.learner.has_value());
   if (task.learner) w.learner(*task.learner);
   w.i32(task.episodes);
+  if (task.controller != 0) w.i32(task.controller);
   return w.bytes();
 }
 
 EvaluationTask decode_task(std::string_view bytes, const std::string& source) {
   io::ValueReader r(bytes, source);
-  check_version(r, kTaskVersion, "an evaluation task", source);
+  const std::uint64_t version = check_version(r, kTaskVersion, "an evaluation task", source);
   EvaluationTask t;
   t.trial_seed = r.u64();
   t.individual = r.u64();
   t.morphology = r.morphology();
   if (r.boolean("a task's has-learner flag")) t.learner = r.learner();
   t.episodes = r.i32();
+  if (version >= 2) {
+    t.controller = r.i32();
+    if (t.controller < 1 || t.controller > 255)
+      throw InputError(fmt::format("{}: corrupt value: a task's controller is {}, not in [1, 255]", source, t.controller));
+  }
   r.finish();
   return t;
 }

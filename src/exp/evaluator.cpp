@@ -1,19 +1,21 @@
 #include "exp/evaluator.h"
 
+#include "exp/controller_streams.h"
 #include "exp/learner_registry.h"
 
 namespace erl2d::exp {
 
 Evaluator::Evaluator(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
-                     const std::optional<rl::LearnerState>& learner)
+                     const std::optional<rl::LearnerState>& learner, int controller)
     : model_(std::move(model)),
       env_(model_, config.env),
-      learner_(make_learner(config, env_.obs_dim(), env_.act_dim(), seed, individual, learner)),
+      learner_(make_learner(config, env_.obs_dim(), env_.act_dim(), seed, individual, learner, controller)),
       seed_(seed),
-      individual_(individual) {}
+      individual_(individual),
+      controller_(controller) {}
 
 EpisodeRecord Evaluator::run_episode(const StepObserver& observe) {
-  Stream reset(seed_, Purpose::kEnvReset, {individual_, learner_->episodes()});
+  Stream reset = controller_reset_stream(seed_, individual_, controller_, learner_->episodes());
   return observe ? train_episode(*learner_, env_, reset, observe) : train_episode(*learner_, env_, reset);
 }
 

@@ -4,10 +4,12 @@
 // with the stream keys that determinism rests on. Every
 // place that runs PPO episodes on a body (a trial's evaluations, erl2d replay, erl2d train)
 // builds it here, so the keys are written once:
-//   - a fresh learner's streams: learner_seeds(seed, {individual});
-//   - each episode's reset noise: Stream(seed, kEnvReset, {individual, learner.episodes()}),
-//     keyed by the learner's own episode count, so an episode is the same whether the
-//     individual's life ran in one process or across a resume.
+//   - a fresh learner's streams: learner_seeds(seed, {individual}) for controller 0, and
+//     exp/controller_streams.h's for controllers 1..K-1 (experiment.controllers_per_body);
+//   - each episode's reset noise: Stream(seed, kEnvReset, {individual, learner.episodes()}) for
+//     controller 0 (controller_reset_stream for the others), keyed by the learner's own episode
+//     count, so an episode is the same whether the individual's life ran in one process or
+//     across a resume.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -23,9 +25,10 @@ namespace erl2d::exp {
 
 class Evaluator {
  public:
-  // `model` compiled with config.sim; `learner` none = a fresh one for (seed, individual).
+  // `model` compiled with config.sim; `learner` none = a fresh one for (seed, individual,
+  // controller); `controller` keys the streams (0: the one-controller trial's).
   Evaluator(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
-            const std::optional<rl::LearnerState>& learner);
+            const std::optional<rl::LearnerState>& learner, int controller = 0);
   Evaluator(const Evaluator&) = delete;  // env_ refers to model_
   Evaluator& operator=(const Evaluator&) = delete;
 
@@ -43,6 +46,7 @@ class Evaluator {
   std::unique_ptr<rl::Learner> learner_;  // the controller
   std::uint64_t seed_;       // the trial's (or train's) seed: keys every stream
   std::uint64_t individual_; // the individual's id: keys its streams
+  int controller_;           // which of its controllers (0 .. controllers_per_body - 1): keys them too
 };
 
 }  // namespace erl2d::exp

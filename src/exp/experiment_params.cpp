@@ -23,6 +23,8 @@ void validate(const ExperimentParams& p) {
   require_config(p.population >= 1 && p.population <= 10000, "experiment.population", "must be in [1, 10000]; thesis 10");
   require_config(p.episodes_per_generation >= 1 && p.episodes_per_generation <= 100000,
                  "experiment.episodes_per_generation", "must be in [1, 100000]; thesis 10");
+  require_config(p.controllers_per_body >= 1 && p.controllers_per_body <= 16, "experiment.controllers_per_body",
+                 "must be in [1, 16]; 1 (the default) is the thesis' one controller per body");
   require_config(!p.morphology.empty(), "experiment.morphology", "must name a morphology file");
   require_config(!p.seeds.empty(), "experiment.seeds", "must name a seed list file");
 }

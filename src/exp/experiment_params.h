@@ -33,6 +33,7 @@ struct ExperimentParams {
   std::string selection = "afpo";         // selection operator by name (evo registry)
   std::string mutation = "add-remove-segment";  // mutation operator by name (evo registry)
   std::string learner = "ppo";            // controller algorithm by name (exp/learner_registry.h)
+  int controllers_per_body = 1;           // K learners trained side by side per individual, fitness from the best; 1..16, typical 1-4
   std::string base_dir;                   // folder of the config file: where relative paths start (not a key)
 
   std::string morphology_path() const;    // morphology resolved against base_dir
@@ -52,6 +53,7 @@ void visit_fields(P& p, V&& v) {
   v(FieldInfo{"selection"}, p.selection);
   v(FieldInfo{"mutation"}, p.mutation);
   v(FieldInfo{"learner", "", true}, p.learner);  // came after published configs: written when not "ppo"
+  v(FieldInfo{"controllers_per_body", "controllers", true}, p.controllers_per_body);  // written when not 1
 }
 
 // Throws InputError naming the config key of the first value out of range.

@@ -4,7 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "core/error.h"
-#include "exp/train_episode.h"
+#include "exp/controller_streams.h"
 #include "rl/ppo_learner.h"
 
 namespace erl2d::exp {
@@ -18,13 +18,14 @@ struct LearnerSpec {
   std::uint64_t seed = 0;                       // trial (or train) seed: keys a fresh learner's streams
   std::uint64_t individual = 0;                 // individual id: keys them too
   const std::optional<rl::LearnerState>& state; // continue from this; none = fresh
+  int controller = 0;                           // which of the individual's controllers: keys a fresh one's streams
 };
 
 std::unique_ptr<rl::Learner> make_ppo(const LearnerSpec& s) {
   const int steps = s.config.env.episode_steps;
   if (s.state) return std::make_unique<rl::PpoLearner>(*s.state, steps, s.config.ppo);
   return std::make_unique<rl::PpoLearner>(s.obs_dim, s.act_dim, steps, s.config.ppo,
-                                          learner_seeds(s.seed, {s.individual}));
+                                          controller_seeds(s.seed, s.individual, s.controller));
 }
 
 struct Entry {
@@ -53,13 +54,14 @@ void check_learner_name(const std::string& name) {
 }
 
 std::unique_ptr<rl::Learner> make_learner(const Config& config, int obs_dim, int act_dim, std::uint64_t seed,
-                                          std::uint64_t individual, const std::optional<rl::LearnerState>& state) {
+                                          std::uint64_t individual, const std::optional<rl::LearnerState>& state,
+                                          int controller) {
   if (state && state->algorithm != config.experiment.learner)
     throw InputError(fmt::format("a learner state made by learner '{}' cannot continue as experiment.learner '{}' "
                                  "(the config of a run cannot change its algorithm)",
                                  state->algorithm, config.experiment.learner));
   for (const Entry& e : kLearners)
-    if (config.experiment.learner == e.name) return e.make({config, obs_dim, act_dim, seed, individual, state});
+    if (config.experiment.learner == e.name) return e.make({config, obs_dim, act_dim, seed, individual, state, controller});
   check_learner_name(config.experiment.learner);  // throws
   return nullptr;
 }

@@ -14,10 +14,12 @@
 namespace erl2d::exp {
 
 // A learner for a body with these widths: continuing from `state`, or fresh with the streams
-// of (seed, individual) (exp/train_episode.h's learner_seeds). InputError naming
+// of (seed, individual, controller) (exp/controller_streams.h; controller 0's are
+// exp/train_episode.h's learner_seeds(seed, {individual})). InputError naming
 // experiment.learner when config names no registered algorithm, or another one than the state's.
 std::unique_ptr<rl::Learner> make_learner(const Config& config, int obs_dim, int act_dim, std::uint64_t seed,
-                                          std::uint64_t individual, const std::optional<rl::LearnerState>& state);
+                                          std::uint64_t individual, const std::optional<rl::LearnerState>& state,
+                                          int controller = 0);
 
 // The registered names, in registration order.
 std::vector<std::string> learner_names();

@@ -20,7 +20,8 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
   }
   // The last one as evaluate() runs an episode, from the learner state it had reached (the
   // state is the whole learner: snapshots and resumes rely on that).
-  Evaluator ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, state);
+  Evaluator ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, state,
+               task.controller);
   out.model = ev.model();
   const int steps = config.env.episode_steps;
   const int links = static_cast<int>(out.model.links.size());

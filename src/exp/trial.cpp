@@ -17,6 +17,8 @@
 #include "core/json.h"
 #include "evo/generation.h"
 #include "evo/registry.h"
+#include "exp/controller_choice.h"
+#include "exp/controller_streams.h"
 #include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
 #include "morph/mjcf_reader.h"
@@ -74,6 +76,8 @@ void write_results(const io::TrialSnapshot& state, const std::string& dir) {
   write_file_atomically(path(runfolder::kGenerationsFile), runfolder::table_text(state.generation_rows));
   write_file_atomically(path(runfolder::kEpisodesFile), runfolder::table_text(state.episode_rows));
   write_file_atomically(path(runfolder::kFailuresFile), runfolder::table_text(state.failure_rows));
+  if (state.controllers > 1)  // only then: a one-controller trial folder holds the files it always held
+    write_file_atomically(path(runfolder::kControllersFile), runfolder::table_text(state.controller_rows));
 }
 
 // Results first, then the snapshot that says they are done, then the manifest: after a crash
@@ -102,11 +106,14 @@ class GenerationLoop {
                  EvaluationDispatcher& dispatcher, const TrialProgressFn& progress, const StopRule& stop)
       : config_(config), ex_(config.experiment), state_(state), dir_(dir), dispatcher_(dispatcher),
         progress_(progress), stop_(stop), selection_(evo::make_selection(ex_.selection)),
-        mutation_(evo::make_mutation(ex_.mutation)), learners_(state.learners.begin(), state.learners.end()),
-        per_generation_(static_cast<std::size_t>(ex_.population) * ex_.episodes_per_generation),
+        mutation_(evo::make_mutation(ex_.mutation)), controllers_(ex_.controllers_per_body),
+        per_generation_(static_cast<std::size_t>(ex_.population) * ex_.episodes_per_generation * controllers_),
         episodes_done_(static_cast<std::size_t>(state.next_generation) * per_generation_ +
                        io::episodes_in_progress(state, ex_.episodes_per_generation)) {
     summary_.generations = state.next_generation;
+    for (const auto& [id, learner] : state.learners) learners_.emplace(ControllerKey{id, 0}, learner);
+    for (const io::ControllerLearner& c : state.controller_learners)
+      learners_.emplace(ControllerKey{c.individual, c.controller}, c.learner);
   }
 
   TrialSummary run() {
@@ -155,34 +162,44 @@ class GenerationLoop {
            (stop_.after_episodes > 0 && episodes_this_call_.load() >= stop_.after_episodes);
   }
 
-  // Runs what is left of generation g's evaluations; their episodes go into the state. False
-  // when the dispatcher paused (a stop, or an every_episodes snapshot) before all finished.
+  // Runs what is left of generation g's evaluations (one per individual and controller, all
+  // of them tasks of the one dispatch, so the K controllers train in parallel like the
+  // individuals); their episodes go into the state. False when the dispatcher paused (a stop,
+  // or an every_episodes snapshot) before all finished.
   bool evaluate(int g) {
     std::vector<evo::Individual>& pop = state_.population;
     const int per_individual = ex_.episodes_per_generation;
-    if (state_.generation_episodes.empty()) state_.generation_episodes.assign(pop.size(), {});
+    const std::size_t k_count = static_cast<std::size_t>(controllers_);
+    if (state_.generation_episodes.empty()) state_.generation_episodes.assign(pop.size() * k_count, {});
     std::vector<EvaluationTask> tasks;
-    std::vector<std::size_t> member;  // population index of each task
+    std::vector<std::size_t> member;  // evaluation index of each task: population index x K + controller
+    std::vector<std::atomic<int>> controllers_done(pop.size());  // per individual: controllers whose evaluation ended
     int individuals_before = 0;       // individuals of this generation done before this dispatch
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      if (io::evaluation_finished(state_, i, per_individual)) {
-        ++individuals_before;
-        continue;
+      for (std::size_t k = 0; k < k_count; ++k) {
+        const std::size_t j = i * k_count + k;
+        if (io::evaluation_finished(state_, j, per_individual)) {
+          ++controllers_done[i];
+          continue;
+        }
+        EvaluationTask& task = tasks.emplace_back();
+        task.trial_seed = state_.seed;
+        task.individual = pop[i].id;
+        task.controller = static_cast<int>(k);
+        task.morphology = pop[i].morphology;
+        if (auto it = learners_.find({pop[i].id, task.controller}); it != learners_.end()) task.learner = it->second;
+        task.episodes = per_individual - static_cast<int>(state_.generation_episodes[j].size());
+        member.push_back(j);
       }
-      EvaluationTask& task = tasks.emplace_back();
-      task.trial_seed = state_.seed;
-      task.individual = pop[i].id;
-      task.morphology = pop[i].morphology;
-      if (auto it = learners_.find(pop[i].id); it != learners_.end()) task.learner = it->second;
-      task.episodes = per_individual - static_cast<int>(state_.generation_episodes[i].size());
-      member.push_back(i);
+      if (controllers_done[i].load() == controllers_) ++individuals_before;
     }
     const std::size_t episodes_total = static_cast<std::size_t>(ex_.generations) * per_generation_;
     PauseFlag pause{false};
     std::atomic<int> individuals_done{individuals_before};
     const auto results = dispatcher_.evaluate_all(tasks, config_, [&](std::size_t t, int episode, bool failed) {
       const bool last = failed || episode + 1 == tasks[t].episodes;
-      const int inds = last ? ++individuals_done : individuals_done.load();
+      const bool individual_last = last && ++controllers_done[member[t] / k_count] == controllers_;
+      const int inds = individual_last ? ++individuals_done : individuals_done.load();
       // A failed evaluation's remaining episodes count as done: they will never run.
       const std::size_t skipped = failed ? static_cast<std::size_t>(tasks[t].episodes - episode - 1) : 0;
       const std::size_t done = episodes_done_ += 1 + skipped;
@@ -195,32 +212,43 @@ class GenerationLoop {
 
     bool generation_done = true;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
-      const std::size_t i = member[t];
+      const std::size_t j = member[t];
+      const ControllerKey key{tasks[t].individual, tasks[t].controller};
       if (results[t].failed)  // its learner holds the NaN: it is dropped (a survivor starts afresh)
-        learners_.erase(pop[i].id);
+        learners_.erase(key);
       else if (!results[t].episodes.empty())
-        learners_[pop[i].id] = results[t].learner;
+        learners_[key] = results[t].learner;
       for (const EpisodeRecord& r : results[t].episodes)
-        state_.generation_episodes[i].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
-      if (!io::evaluation_finished(state_, i, per_individual)) generation_done = false;
+        state_.generation_episodes[j].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
+      if (!io::evaluation_finished(state_, j, per_individual)) generation_done = false;
     }
     return generation_done;
   }
 
-  // Generation g evaluated: each individual's fitness, its rows of the result CSVs, and the best
-  // body of the generation.
+  // Generation g evaluated: each individual's fitness (its best controller's: exp/controller_choice.h),
+  // its rows of the result CSVs, and the best body of the generation.
   void record(int g) {
     std::vector<evo::Individual>& pop = state_.population;
     const std::size_t first_row = state_.generation_rows.size();
+    const std::size_t k_count = static_cast<std::size_t>(controllers_);
+    best_controller_.assign(pop.size(), 0);
     for (std::size_t i = 0; i < pop.size(); ++i) {
-      const std::vector<io::EpisodeDone>& episodes = state_.generation_episodes[i];
-      const io::EpisodeDone& last = episodes.back();
       // A failed evaluation's fitness is NaN: every selection and report ranks it last.
-      pop[i].fitness = last.failure.empty() ? static_cast<double>(last.final_x) : std::nan("");
-      if (!last.failure.empty()) {
-        state_.failure_rows.push_back({g, pop[i].id, last.episode, last.failure});
-        ++summary_.failed;
+      std::vector<double> fitness(k_count);
+      for (std::size_t k = 0; k < k_count; ++k) {
+        const io::EpisodeDone& last = state_.generation_episodes[i * k_count + k].back();
+        fitness[k] = last.failure.empty() ? static_cast<double>(last.final_x) : std::nan("");
+        if (!last.failure.empty()) {
+          state_.failure_rows.push_back(
+              {g, pop[i].id, last.episode, controllers_ > 1 ? fmt::format("controller {}: {}", k, last.failure) : last.failure});
+          ++summary_.failed;
+        }
       }
+      const int b = best_controller(fitness);
+      best_controller_[i] = b;
+      const std::vector<io::EpisodeDone>& episodes = state_.generation_episodes[i * k_count + b];
+      const io::EpisodeDone& last = episodes.back();
+      pop[i].fitness = fitness[b];
       state_.generation_rows.push_back({.generation = g,
                                         .individual = pop[i].id,
                                         .parent = pop[i].parent_id,
@@ -234,12 +262,17 @@ class GenerationLoop {
                                         .learner_hash = last.learner_hash});
       for (const io::EpisodeDone& e : episodes)
         state_.episode_rows.push_back({g, pop[i].id, e.episode, e.final_x, e.episode_return, e.learner_hash});
+      if (controllers_ > 1)
+        for (std::size_t k = 0; k < k_count; ++k)
+          for (const io::EpisodeDone& e : state_.generation_episodes[i * k_count + k])
+            state_.controller_rows.push_back({g, pop[i].id, static_cast<int>(k), e.episode, e.final_x, e.episode_return,
+                                              e.learner_hash, static_cast<int>(k) == b ? 1 : 0});
     }
     const std::size_t b = runfolder::best_of_generation(
         std::span<const runfolder::GenerationRow>(state_.generation_rows).subspan(first_row));
     save_morphology(pop[b].morphology, path(runfolder::best_body_file(g)));
     summary_.best_fitness = pop[b].fitness;
-    summary_.best_return = state_.generation_episodes[b].back().episode_return;
+    summary_.best_return = state_.generation_rows[first_row + b].last_return;
     summary_.best_segments = morph::count_segments(pop[b].morphology.root);
     state_.generation_episodes.clear();
   }
@@ -248,6 +281,7 @@ class GenerationLoop {
   // the removed individuals' controllers dropped); RL only keeps every individual, one older.
   void select_and_refill(int g) {
     std::vector<evo::Individual>& pop = state_.population;
+    if (controllers_ > 1) carry_best_controllers(g);
     if (ex_.method == Method::kRlOnly) {  // the same individuals train on; a block is a "generation"
       for (evo::Individual& ind : pop) ++ind.age;
       return;
@@ -266,9 +300,28 @@ class GenerationLoop {
     pop = evo::apply(pop, step);
     std::erase_if(learners_, [&](const auto& kv) {
       for (const evo::Individual& ind : pop)
-        if (ind.id == kv.first) return false;
+        if (ind.id == kv.first.first) return false;
       return true;
     });
+  }
+
+  // Several controllers per body, after generation g: every individual goes on with its best
+  // controller (best_controller_) in all K slots, slot 0 exactly, slots 1..K-1 with their own
+  // action and minibatch streams (exp/controller_streams.h), so the copies train on apart. A
+  // best that failed (so every controller failed) leaves no learner: K fresh ones, as one
+  // failed controller is replaced today. Children never see this: they start with fresh ones.
+  void carry_best_controllers(int g) {
+    const std::vector<evo::Individual>& pop = state_.population;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      const std::uint64_t id = pop[i].id;
+      const auto it = learners_.find({id, best_controller_[i]});
+      if (it == learners_.end()) {
+        for (int k = 0; k < controllers_; ++k) learners_.erase({id, k});
+        continue;
+      }
+      const rl::LearnerState best = it->second;
+      for (int k = 0; k < controllers_; ++k) learners_[{id, k}] = controller_copy(best, state_.seed, id, k, g);
+    }
   }
 
   // Appends generation g's wall-clock time to timing.csv (runfolder::kTimingFile): seconds of
@@ -291,9 +344,15 @@ class GenerationLoop {
     write_file_atomically(file, timing_);
   }
 
-  // The controllers into the state, then results, snapshot and manifest (save_state).
+  // The controllers into the state (controller 0's in `learners`, the others beside them), then
+  // results, snapshot and manifest (save_state).
   void persist() {
-    state_.learners.assign(learners_.begin(), learners_.end());
+    state_.learners.clear();
+    state_.controller_learners.clear();
+    for (const auto& [key, learner] : learners_) {  // ascending (id, controller)
+      if (key.second == 0) state_.learners.emplace_back(key.first, learner);
+      else state_.controller_learners.push_back({key.first, key.second, learner});
+    }
     save_state(config_, state_, dir_);
   }
 
@@ -306,8 +365,11 @@ class GenerationLoop {
   const StopRule& stop_;
   const std::unique_ptr<evo::Selection> selection_;
   const std::unique_ptr<evo::Mutation> mutation_;
-  std::map<std::uint64_t, rl::LearnerState> learners_;  // controllers by individual id, kept across generations
-  const std::size_t per_generation_;                    // episodes in one generation
+  using ControllerKey = std::pair<std::uint64_t, int>;  // (individual id, controller 0..K-1)
+  const int controllers_;                               // experiment.controllers_per_body, K
+  std::map<ControllerKey, rl::LearnerState> learners_;  // controllers by (id, controller), kept across generations
+  std::vector<int> best_controller_;                    // per population index: its best controller in the last record()
+  const std::size_t per_generation_;                    // episodes in one generation (all K controllers)
   std::atomic<std::size_t> episodes_done_;              // episodes of the trial done, in all invocations
   std::atomic<std::size_t> episodes_this_call_{0};      // episodes done by this invocation
   TrialSummary summary_;
@@ -340,6 +402,7 @@ TrialSummary run_trial(const Config& config, int trial, std::uint64_t seed, cons
   state.config_hash = config_hash(config);
   state.trial = trial;
   state.seed = seed;
+  state.controllers = ex.controllers_per_body;
   state.population.resize(static_cast<std::size_t>(ex.population));
   for (evo::Individual& ind : state.population) {
     ind.id = state.next_id++;
@@ -377,6 +440,16 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
                                  "selection_override={{'{}': survivors}})",
                                  marker.string(), what, config.experiment.selection));
   }
+  if (state.controllers != config.experiment.controllers_per_body)
+    throw InputError(fmt::format("{}: the snapshot holds {} controllers per body, but its config's "
+                                 "experiment.controllers_per_body is {}; cannot resume it exactly",
+                                 loaded.path, state.controllers, config.experiment.controllers_per_body));
+  for (const io::ControllerLearner& c : state.controller_learners)
+    if (c.learner.algorithm != config.experiment.learner)
+      throw InputError(fmt::format("{}: individual {}'s controller {} was made by '{}', but the config's "
+                                   "experiment.learner is '{}'; a trial cannot change its algorithm",
+                                   loaded.path, c.individual, c.controller, c.learner.algorithm,
+                                   config.experiment.learner));
   for (const auto& [id, learner] : state.learners)  // before any worker starts: the message names the file
     if (learner.algorithm != config.experiment.learner)
       throw InputError(fmt::format("{}: individual {}'s learner was made by '{}', but the config's experiment.learner "

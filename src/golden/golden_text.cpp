@@ -112,7 +112,9 @@ std::string to_text(const GoldenFile& g) {
       throw std::logic_error("golden: metadata '" + k + "' cannot be written");
     out += "# " + k + ": " + v + "\n";
   }
-  for (const Section& s : g.sections) {
+  for (std::size_t i = 0; i < g.sections.size(); ++i) {
+    const Section& s = g.sections[i];
+    if (i >= g.optional_from && s.rows.empty()) continue;
     out += "\n[" + s.name + "]\n" + header_line(s) + "\n";
     for (std::size_t r = 0; r < s.rows.size(); ++r) out += row_text(s, r) + "\n";
   }
@@ -122,6 +124,7 @@ std::string to_text(const GoldenFile& g) {
 GoldenFile parse_golden(std::string_view text, const std::string& file, const GoldenFile& shape) {
   GoldenFile g;
   g.name = shape.name;
+  g.optional_from = shape.optional_from;
   auto fail = [&](int line, const std::string& what) { throw InputError(located(file, line, what)); };
   int line_no = 0;
   std::size_t pos = 0;
@@ -206,6 +209,8 @@ GoldenFile parse_golden(std::string_view text, const std::string& file, const Go
   }
   if (line_no == 0) fail(0, "empty file, not an erl2d golden");
   if (want_header) fail(line_no, fmt::format("section [{}] has no header line", current->name));
+  for (; next_section < shape.sections.size() && next_section >= shape.optional_from; ++next_section)
+    g.sections.push_back(Section{shape.sections[next_section].name, shape.sections[next_section].columns, {}, {}});
   if (next_section < shape.sections.size())
     fail(line_no, fmt::format("no section [{}] (a '{}' golden has it)", shape.sections[next_section].name, shape.name));
   return g;

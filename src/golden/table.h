@@ -57,6 +57,10 @@ struct GoldenFile {
   std::string name;                                       // the layer: "det_math", "trial", ...
   std::vector<std::pair<std::string, std::string>> meta;  // "# key: value" lines after the first
   std::vector<Section> sections;
+  // Sections from this index on may be absent from a file (then read as empty) and are not
+  // written while empty: sections added to a golden kind after goldens of it were published
+  // (a trial golden's [controllers]), so those files still read and still write the same text.
+  std::size_t optional_from = static_cast<std::size_t>(-1);
 
   std::string meta_value(const std::string& key) const;  // "" when absent
   void set_meta(const std::string& key, std::string value);

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "golden/golden_text.h"
+#include "runfolder/controller_row.h"
 #include "runfolder/csv_table.h"
 #include "runfolder/episode_row.h"
 #include "runfolder/generation_row.h"
@@ -36,6 +37,15 @@ Section episodes_section() {
   return {"episodes", {{"trial", Kind::kInt, true}, {"generation", Kind::kInt, true}, {"individual", Kind::kInt, true},
                        {"episode", Kind::kInt, true}, {"final_x", Kind::kF32}, {"episode_return", Kind::kF64},
                        {"learner_hash", Kind::kHash}},
+          {}, {}};
+}
+
+// Only in goldens of trials with several controllers per body (controllers.csv).
+Section controllers_section() {
+  return {"controllers", {{"trial", Kind::kInt, true}, {"generation", Kind::kInt, true},
+                          {"individual", Kind::kInt, true}, {"controller", Kind::kInt, true},
+                          {"episode", Kind::kInt, true}, {"final_x", Kind::kF32}, {"episode_return", Kind::kF64},
+                          {"learner_hash", Kind::kHash}, {"best", Kind::kInt}},
           {}, {}};
 }
 
@@ -90,6 +100,17 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
              hash_cell(r.learner_hash)});
     eps.lines.push_back(episodes.lines[i]);
   }
+  const fs::path controllers = dir / runfolder::kControllersFile;
+  if (std::error_code ec; !fs::exists(controllers, ec)) return;  // one controller per body
+  Section& ctl = g.section("controllers");
+  const auto rows = read_table<runfolder::ControllerRow>(controllers.string());
+  for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+    const runfolder::ControllerRow& r = rows.rows[i];
+    ctl.add({int_cell(m.trial), int_cell(r.generation), int_cell(static_cast<std::int64_t>(r.individual)),
+             int_cell(r.controller), int_cell(static_cast<std::int64_t>(r.episode)), f32_cell(r.final_x),
+             f64_cell(r.episode_return), hash_cell(r.learner_hash), int_cell(r.best)});
+    ctl.lines.push_back(rows.lines[i]);
+  }
 }
 
 }  // namespace
@@ -97,7 +118,8 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
 GoldenFile trial_golden_shape() {
   GoldenFile g;
   g.name = "trial";
-  g.sections = {trials_section(), generations_section(), episodes_section()};
+  g.sections = {trials_section(), generations_section(), episodes_section(), controllers_section()};
+  g.optional_from = 3;  // [controllers]: trials with several controllers per body only
   return g;
 }
 
@@ -122,6 +144,9 @@ GoldenFile read_run(const std::string& run_dir, const std::string& command) {
   }
   g.set_meta("build", "");
   for (const fs::path& t : trials) read_trial(t, g);
+  if (!g.section("controllers").rows.empty())  // only then: one-controller goldens keep their text
+    g.set_meta("what", g.meta_value("what") + "; per episode of every controller its row of controllers.csv "
+                                              "(several controllers per body)");
   return g;
 }
 

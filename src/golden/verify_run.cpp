@@ -96,7 +96,7 @@ VerifyReport verify_run(const std::string& run_dir, const std::string& golden_fi
     for (std::int64_t g : generations_of(golden.sections[2], t)) gens.insert(g);
     for (std::int64_t g : generations_of(run.sections[2], t)) gens.insert(g);
     for (const std::int64_t g : gens) {
-      for (const std::size_t s : {2u, 1u}) {  // episodes, then the generation's rows
+      for (const std::size_t s : {3u, 2u, 1u}) {  // every controller's episodes, the episodes, then the generation's rows
         if (auto d = first_divergence(subset(golden.sections[s], t, g), subset(run.sections[s], t, g))) {
           rep.divergence = d;
           return rep;

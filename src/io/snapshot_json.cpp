@@ -98,6 +98,14 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
                            {"learner", learner ? learner_json(*learner) : Json(nullptr)}});
   }
   out["individuals"] = std::move(individuals);
+  if (s.controllers > 1) {  // several controllers per body (only then, so other snapshots print as before)
+    out["controllers_per_body"] = s.controllers;
+    Json controllers = Json::array();
+    for (const ControllerLearner& c : s.controller_learners)
+      controllers.push_back({{"id", c.individual}, {"controller", c.controller}, {"learner", learner_json(c.learner)}});
+    out["controller_learners"] = std::move(controllers);
+    out["controllers_csv"] = table_size(s.controller_rows);
+  }
   // Learners whose individual is not in the population (none in a snapshot erl2d wrote).
   Json orphans = Json::array();
   for (const auto& [id, learner] : s.learners) {

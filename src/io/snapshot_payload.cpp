@@ -38,7 +38,8 @@ CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 1)
 CEREAL_CLASS_VERSION(erl2d::runfolder::GenerationRow, erl2d::runfolder::kGenerationRowVersion)
 CEREAL_CLASS_VERSION(erl2d::runfolder::EpisodeRow, erl2d::runfolder::kEpisodeRowVersion)
 CEREAL_CLASS_VERSION(erl2d::runfolder::FailureRow, erl2d::runfolder::kFailureRowVersion)
-CEREAL_CLASS_VERSION(erl2d::io::TrialSnapshot, erl2d::io::kTrialSnapshotClassVersion)
+CEREAL_CLASS_VERSION(erl2d::runfolder::ControllerRow, erl2d::runfolder::kControllerRowVersion)
+// TrialSnapshot's version is written by encode_payload itself (3 or 4: see kTrialSnapshotClassVersion).
 
 namespace erl2d::io {
 namespace {
@@ -182,7 +183,8 @@ void get_matrix(InArchive& ar, M& m, const char* what) {
 // Minimum payload bytes of one element, for the count checks (smaller than the true sizes).
 constexpr std::uint64_t kMinGeomBytes = 64, kMinMotorBytes = 24, kMinBodyBytes = 32, kMinIndividualBytes = 64,
                         kMinLayerBytes = 32, kMinLearnerBytes = 64, kMinEpisodeBytes = 36, kMinEpisodeListBytes = 8,
-                        kMinGenerationRowBytes = 60, kMinEpisodeRowBytes = 36, kMinFailureRowBytes = 24;
+                        kMinGenerationRowBytes = 60, kMinEpisodeRowBytes = 36, kMinFailureRowBytes = 24,
+                        kMinControllerLearnerBytes = 68, kMinControllerRowBytes = 44;
 
 // A results row, column by column in the order of its column list (runfolder/*_row.h). A
 // column a later row version added is read only from files of that version on.
@@ -517,7 +519,13 @@ void load(InArchive& ar, rf::FailureRow& r, std::uint32_t version) {
   io::load_row(ar, r, version, "FailureRow", rf::kFailureRowVersion);
 }
 
-void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
+void save(OutArchive& ar, const rf::ControllerRow& r, std::uint32_t) { io::save_row(ar, r); }
+void load(InArchive& ar, rf::ControllerRow& r, std::uint32_t version) {
+  io::load_row(ar, r, version, "ControllerRow", rf::kControllerRowVersion);
+}
+
+// TrialSnapshot, called with its version (written before it, as cereal writes a class version).
+void save_trial_snapshot(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t version) {
   io::put_string(ar, s.config_toml);
   ar(s.config_hash);
   io::put_int(ar, s.trial);
@@ -533,8 +541,18 @@ void save(OutArchive& ar, const io::TrialSnapshot& s, std::uint32_t) {
   io::put_vector(ar, s.failure_rows);
   ar(static_cast<std::uint64_t>(s.generation_episodes.size()));
   for (const auto& done : s.generation_episodes) io::put_vector(ar, done);
+  if (version < 4) return;
+  // Version 4: several controllers per body.
+  io::put_int(ar, s.controllers);
+  ar(static_cast<std::uint64_t>(s.controller_learners.size()));
+  for (const io::ControllerLearner& c : s.controller_learners) {
+    ar(c.individual);
+    io::put_int(ar, c.controller);
+    ar(c.learner);
+  }
+  io::put_vector(ar, s.controller_rows);
 }
-void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
+void load_trial_snapshot(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
   io::check_version(version, "TrialSnapshot", io::kTrialSnapshotClassVersion);
   s.config_toml = io::get_string(ar, "the config text");
   ar(s.config_hash);
@@ -568,12 +586,43 @@ void load(InArchive& ar, io::TrialSnapshot& s, std::uint32_t version) {
   }
   const std::uint64_t listed =
       io::get_count(ar, "the generation in progress", io::kMaxVectorCount, io::kMinEpisodeListBytes);
-  if (listed != 0 && listed != s.population.size())
-    io::corrupt(fmt::format("the generation in progress lists {} individuals, but the population has {}", listed,
-                            s.population.size()));
   s.generation_episodes.resize(static_cast<std::size_t>(listed));
   for (auto& done : s.generation_episodes)
     io::get_vector(ar, done, "an individual's finished episodes", io::kMaxVectorCount, io::kMinEpisodeBytes);
+  s.controllers = 1;
+  s.controller_learners.clear();
+  s.controller_rows.clear();
+  if (version >= 4) {
+    s.controllers = io::get_int(ar);
+    if (s.controllers < 2 || s.controllers > 16)
+      io::corrupt(fmt::format("{} controllers per body, not in [2, 16] (a version 4 snapshot has several)",
+                              s.controllers));
+    const std::uint64_t n =
+        io::get_count(ar, "the controller learner list", io::kMaxVectorCount, io::kMinControllerLearnerBytes);
+    s.controller_learners.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 64)));
+    for (std::uint64_t i = 0; i < n; ++i) {
+      io::ControllerLearner& c = s.controller_learners.emplace_back();
+      ar(c.individual);
+      c.controller = io::get_int(ar);
+      ar(c.learner);
+      if (c.controller < 1 || c.controller >= s.controllers)
+        io::corrupt(fmt::format("individual {}'s controller {} is not in [1, {}]", c.individual, c.controller,
+                                s.controllers - 1));
+      if (i > 0) {
+        const io::ControllerLearner& p = s.controller_learners[i - 1];
+        if (c.individual < p.individual || (c.individual == p.individual && c.controller <= p.controller))
+          io::corrupt(fmt::format("controller learners are not ascending (individual {} controller {} after "
+                                  "individual {} controller {})",
+                                  c.individual, c.controller, p.individual, p.controller));
+      }
+    }
+    io::get_vector(ar, s.controller_rows, "the controllers rows", io::kMaxVectorCount, io::kMinControllerRowBytes);
+  }
+  const std::uint64_t evaluations = s.population.size() * static_cast<std::uint64_t>(s.controllers);
+  if (listed != 0 && listed != evaluations)
+    io::corrupt(fmt::format("the generation in progress lists {} evaluations, but the population has {} x {} "
+                            "controllers",
+                            listed, s.population.size(), s.controllers));
 }
 
 }  // namespace cereal
@@ -584,10 +633,15 @@ std::string encode_payload(const TrialSnapshot& s) {
   for (std::size_t i = 1; i < s.learners.size(); ++i)
     if (s.learners[i].first <= s.learners[i - 1].first)
       throw std::invalid_argument("io: snapshot learners must be in strictly ascending id order");
+  if (s.controllers < 1 || (s.controllers == 1 && (!s.controller_learners.empty() || !s.controller_rows.empty())))
+    throw std::invalid_argument("io: a snapshot with one controller per body holds no controller learners or rows");
+  // One controller per body: version 3, the bytes every earlier build wrote; several: version 4.
+  const std::uint32_t version = s.controllers > 1 ? kTrialSnapshotClassVersion : 3;
   std::ostringstream out(std::ios::binary);
   {
     OutArchive ar(out, OutArchive::Options::LittleEndian());
-    ar(s);
+    ar(version);  // where cereal writes a class version, the first time the class occurs
+    cereal::save_trial_snapshot(ar, s, version);
   }
   return std::move(out).str();
 }
@@ -607,7 +661,7 @@ TrialSnapshot decode_payload(std::string_view payload, const std::string& source
   TrialSnapshot s;
   try {
     InArchive ar(in);
-    ar(s);
+    cereal::load_trial_snapshot(ar, s, get<std::uint32_t>(ar));
   } catch (const cereal::Exception& e) {
     corrupt(fmt::format("the payload ends early ({})", e.what()));
   }

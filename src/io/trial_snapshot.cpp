@@ -40,8 +40,14 @@ bool operator==(const TrialSnapshot& a, const TrialSnapshot& b) {
       a.next_generation != b.next_generation || a.next_id != b.next_id || !same_rows(a.generation_rows, b.generation_rows) ||
       !same_rows(a.episode_rows, b.episode_rows) || !same_rows(a.failure_rows, b.failure_rows) ||
       a.generation_episodes.size() != b.generation_episodes.size() ||
-      a.population.size() != b.population.size() || a.learners.size() != b.learners.size())
+      a.population.size() != b.population.size() || a.learners.size() != b.learners.size() ||
+      a.controllers != b.controllers || a.controller_learners.size() != b.controller_learners.size() ||
+      !same_rows(a.controller_rows, b.controller_rows))
     return false;
+  for (std::size_t i = 0; i < a.controller_learners.size(); ++i) {
+    const ControllerLearner &x = a.controller_learners[i], &y = b.controller_learners[i];
+    if (x.individual != y.individual || x.controller != y.controller || !(x.learner == y.learner)) return false;
+  }
   for (std::size_t i = 0; i < a.population.size(); ++i)
     if (!same_individual(a.population[i], b.population[i])) return false;
   for (std::size_t i = 0; i < a.learners.size(); ++i)

@@ -10,6 +10,7 @@
 
 #include "evo/individual.h"
 #include "rl/learner_state.h"
+#include "runfolder/controller_row.h"
 #include "runfolder/episode_row.h"
 #include "runfolder/failure_row.h"
 #include "runfolder/generation_row.h"
@@ -26,6 +27,13 @@ struct EpisodeDone {
   std::string failure;             // non-empty: the evaluation failed in this episode (NaN or infinity: where)
 };
 
+// The learner of one of an individual's controllers 1..K-1 (controller 0's is in `learners`).
+struct ControllerLearner {
+  std::uint64_t individual = 0;  // individual id
+  int controller = 1;            // 1 .. controllers_per_body - 1
+  rl::LearnerState learner;      // its state
+};
+
 struct TrialSnapshot {
   std::string config_toml;                   // the resolved config, exactly as exp::to_toml writes it
   std::uint64_t config_hash = 0;             // exp::config_hash of that config (hash of config_toml)
@@ -35,20 +43,27 @@ struct TrialSnapshot {
   std::uint64_t next_id = 0;                 // id the next new individual gets
   std::vector<evo::Individual> population;   // the individuals of the next generation, in order
   std::vector<std::pair<std::uint64_t, rl::LearnerState>> learners;  // controllers by individual id, ascending ids
-                                             // (inside a generation: after the episodes each has done)
+                                             // (inside a generation: after the episodes each has done); with
+                                             // several controllers per body, controller 0's
   std::vector<runfolder::GenerationRow> generation_rows;  // generations.csv's rows so far
   std::vector<runfolder::EpisodeRow> episode_rows;        // episodes.csv's rows so far
   std::vector<runfolder::FailureRow> failure_rows;        // failures.csv's rows so far
-  // Inside generation next_generation: per population index, the episodes finished so far
-  // (empty when the snapshot lies between generations).
+  // Inside generation next_generation: per evaluation (population index x controllers +
+  // controller; with one controller per body, the population index), the episodes finished so
+  // far (empty when the snapshot lies between generations).
   std::vector<std::vector<EpisodeDone>> generation_episodes;
+  // Several controllers per body (experiment.controllers_per_body; format version 4, and only then):
+  int controllers = 1;                                     // controllers per body, K; 1 = none of the below
+  std::vector<ControllerLearner> controller_learners;      // controllers 1..K-1, ascending (individual, controller)
+  std::vector<runfolder::ControllerRow> controller_rows;   // controllers.csv's rows so far
 };
 
 // Episodes of the generation in progress that are done or will never run (those a failed
 // evaluation skips): with `per_individual` episodes each.
 std::size_t episodes_in_progress(const TrialSnapshot& s, int per_individual);
 
-// Whether individual i of the generation in progress needs no more episodes (all done, or failed).
+// Whether evaluation i (generation_episodes' index) of the generation in progress needs no more
+// episodes (all done, or failed).
 bool evaluation_finished(const TrialSnapshot& s, std::size_t i, int per_individual);
 
 // Compares every field; fitness by its bits (NaN marks a failed evaluation and equals itself),

@@ -7,6 +7,7 @@
 //   trial_KK/generations.csv        GenerationRow per individual per generation
 //   trial_KK/episodes.csv           EpisodeRow per episode
 //   trial_KK/failures.csv           FailureRow per failed evaluation
+//   trial_KK/controllers.csv        ControllerRow per episode of every controller (controllers_per_body > 1 only)
 //   trial_KK/morphologies/ind_NNNN.xml  every individual's body, written when it is created
 //   trial_KK/best/gen_GGG.xml       the best body of each generation
 //   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state before generation GGG
@@ -25,6 +26,8 @@ inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kGenerationsFile = "generations.csv";
 inline constexpr const char* kEpisodesFile = "episodes.csv";
 inline constexpr const char* kFailuresFile = "failures.csv";
+// Only when experiment.controllers_per_body > 1: every controller's episodes, and which won.
+inline constexpr const char* kControllersFile = "controllers.csv";
 inline constexpr const char* kMorphologiesFolder = "morphologies";
 inline constexpr const char* kBestFolder = "best";
 inline constexpr const char* kSnapshotHistoryFolder = "snapshots";
