@@ -98,16 +98,18 @@ exp::Config planned_config(const std::string& dir, const runfolder::RunPlan& pla
 
 // Individuals per generation, for the default --parallel-trials: the first trial's config (its
 // folder's config.toml, else the planned config); 0 when neither reads.
+// Evaluation tasks per generation: the population times its controllers per body.
 int population_of(const std::vector<Work>& work, const exp::Config& planned) {
   if (work.empty()) return 0;
+  auto tasks = [](const exp::ExperimentParams& ex) { return ex.population * ex.controllers_per_body; };
   if (!work.front().start) {
     try {
-      return trial_config(work.front().dir).experiment.population;
+      return tasks(trial_config(work.front().dir).experiment);
     } catch (const InputError&) {
       return 0;  // the trial's own resume reports what is wrong with its folder
     }
   }
-  return planned.experiment.population;
+  return tasks(planned.experiment);
 }
 
 int run_resume(const ResumeArgs& a) {

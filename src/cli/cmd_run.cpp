@@ -76,15 +76,17 @@ int run_run(const RunArgs& a) {
       if (ec) throw RuntimeError(fmt::format("{}: cannot remove the old trial folder: {}", trial_dir(t), ec.message()));
     }
   const exp::ExperimentParams& ex = config.experiment;
-  fmt::print("erl2d run {}: {} x {} generations x {} individuals x {} episodes of {} steps, {}, into {}\n",
-             a.config, config_name(ex.method), ex.generations, ex.population, ex.episodes_per_generation,
-             config.env.episode_steps, evaluators.describe(), out);
+  fmt::print("erl2d run {}: {} x {} generations x {} individuals{} x {} episodes of {} steps, {}, into {}\n",
+             a.config, config_name(ex.method), ex.generations, ex.population,
+             ex.controllers_per_body > 1 ? fmt::format(" x {} controllers", ex.controllers_per_body) : "",
+             ex.episodes_per_generation, config.env.episode_steps, evaluators.describe(), out);
   const std::string resume = resume_command(out, a.threads, a.threads_option->count() > 0, evaluators.ranks());
   evaluators.set_resume_command(resume);
   const exp::StopRule stop = stop_rule(a.stop);
   exp::EvaluationDispatcher& dispatcher = evaluators.dispatcher();
   const int parallel = a.parallel_trials > 0 ? a.parallel_trials
-                                             : default_parallel_trials(evaluators.threads(), ex.population,
+                                             : default_parallel_trials(evaluators.threads(),
+                                                                       ex.population * ex.controllers_per_body,  // tasks per generation
                                                                        static_cast<int>(trials.size()));
   if (parallel > 1)
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", parallel,

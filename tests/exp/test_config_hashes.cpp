@@ -23,6 +23,7 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"course.toml", "5e942a1b73402cd9"},            {"default.toml", "ab2fbcc553a25f9c"},
       {"course-rough.toml", "44006cbc9e635996"},
       {"smoke-rl-only.toml", "9c984b3d0e282ecd"},     {"smoke.toml", "a65b5201d53ec5fb"},
+      {"course-controllers.toml", "b6516fd0e383da50"}, {"smoke-controllers.toml", "f84c7870a7adfdfd"},
       {"thesis-erl.toml", "ab2fbcc553a25f9c"},        {"thesis-rl-only.toml", "05e161a2a14b070e"},
   };
   int seen = 0;

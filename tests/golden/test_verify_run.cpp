@@ -17,6 +17,7 @@ namespace {
 
 const std::string kGoldenErl = "golden/trial-smoke-erl.csv";
 const std::string kGoldenRlOnly = "golden/trial-smoke-rl-only.csv";
+const std::string kGoldenControllers = "golden/trial-smoke-controllers.csv";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
@@ -58,6 +59,35 @@ TEST_CASE("smoke ERL and RL-only trials equal their goldens", "[golden][trials]"
   CHECK(c.output.find("note: method differs for trial 0") != std::string::npos);
   fs::remove_all(erl);
   fs::remove_all(rl);
+}
+
+TEST_CASE("the smoke trials with two controllers per body equal their golden, every controller compared",
+          "[golden][trials][controllers]") {
+  const fs::path run = smoke_run("configs/smoke-controllers.toml", "controllers");
+  const auto a = run_cli("verify " + run.string() + " --golden " + kGoldenControllers);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);
+  CHECK(slurp(fs::path(ERL2D_SOURCE_DIR) / kGoldenControllers).find("\n[controllers]\n") != std::string::npos);
+  // A losing controller's return changed by one digit is the first divergence, in [controllers].
+  const fs::path csv = run / "trial_00" / "controllers.csv";
+  std::string text = slurp(csv);
+  std::size_t row = text.find("\n0,0,1,1,");  // generation 0, individual 0, controller 1, episode 1
+  REQUIRE(row != std::string::npos);
+  std::size_t cell = row;
+  for (int comma = 0; comma < 5; ++comma) cell = text.find(',', cell + 1);  // the episode_return cell
+  const std::size_t end = text.find(',', cell + 1);
+  text[end - 1] = text[end - 1] == '1' ? '2' : '1';
+  spit(csv, text);
+  const auto b = run_cli("verify " + run.string() + " --golden " + kGoldenControllers);
+  INFO(b.output);
+  CHECK(b.code == 1);
+  CHECK(b.output.find("first divergence: trial 0, generation 0, individual 0, controller 1, episode 1") !=
+        std::string::npos);
+  // The one-controller golden is not this run's.
+  const auto c = run_cli("verify " + run.string() + " --golden " + kGoldenErl);
+  CHECK(c.code == 1);
+  fs::remove_all(run);
 }
 
 TEST_CASE("changing one reward constant makes verify fail at generation 0 naming episode_return", "[golden][trials]") {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "runfolder/controller_row.h"
 #include "runfolder/csv_table.h"
 #include "runfolder/episode_row.h"
 #include "runfolder/failure_row.h"
@@ -52,4 +53,5 @@ TEST_CASE("docs/experiments.md documents every column of every results file, in 
   CHECK(documented_columns(doc, "- `generations.csv`") == columns<erl2d::runfolder::GenerationRow>());
   CHECK(documented_columns(doc, "- `episodes.csv`") == columns<erl2d::runfolder::EpisodeRow>());
   CHECK(documented_columns(doc, "- `failures.csv`") == columns<erl2d::runfolder::FailureRow>());
+  CHECK(documented_columns(doc, "- `controllers.csv`") == columns<erl2d::runfolder::ControllerRow>());
 }
