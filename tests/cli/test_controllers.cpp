@@ -4,6 +4,7 @@
 // and by SIGTERM-free --stop-after-episodes) and resumed; replay, report and inspect read it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -102,4 +103,34 @@ TEST_CASE("a two-controller run: threads, stops and resumes never change a byte,
   CHECK(inspect.code == 0);
   CHECK_THAT(inspect.output, Contains("\"controllers_per_body\": 2") && Contains("\"format_version\""));
   for (const fs::path& d : {one, two, three, stopped}) fs::remove_all(d);
+}
+
+TEST_CASE("two controllers on bodies that explode: one failure row per controller, fitness nan, fresh learners after",
+          "[cli][controllers][numerical]") {
+  const fs::path d = fresh_dir("controllers_explode");
+  const fs::path config = d / "explode.toml";
+  std::ofstream(config) << "[experiment]\ngenerations = 2\npopulation = 3\nepisodes_per_generation = 2\n"
+                           "controllers_per_body = 2\nmorphology = \"" ERL2D_SOURCE_DIR
+                           "/tests/data/numerical/exploding_antwalker.xml\"\nseeds = \"" ERL2D_SOURCE_DIR
+                           "/seeds/thesis.txt\"\n[env]\nepisode_steps = 300\n";
+  const auto a = run_cli("run " + config.string() + " --threads 1 --out " + (d / "one").string());
+  const auto b = run_cli("run " + config.string() + " --threads 3 --out " + (d / "three").string());
+  INFO(a.output << b.output);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(require_same_trials(d / "one", d / "three", 1) > 5);
+  const fs::path trial = d / "one" / "trial_00";
+  const std::string failures = slurp(trial / "failures.csv"), generations = slurp(trial / "generations.csv");
+  CHECK(std::count(failures.begin(), failures.end(), '\n') == 1 + 2 * 3 * 2);  // every controller of every evaluation
+  CHECK_THAT(failures, Contains("\n0,0,0,\"controller 0: physics: the ") && Contains("\n0,0,0,\"controller 1: physics: "));
+  CHECK(std::count(generations.begin(), generations.end(), '\n') == 1 + 2 * 3);
+  CHECK_THAT(generations, Contains(",nan,nan,"));
+  // Each evaluation fails in its first episode; the survivors of generation 0 (age 1) start on
+  // fresh learners, so their generation-1 episodes are episode 0 again; controller 0 is "best"
+  // by the tie rule (all NaN).
+  const std::string controllers = slurp(trial / "controllers.csv");
+  CHECK(std::count(controllers.begin(), controllers.end(), '\n') == 1 + 2 * 3 * 2);
+  CHECK_THAT(controllers, Contains("\n1,0,0,0,nan,nan,0000000000000000,1\n1,0,1,0,nan,nan,0000000000000000,0\n"));
+  CHECK_THAT(generations, Contains("\n1,0,-1,1,"));
+  fs::remove_all(d);
 }

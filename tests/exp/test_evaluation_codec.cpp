@@ -94,6 +94,21 @@ TEST_CASE("a task sent as bytes evaluates to the same result, and the result sur
   require_same(exp::decode_result(exp::encode_result(failed), "rank 2"), failed);
   const exp::EvaluationTask fresh = baseline_task(c, 2);
   CHECK_FALSE(exp::decode_task(exp::encode_task(fresh), "rank 2").learner.has_value());
+
+  // Another controller than 0 (several controllers per body): layout version 2, which carries it;
+  // controller 0's tasks keep version 1's bytes.
+  CHECK(exp::encode_task(fresh)[1] == 1);
+  exp::EvaluationTask second = fresh;
+  second.controller = 1;
+  const std::string second_bytes = exp::encode_task(second);
+  CHECK(second_bytes[1] == 2);
+  const exp::EvaluationTask second_back = exp::decode_task(second_bytes, "rank 2");
+  CHECK(second_back.controller == 1);
+  CHECK(exp::encode_task(second_back) == second_bytes);
+  const exp::EvaluationResult second_here = exp::evaluate(second, c, 0, {});
+  require_same(second_here, exp::evaluate(second_back, c, 0, {}));
+  REQUIRE(!second_here.episodes.empty());
+  CHECK(second_here.episodes[0].learner_hash != exp::evaluate(fresh, c, 0, {}).episodes[0].learner_hash);
 }
 
 TEST_CASE("damaged task and result bytes are refused naming the source", "[exp][codec]") {
@@ -105,8 +120,15 @@ TEST_CASE("damaged task and result bytes are refused naming the source", "[exp][
              Contains("rank 3: corrupt value: 2 bytes left after the last value"));
   CHECK_THAT(input_error([&] { exp::decode_task("", "rank 3"); }), Contains("rank 3: corrupt value"));
   std::string newer = bytes;
-  newer[1] = 2;  // the layout version (u64 after the endianness flag)
+  newer[1] = 3;  // the layout version (u64 after the endianness flag)
   CHECK_THAT(input_error([&] { exp::decode_task(newer, "rank 3"); }),
-             Contains("rank 3: an evaluation task of layout version 2, this build reads versions 1 to 1"));
+             Contains("rank 3: an evaluation task of layout version 3, this build reads versions 1 to 2"));
+  // Version 2 (a controller other than 0) with a controller out of range.
+  exp::EvaluationTask other = baseline_task(c, 2);
+  other.controller = 3;
+  std::string bad = exp::encode_task(other);
+  bad[bad.size() - 4] = 0;  // the controller (i32, last) becomes 0, which version 2 never carries
+  CHECK_THAT(input_error([&] { exp::decode_task(bad, "rank 5"); }),
+             Contains("rank 5: corrupt value: a task's controller is 0"));
   CHECK_THAT(input_error([&] { exp::decode_result(bytes, "rank 4"); }), Contains("rank 4:"));
 }

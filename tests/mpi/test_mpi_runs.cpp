@@ -85,6 +85,22 @@ TEST_CASE("run --mpi on 3 ranks and on 2 ranks x 2 threads gives the thread run'
   for (const fs::path& d : {threads, three, two}) fs::remove_all(d);
 }
 
+TEST_CASE("run --mpi with two controllers per body gives the thread run's bits and its golden",
+          "[mpi][cli][determinism][controllers]") {
+  if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");
+  const fs::path threads = fresh_dir("mpi_controllers_threads"), ranks = fresh_dir("mpi_controllers_ranks");
+  REQUIRE(run_cli("run configs/smoke-controllers.toml --trials 0-1 --threads 2 --out " + threads.string()).code == 0);
+  const auto a = run_cli("run configs/smoke-controllers.toml --trials 0-1 --mpi --out " + ranks.string(),
+                         mpirun() + " -n 3");
+  INFO(a.output);
+  REQUIRE(a.code == 0);
+  const auto v = run_cli("verify " + ranks.string() + " --golden golden/trial-smoke-controllers.csv");
+  INFO(v.output);
+  CHECK(v.code == 0);
+  CHECK(require_same_trials(threads, ranks, 2) > 20);
+  for (const fs::path& d : {threads, ranks}) fs::remove_all(d);
+}
+
 TEST_CASE("a killed worker rank ends the MPI job naming it with the snapshot written and resume continues exactly",
           "[mpi][cli][faults][determinism][slow]") {
   if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");
