@@ -156,11 +156,12 @@ TEST_CASE("a file that is not a snapshot, or is from a newer format, is refused"
 TEST_CASE("a class version newer than this build knows is refused", "[io][snapshot][corrupt]") {
   const io::TrialSnapshot s = io_test::make_snapshot();
   std::string payload = io::encode_payload(s);
-  REQUIRE(payload.substr(1, 4) == std::string("\x03\x00\x00\x00", 4));  // TrialSnapshot's class version
-  payload[1] = 4;
+  // TrialSnapshot's class version: 3 for one controller per body (4 only for several).
+  REQUIRE(payload.substr(1, 4) == std::string("\x03\x00\x00\x00", 4));
+  payload[1] = 5;
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash)),
-             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 4, this "
-                                "build reads up to version 3)"));
+             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 5, this "
+                                "build reads up to version 4)"));
 }
 
 namespace {
