@@ -24,6 +24,7 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"course-rough.toml", "44006cbc9e635996"},       {"course-body-edit.toml", "7f66a11bb2303788"},
       {"smoke-body-edit.toml", "3355771e653a03d9"},
       {"smoke-rl-only.toml", "9c984b3d0e282ecd"},     {"smoke.toml", "a65b5201d53ec5fb"},
+      {"course-controllers.toml", "b6516fd0e383da50"}, {"smoke-controllers.toml", "f84c7870a7adfdfd"},
       {"thesis-erl.toml", "ab2fbcc553a25f9c"},        {"thesis-rl-only.toml", "05e161a2a14b070e"},
       // Gymnasium's robots (morphologies/), course-sized and smoke-sized, standing-height reward.
       {"hopper.toml", "723f3b84a2d540a6"},            {"hopper-rl-only.toml", "6c984d29cf65058c"},
