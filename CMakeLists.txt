@@ -44,9 +44,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 # Cairo (libcairo2-dev; tools/install-deps): the PNG and PDF figures of erl2d report and the frames
 # of erl2d replay's videos (src/raster, the only user). Drawing only: on no simulated or trained path.
-pkg_check_modules(CAIRO IMPORTED_TARGET cairo cairo-pdf)
-if(NOT CAIRO_FOUND)
-  message(FATAL_ERROR "erl2d: Cairo not found: run tools/install-deps (libcairo2-dev)")
+# -DERL2D_CAIRO=OFF builds without it (the aarch64 cross build: libcairo2-dev:arm64 would pull a
+# hundred arm64 packages, and upgrade host ones to match); PNG, PDF and video are then an error.
+option(ERL2D_CAIRO "Build the PNG, PDF and video output with Cairo (libcairo2-dev)" ON)
+if(ERL2D_CAIRO)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo cairo-pdf)
+  if(NOT CAIRO_FOUND)
+    message(FATAL_ERROR "erl2d: Cairo not found: run tools/install-deps (libcairo2-dev), or configure with "
+                        "-DERL2D_CAIRO=OFF for an erl2d without PNG, PDF and video output")
+  endif()
 endif()
 # OpenMPI (libopenmpi-dev, openmpi-bin; tools/install-deps): `erl2d run/resume --mpi` evaluates on
 # the ranks of an MPI job (src/mpi). Built by default; -DERL2D_MPI=OFF builds an erl2d whose
