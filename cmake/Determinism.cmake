@@ -43,8 +43,15 @@ foreach(_flag ${_erl2d_flag_list})
   endif()
 endforeach()
 
-if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  message(WARNING "erl2d's cross-machine determinism is defined and tested for x86-64 only.")
+# The two architectures erl2d gives the same bits on (docs/building.md): x86-64 (the goldens' own)
+# and aarch64 (cmake/aarch64-linux-gnu.cmake; NEON kernels with SSE2's arithmetic, Eigen kept scalar).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(ERL2D_ARCH x86_64)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(ERL2D_ARCH aarch64)
+else()
+  message(FATAL_ERROR "erl2d: CMAKE_SYSTEM_PROCESSOR is '${CMAKE_SYSTEM_PROCESSOR}'; erl2d's bit-identical results are "
+                      "defined for x86-64 and aarch64 only (nn's kernels have bodies for those two).")
 endif()
 
 # The flags a registered kernel file gets, per path. GCC's -mavx512f does not imply FMA and
@@ -155,4 +162,12 @@ function(erl2d_deterministic target)
   # Eigen: no multithreading inside products, no CPU-dependent blocking (cache sizes are fixed in
   # code before the first product), no vectorisation wider than SSE2 (implied by baseline ISA).
   target_compile_definitions(${target} PRIVATE EIGEN_DONT_PARALLELIZE)
+  # aarch64: Eigen's NEON code fuses (pmadd is vfmaq, its GEMM kernel vfmaq_laneq, whatever
+  # -ffp-contract says) and blocks its GEMM for 32 registers (mr = 12, not SSE2's 8), so it would
+  # give other bits than the x86-64 build. Scalar Eigen is only ever used where its result does
+  # not depend on packets (copies, elementwise maps); every sum erl2d needs is erl2d's own code
+  # in the SSE2 build's order (docs/simd.md).
+  if(ERL2D_ARCH STREQUAL "aarch64")
+    target_compile_definitions(${target} PRIVATE EIGEN_DONT_VECTORIZE)
+  endif()
 endfunction()

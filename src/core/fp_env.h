@@ -7,9 +7,16 @@
 
 namespace erl2d {
 
+// On aarch64 the register is FPCR, whose default (round to nearest, no flush-to-zero, no default
+// NaN, no traps) is 0; the names stay those of x86-64.
+#if defined(__aarch64__)
+inline constexpr std::uint32_t kDefaultMxcsr = 0;
+#else
 inline constexpr std::uint32_t kDefaultMxcsr = 0x1F80;
+#endif
 
-// MXCSR without the sticky exception flags (bits 0-5), which computations set and do not matter.
+// MXCSR without the sticky exception flags (bits 0-5), which computations set and do not matter
+// (aarch64: FPCR, which holds no flags).
 std::uint32_t mxcsr_control();
 
 // Throws RuntimeError naming the unexpected bits when MXCSR's control bits are not the default.
