@@ -1,15 +1,23 @@
 # nn: MLP, Gaussian policy, Adam, gradient clipping, parameter visiting/hashing.
 # Depends on core only. Float for training, double instantiations for finite-difference checks.
+# The vector bodies of the float kernels: on x86-64 one file per width, chosen at run time
+# (nn/isa.h); on aarch64 one NEON body with the SSE2 body's arithmetic (docs/simd.md).
+if(ERL2D_ARCH STREQUAL "aarch64")
+  set(_erl2d_nn_kernels simd/kernels_neon.cpp)
+else()
+  set(_erl2d_nn_kernels simd/kernels_sse2.cpp simd/kernels_avx2.cpp simd/kernels_avx512.cpp)
+endif()
 add_library(erl2d_nn STATIC
-  eigen_setup.cpp batched_tanh.cpp affine_kernel.cpp orthogonal_init.cpp mlp.cpp
+  eigen_setup.cpp batched_tanh.cpp affine_kernel.cpp gemv_order.cpp orthogonal_init.cpp mlp.cpp
   diag_gaussian.cpp gaussian_policy.cpp adam.cpp grad_clip.cpp isa.cpp
-  simd/kernels_sse2.cpp simd/kernels_avx2.cpp simd/kernels_avx512.cpp)
+  ${_erl2d_nn_kernels})
 target_link_libraries(erl2d_nn PUBLIC erl2d_core Eigen3::Eigen PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_nn)
-# The vector bodies of the float kernels, one file per width, chosen at run time (nn/isa.h). The
-# only files of erl2d compiled beyond baseline x86-64; cmake/Determinism.cmake states the rule.
-erl2d_isa_kernel(erl2d_nn simd/kernels_avx2.cpp avx2)
-erl2d_isa_kernel(erl2d_nn simd/kernels_avx512.cpp avx512)
+# The only files of erl2d compiled beyond baseline x86-64; cmake/Determinism.cmake states the rule.
+if(ERL2D_ARCH STREQUAL "x86_64")
+  erl2d_isa_kernel(erl2d_nn simd/kernels_avx2.cpp avx2)
+  erl2d_isa_kernel(erl2d_nn simd/kernels_avx512.cpp avx512)
+endif()
 
 # Microbenchmark (not a test): update samples/s and inference steps/s.
 add_executable(erl2d_nn_bench nn_bench.cpp)

@@ -1,7 +1,10 @@
 #include "nn/isa.h"
 
-#include <cpuid.h>
 #include <fmt/format.h>
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
 
 #include <atomic>
 #include <cstdint>
@@ -13,13 +16,18 @@
 
 namespace erl2d::nn {
 namespace simd {
+#if defined(__x86_64__)
 extern const KernelTable kKernels_sse2;
 extern const KernelTable kKernels_avx2;
 extern const KernelTable kKernels_avx512;
+#else
+extern const KernelTable kKernels_neon;
+#endif
 }  // namespace simd
 
 namespace {
 
+#if defined(__x86_64__)
 // XCR0, the state components the OS saves on a context switch (XGETBV with ECX = 0). Written as
 // its opcode's mnemonic in asm so that this file needs no -mxsave.
 std::uint64_t xcr0() {
@@ -52,6 +60,13 @@ const CpuFeatures& features() {
   static const CpuFeatures f = detect();
   return f;
 }
+#endif
+
+#if defined(__x86_64__)
+constexpr const char* kIsaChoices = "sse2, avx2 or avx512";
+#else
+constexpr const char* kIsaChoices = "neon (this aarch64 build has no other path)";
+#endif
 
 std::atomic<const simd::KernelTable*> g_active{nullptr};
 std::once_flag g_chosen;
@@ -61,7 +76,7 @@ const simd::KernelTable& choose() {
     Isa isa = widest_supported_isa();
     if (const char* env = std::getenv("ERL2D_ISA"); env != nullptr && *env != '\0') {
       const std::optional<Isa> asked = parse_isa(env);
-      if (!asked) throw InputError(fmt::format("ERL2D_ISA={}: not a vector path; use sse2, avx2 or avx512", env));
+      if (!asked) throw InputError(fmt::format("ERL2D_ISA={}: not a vector path; use {}", env, kIsaChoices));
       if (!isa_supported(*asked))
         throw InputError(fmt::format("ERL2D_ISA={}: this CPU or OS cannot run the {} path (the widest it supports is {})",
                                      env, env, isa_name(widest_supported_isa())));
@@ -80,6 +95,7 @@ const char* isa_name(Isa isa) {
     case Isa::kSse2: return "sse2";
     case Isa::kAvx2: return "avx2";
     case Isa::kAvx512: return "avx512";
+    case Isa::kNeon: return "neon";
   }
   return "?";
 }
@@ -90,11 +106,13 @@ std::optional<Isa> parse_isa(std::string_view name) {
   return std::nullopt;
 }
 
+#if defined(__x86_64__)
 bool isa_supported(Isa isa) {
   switch (isa) {
     case Isa::kSse2: return true;
     case Isa::kAvx2: return features().avx2;
     case Isa::kAvx512: return features().avx512f;
+    case Isa::kNeon: return false;
   }
   return false;
 }
@@ -102,6 +120,11 @@ bool isa_supported(Isa isa) {
 Isa widest_supported_isa() {
   return isa_supported(Isa::kAvx512) ? Isa::kAvx512 : isa_supported(Isa::kAvx2) ? Isa::kAvx2 : Isa::kSse2;
 }
+#else
+// Advanced SIMD (NEON) is part of every ARMv8-A CPU.
+bool isa_supported(Isa isa) { return isa == Isa::kNeon; }
+Isa widest_supported_isa() { return Isa::kNeon; }
+#endif
 
 Isa active_isa() { return simd::kernels().isa; }
 
@@ -115,12 +138,17 @@ void set_active_isa(Isa isa) {
 namespace simd {
 
 const KernelTable* kernel_table(Isa isa) {
+#if defined(__x86_64__)
   switch (isa) {
     case Isa::kSse2: return &kKernels_sse2;
     case Isa::kAvx2: return &kKernels_avx2;
     case Isa::kAvx512: return &kKernels_avx512;
+    case Isa::kNeon: return nullptr;
   }
   return nullptr;
+#else
+  return isa == Isa::kNeon ? &kKernels_neon : nullptr;
+#endif
 }
 
 const KernelTable& kernels() {

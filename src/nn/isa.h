@@ -16,14 +16,20 @@
 
 namespace erl2d::nn {
 
-enum class Isa { kSse2 = 0, kAvx2 = 1, kAvx512 = 2 };
+// kNeon is aarch64's one path: the SSE2 body's arithmetic in NEON registers (simd/vec.h).
+enum class Isa { kSse2 = 0, kAvx2 = 1, kAvx512 = 2, kNeon = 3 };
+#if defined(__aarch64__)
+inline constexpr Isa kAllIsas[] = {Isa::kNeon};  // the paths this build has a body for
+#else
 inline constexpr Isa kAllIsas[] = {Isa::kSse2, Isa::kAvx2, Isa::kAvx512};
+#endif
 
-const char* isa_name(Isa isa);                        // "sse2", "avx2", "avx512"
+const char* isa_name(Isa isa);                        // "sse2", "avx2", "avx512", "neon"
 std::optional<Isa> parse_isa(std::string_view name);  // inverse of isa_name; nullopt if unknown
 
 // Whether this CPU and OS can run the path: AVX2 needs CPUID AVX+AVX2, OSXSAVE and XMM/YMM state
-// enabled; AVX-512F also the opmask and upper-ZMM state. SSE2 is always true on x86-64.
+// enabled; AVX-512F also the opmask and upper-ZMM state. SSE2 is always true on x86-64, NEON on
+// aarch64; no path of the other architecture is ever supported.
 bool isa_supported(Isa isa);
 Isa widest_supported_isa();
 
