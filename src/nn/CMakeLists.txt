@@ -13,6 +13,15 @@ add_library(erl2d_nn STATIC
   ${_erl2d_nn_kernels})
 target_link_libraries(erl2d_nn PUBLIC erl2d_core Eigen3::Eigen PRIVATE PkgConfig::SLEEF)
 erl2d_deterministic(erl2d_nn)
+# aarch64: orthogonal_init.cpp's QR runs Eigen over Sse2Double (sse2_double.h), whose 2-lane
+# packets need Eigen's vectorisation on (EIGEN_VECTORIZE; Determinism.cmake's EIGEN_DONT_VECTORIZE
+# still keeps Eigen's NEON headers out, so no float or double is vectorised) with SSE2's 16-byte
+# alignment and 16 registers (GEMM register blocking mr = nr = 4, as on x86-64). That file
+# instantiates Eigen for Sse2Double only, so no template is compiled two ways.
+if(ERL2D_ARCH STREQUAL "aarch64")
+  set_property(SOURCE orthogonal_init.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               EIGEN_VECTORIZE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS=16)
+endif()
 # The only files of erl2d compiled beyond baseline x86-64; cmake/Determinism.cmake states the rule.
 if(ERL2D_ARCH STREQUAL "x86_64")
   erl2d_isa_kernel(erl2d_nn simd/kernels_avx2.cpp avx2)

@@ -8,6 +8,7 @@
 #include "nn/affine_kernel.h"
 #include "nn/batched_tanh.h"
 #include "nn/eigen_setup.h"
+#include "nn/gemv_order.h"
 #include "nn/orthogonal_init.h"
 #include "nn/simd/kernel_table.h"
 
@@ -124,13 +125,18 @@ void Mlp<T>::backward(const MlpParams<T>& p, const Eigen::Ref<const MatrixT<T>>&
     // The products are Eigen's GEMMs: their summation order is a function of the shapes alone
     // once init_eigen() fixed the blocking, and all operands are owning, aligned storage. For
     // float, the dispatched kernel reproduces that order per coefficient at any vector width
-    // (simd/kernel_table.h) wherever Eigen itself would use its GEMM; elsewhere Eigen runs.
+    // (simd/kernel_table.h) wherever Eigen itself would use its GEMM, and gemv_order.h where Eigen
+    // takes its GEMV (a head of width 1, a 1-sample minibatch); elsewhere (tiny layers whose
+    // sizes sum below 20, depth above 512) Eigen runs, and only the x86-64 build has its bits.
     // Weight gradient, d * a^T (out x in, depth batch): row i of d, column j of a^T.
     if constexpr (std::is_same_v<T, float>) {
       if (simd::eigen_gemm_path(out, in, batch)) {
         g.layers[l].weight.resize(out, in);
         simd::kernels().product(simd::ProductArgs{d.data(), out, out, in, batch, a.data(), 1, in,
                                                   g.layers[l].weight.data(), out});
+      } else if (gemv_row_path(out, in, batch)) {  // a head of width 1: Eigen's GEMV, its order
+        g.layers[l].weight.resize(out, in);
+        gemv_row_of_outer(a.data(), in, in, batch, d.data(), g.layers[l].weight.data());
       } else {
         g.layers[l].weight.noalias() = d * a.transpose();
       }
@@ -157,6 +163,10 @@ void Mlp<T>::backward(const MlpParams<T>& p, const Eigen::Ref<const MatrixT<T>>&
           args.lddtanh = in;
         }
         simd::kernels().product(args);
+        done = true;
+      } else if (gemv_column_path(in, batch, out)) {  // a 1-sample minibatch: Eigen's GEMV, its order
+        gemv_transposed(W.data(), out, in, out, d.data(), prev.data());
+        if (l > 0) prev.array() *= (T(1) - a.array().square());
         done = true;
       }
     }
