@@ -73,6 +73,15 @@ else()
 endif()
 set_tests_properties(box2d_from_source_gives_debians_bits PROPERTIES LABELS box2d SKIP_RETURN_CODE 3)
 
+# The aarch64 cross build (cmake/aarch64-linux-gnu.cmake) under qemu-aarch64 against golden/: the
+# layer goldens and both smoke configs with 1 and 2 threads (tools/cross-check --arch aarch64; a few
+# minutes of emulation, so not in tools/run-tests' default run: ctest -L aarch64). Skipped, with
+# the reason, without qemu-aarch64 or without that build (ERL2D_ARM64_BUILD, default build-arm64/).
+set(ERL2D_ARM64_BUILD "${PROJECT_SOURCE_DIR}/build-arm64" CACHE PATH "The aarch64 cross build the aarch64 test runs")
+add_test(NAME aarch64_under_qemu_gives_the_goldens
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/aarch64/qemu_goldens.sh ${PROJECT_SOURCE_DIR} ${ERL2D_ARM64_BUILD})
+set_tests_properties(aarch64_under_qemu_gives_the_goldens PROPERTIES LABELS aarch64 SKIP_RETURN_CODE 3 TIMEOUT 3600)
+
 # The course kit's instructor side (tests/course/: the stub graded below full marks, the
 # wrong versions losing points, the solution's own tests). A student's kit
 # (tools/make-student-kit) has no tests/course/, and builds and tests without it.
