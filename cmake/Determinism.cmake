@@ -4,7 +4,8 @@
 # into an FMA when the ISA allows it. Either changes result bits between machines, and a chaotic
 # simulation amplifies one changed bit into a different trajectory. So erl2d compiles for
 # baseline x86-64 (SSE2), with contraction off and IEEE semantics, and refuses to configure when
-# the flags ask for anything else.
+# the flags ask for anything else. The aarch64 cross build (cmake/aarch64-linux-gnu.cmake) gets
+# the same flags and gives the same bits (docs/building.md).
 #
 # The one exception, and its rule: nn's kernel files (src/nn/simd/kernels_avx2.cpp and
 # kernels_avx512.cpp) are compiled with -mavx2 / -mavx512f, registered by erl2d_isa_kernel()
