@@ -7,10 +7,11 @@
 //   - tests/data/bodies/parts.xml (boxes, spheres and capsules), as it is and as erl2d rewrites it;
 //   - every body of 1,000 seeded random mutation sequences of each operator that changes shapes
 //     (experiment.mutation's default, add-remove-segment, applied kSteps times to the baseline;
-//     and reshape, grow-limb and body-edit with every part shape on, [mutation]
-//     part_*_weight = 1 and reshape_box_weight = 1, starting from the baseline in even sequences
-//     and from tests/data/bodies/parts.xml, a body of boxes, spheres and capsules, in odd ones),
-//     as erl2d saves them.
+//     kRobotSequences more from each Gymnasium robot; and reshape, grow-limb and body-edit with
+//     every part shape on, [mutation] part_*_weight = 1 and reshape_box_weight = 1, sequence k
+//     starting from the k mod 5-th of the baseline, tests/data/bodies/parts.xml (boxes, spheres
+//     and capsules), the Hopper, the Walker2d and the HalfCheetah: 1,000 sequences per robot in
+//     all), as erl2d saves them.
 // Agreement: MuJoCo's body count, its joints (3 root joints + erl2d's hinges, each hinge by name),
 // its actuators (joint, gear, ctrlrange, ctrllimited) and every body's mass (relative 1e-9 of
 // morph::solid_body_masses, the 3D masses of the file's solids); for the baseline, the Gymnasium
@@ -49,6 +50,7 @@ using namespace erl2d;
 namespace {
 
 constexpr int kSequences = 1000;    // seeded mutation sequences
+constexpr int kRobotSequences = 400;  // add-remove-segment sequences from each Gymnasium robot
 constexpr int kSteps = 5;           // mutations per sequence (every intermediate body is checked)
 constexpr int kSimSteps = 200;      // MuJoCo steps per body
 constexpr double kMassRel = 1e-9;   // relative mass agreement with MuJoCo
@@ -259,18 +261,41 @@ int main(int argc, char** argv) {
     const std::string parts_file = (source / "tests" / "data" / "bodies" / "parts.xml").string();
     check_as_read_and_written("parts", parts_file, scratch, erl2d, t);
     const morph::Morphology parts = morph::without_locations(morph::read_morphology(parts_file));
+    // Gymnasium's robots as starting bodies (morphologies/): the shape operators start from each
+    // in turn, and the thesis operator (their configs' mutation) gets sequences of its own on them.
+    std::vector<morph::Morphology> robots;
+    for (const char* robot : {"hopper.xml", "walker2d.xml", "half_cheetah.xml"})
+      robots.push_back(morph::without_locations(morph::read_morphology((bodies / robot).string())));
+    // The starting body of sequence `seq` of a shape operator: the baseline, parts.xml, then each robot.
+    const auto shape_start = [&](int seq) -> const morph::Morphology& {
+      const int k = seq % static_cast<int>(2 + robots.size());
+      return k == 0 ? base : k == 1 ? parts : robots[static_cast<std::size_t>(k - 2)];
+    };
     evo::MutationParams every_shape;  // every part shape a mutation can make
     every_shape.part_box_weight = 1;
     every_shape.part_sphere_weight = 1;
     every_shape.reshape_box_weight = 1;
     const std::string file = (scratch / "mutant.xml").string();
     int mutants = 0;
-    for (const char* name : {"add-remove-segment", "reshape", "grow-limb", "body-edit"}) {
+    // The thesis operator's sequences from the baseline as they always were, then the same
+    // operator from each robot (kRobotSequences each), then the shape operators.
+    struct Run {
+      const char* mutation;                  // operator name
+      const morph::Morphology* start;        // every sequence's first body; null: shape_start(seq)
+      int sequences;                         // how many
+      std::string label;                     // how its bodies are named in messages
+    };
+    std::vector<Run> runs = {{"add-remove-segment", &base, kSequences, ""}};
+    for (std::size_t r = 0; r < robots.size(); ++r)
+      runs.push_back({"add-remove-segment", &robots[r], kRobotSequences, "add-remove-segment from " + robots[r].model});
+    for (const char* name : {"reshape", "grow-limb", "body-edit"}) runs.push_back({name, nullptr, kSequences, name});
+    for (const Run& run : runs) {
+      const char* name = run.mutation;
       const auto mutation = evo::make_mutation(name, every_shape);
-      const bool thesis = std::string(name) == "add-remove-segment";  // its sequences as they always were
+      const bool thesis = run.label.empty();  // the baseline's thesis sequences: labels as they always were
       int changed = 0, boxes = 0, spheres = 0;
-      for (int seq = 0; seq < kSequences; ++seq) {
-        morph::Morphology body = thesis || seq % 2 == 0 ? base : parts;
+      for (int seq = 0; seq < run.sequences; ++seq) {
+        morph::Morphology body = run.start ? *run.start : shape_start(seq);
         for (int step = 0; step < kSteps; ++step) {
           Stream rng = Stream(static_cast<std::uint64_t>(seq), Purpose::kMutation, {static_cast<std::uint64_t>(step)});
           const evo::MutationResult r = mutation->mutate(body, rng, morph::MorphLimits{});
@@ -281,13 +306,13 @@ int main(int argc, char** argv) {
           if (text.find("type=\"sphere\"") != std::string::npos) ++spheres;
           write_text(file, text);
           const std::string label = thesis ? fmt::format("sequence {} step {}", seq, step)
-                                           : fmt::format("{} sequence {} step {}", name, seq, step);
+                                           : fmt::format("{} sequence {} step {}", run.label, seq, step);
           check_file(label, file, morph::read_morphology(file), true, mutants % kCliEvery == 0, erl2d, t);
           ++mutants;
         }
       }
       fmt::print("{}: {} sequences x {} mutations ({} changed the body; {} bodies with a box, {} with a sphere)\n",
-                 name, kSequences, kSteps, changed, boxes, spheres);
+                 thesis ? std::string(name) : run.label, run.sequences, kSteps, changed, boxes, spheres);
     }
     fmt::print("{} mutants in all\n", mutants);
   } catch (const std::exception& e) {
