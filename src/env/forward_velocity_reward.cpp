@@ -1,5 +1,7 @@
 #include "env/forward_velocity_reward.h"
 
+#include "env/squared_torque.h"
+
 namespace erl2d::env {
 namespace {
 
@@ -10,12 +12,7 @@ class ForwardVelocity final : public Reward {
   // The arithmetic (order, float) is the one WalkerEnv::Step had before rewards were plug-ins:
   // changing it moves every result.
   float reward(const sim::World& world, const EnvParams& p) const override {
-    const int motors = static_cast<int>(world.model().motors.size());
-    float torque2 = 0.0f;
-    for (int m = 0; m < motors; ++m) {
-      const float u = world.motor_torque(m);
-      torque2 += u * u;
-    }
+    const float torque2 = squared_torque(world);
     return p.velocity_weight * world.root_vx() - p.torque_cost * torque2 + p.height_weight * world.root_height();
   }
 };

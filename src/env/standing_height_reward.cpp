@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "env/squared_torque.h"
+
 namespace erl2d::env {
 namespace {
 
@@ -11,12 +13,7 @@ class StandingHeight final : public Reward {
 
   // forward-velocity's arithmetic (order, float), with p_z divided by h_stand.
   float reward(const sim::World& world, const EnvParams& p) const override {
-    const int motors = static_cast<int>(world.model().motors.size());
-    float torque2 = 0.0f;
-    for (int m = 0; m < motors; ++m) {
-      const float u = world.motor_torque(m);
-      torque2 += u * u;
-    }
+    const float torque2 = squared_torque(world);
     const float h_stand = std::max(world.model().stand_height, kMinStandHeight);
     return p.velocity_weight * world.root_vx() - p.torque_cost * torque2 +
            p.height_weight * (world.root_height() / h_stand);

@@ -13,6 +13,7 @@
 #include "evo/body_names.h"
 #include "evo/body_sites.h"
 #include "evo/finish_mutant.h"
+#include "evo/plane_vector.h"
 #include "evo/segment_geometry.h"
 #include "evo/weighted_pick.h"
 
@@ -25,10 +26,10 @@ using morph::GeomType;
 using morph::Morphology;
 using morph::Vec2;
 
-Vec2 sub(Vec2 p, Vec2 q) { return {p.x - q.x, p.z - q.z}; }
-Vec2 add(Vec2 p, Vec2 q) { return {p.x + q.x, p.z + q.z}; }
-Vec2 scale(Vec2 p, double s) { return {p.x * s, p.z * s}; }
-double dot(Vec2 p, Vec2 q) { return p.x * q.x + p.z * q.z; }
+using plane::add;
+using plane::dot;
+using plane::scale;
+using plane::sub;
 
 constexpr int kSiteSteps = 4;          // t is drawn from {0, 1/4, 1/2, 3/4, 1}
 constexpr int kLowerAngle = -90;       // the second segment hangs straight down, as the baseline's shins

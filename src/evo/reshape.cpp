@@ -11,6 +11,7 @@
 #include "evo/body_sites.h"
 #include "evo/finish_mutant.h"
 #include "evo/geom_overlaps.h"
+#include "evo/plane_vector.h"
 #include "evo/segment_geometry.h"
 #include "evo/weighted_pick.h"
 
@@ -23,10 +24,10 @@ using morph::GeomType;
 using morph::Morphology;
 using morph::Vec2;
 
-Vec2 sub(Vec2 p, Vec2 q) { return {p.x - q.x, p.z - q.z}; }
-Vec2 add(Vec2 p, Vec2 q) { return {p.x + q.x, p.z + q.z}; }
-Vec2 scale(Vec2 p, double s) { return {p.x * s, p.z * s}; }
-double dot(Vec2 p, Vec2 q) { return p.x * q.x + p.z * q.z; }
+using plane::add;
+using plane::dot;
+using plane::scale;
+using plane::sub;
 
 // A shape's axis in its body's frame: its proximal end p stays where it is when the shape is
 // stretched, its distal end d moves, and children move with it.

@@ -5,6 +5,7 @@
 
 #include "core/det_math.h"
 #include "evo/body_sites.h"
+#include "evo/plane_vector.h"
 
 namespace erl2d::evo {
 
@@ -12,10 +13,10 @@ namespace {
 
 using morph::Vec2;
 
-Vec2 sub(Vec2 p, Vec2 q) { return {p.x - q.x, p.z - q.z}; }
-Vec2 add(Vec2 p, Vec2 q) { return {p.x + q.x, p.z + q.z}; }
-Vec2 scale(Vec2 p, double s) { return {p.x * s, p.z * s}; }
-double dot(Vec2 p, Vec2 q) { return p.x * q.x + p.z * q.z; }
+using plane::add;
+using plane::dot;
+using plane::scale;
+using plane::sub;
 // z component of (a - o) x (b - o): which side of line o-a the point b lies on.
 double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.z - o.z) - (a.z - o.z) * (b.x - o.x); }
 
