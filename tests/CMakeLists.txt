@@ -130,6 +130,12 @@ set_tests_properties(build_refuses_an_include_of_an_unlinked_module PROPERTIES L
 # trial list the page names (tools/results-page --check); its figures are the report's too.
 add_test(NAME results_page_matches_report
          COMMAND ${PROJECT_SOURCE_DIR}/tools/results-page --check --erl2d $<TARGET_FILE:erl2d>)
+# The published course-size reports (docs/results/robots/, docs/results/future-work/) equal
+# `erl2d report` of their runs' goldens (golden/robots/, golden/future-work/).
+add_test(NAME published_reports_match_their_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/published_reports_match.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:erl2d> ${CMAKE_CURRENT_BINARY_DIR}/published_reports)
+set_tests_properties(published_reports_match_their_runs PROPERTIES LABELS report)
 
 # The Slurm templates (tools/slurm/) against a real Slurm: tools/slurm/local-slurm-test starts
 # munged, slurmctld and slurmd (Debian's slurm-wlm) on localhost in a temporary folder with free

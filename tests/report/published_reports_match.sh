@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# ctest: the published reports of docs/results/robots/ and docs/results/future-work/ are exactly
+# what `erl2d report` makes from the published runs of golden/robots/ and golden/future-work/
+# (reading the goldens only: a few seconds). A report that no longer matches its runs fails here.
+# Usage: published_reports_match.sh SOURCE_DIR ERL2D WORK_DIR
+set -uo pipefail
+src=$1 erl2d=$2 work=$3
+cd "$src" || exit 1
+rm -rf "$work" && mkdir -p "$work"
+failed=0
+check() {  # check REPORT_DIR GOLDEN...
+  local dir=$1; shift
+  local out="$work/$(basename "$dir")"
+  if ! "$erl2d" report "$@" -o "$out" >"$out.log" 2>&1; then
+    echo "FAIL: erl2d report $* exited non-zero: $(tail -n 2 "$out.log")"; failed=1; return
+  fi
+  for f in "$dir"/*; do
+    if ! cmp -s "$f" "$out/$(basename "$f")"; then
+      echo "FAIL: $f differs from erl2d report $*"; failed=1
+    fi
+  done
+  echo "ok: $dir ($(ls "$dir" | wc -l) files) = erl2d report $*"
+}
+check docs/results/robots/hopper golden/robots/hopper.csv golden/robots/hopper-rl-only.csv
+check docs/results/robots/walker2d golden/robots/walker2d.csv golden/robots/walker2d-rl-only.csv
+check docs/results/future-work/course-body-edit golden/future-work/course-body-edit.csv
+exit $failed
