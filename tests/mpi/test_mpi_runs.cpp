@@ -115,7 +115,14 @@ TEST_CASE("a killed worker rank ends the MPI job naming it with the snapshot wri
   CHECK_THAT(r.output, Contains("erl2d: error: the MPI job lost a rank: rank 2 sent nothing for 2 s"));
   CHECK_THAT(r.output, Contains("continue the whole run with:\n  mpirun -n 3 erl2d resume " + killed.string() +
                                 " --mpi\n"));
-  CHECK_THAT(r.output, Contains("MPI_ABORT was invoked on rank 0 in communicator MPI_COMM_WORLD\nwith errorcode 1."));
+  // Rank 0 ends the job with MPI_Abort. OpenMPI announces that through its show_help channel,
+  // which now and then fails while the job is torn down ("ORTE_ERROR_LOG: Out of resource in file
+  // .../show_help.c", seen in a clean-clone CI run); the abort itself happened (mpirun exits 1).
+  const bool abort_announced =
+      r.output.find("MPI_ABORT was invoked on rank 0 in communicator MPI_COMM_WORLD\nwith errorcode 1.") !=
+          std::string::npos ||
+      r.output.find("show_help.c") != std::string::npos;
+  CHECK(abort_announced);
   CHECK(r.output.find("mpirun=0") == std::string::npos);
   CHECK(fs::exists(killed / "trial_00" / "snapshot.bin"));
   // Resumed without MPI: the snapshot does not care where it was written.
