@@ -114,7 +114,8 @@ else()
   add_test(NAME mujoco_loads_every_body_erl2d_writes
            COMMAND sh -c "echo 'note: MuJoCo not found (Debian: apt-get install libmujoco-dev): skipped'; exit 3")
 endif()
-set_tests_properties(mujoco_loads_every_body_erl2d_writes PROPERTIES LABELS mujoco SKIP_RETURN_CODE 3)
+# COST: ctest starts it first (about 70 s, the longest test), beside the rest, instead of last.
+set_tests_properties(mujoco_loads_every_body_erl2d_writes PROPERTIES LABELS mujoco SKIP_RETURN_CODE 3 COST 1000)
 
 # Layering (docs/architecture.md's table) checked on every #include of src/, and shown to fail
 # when an upward include, an include of an unlinked module or a library outside its module is added.
