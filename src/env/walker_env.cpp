@@ -10,6 +10,7 @@ namespace erl2d::env {
 namespace {
 
 constexpr int kTorsoObs = 6;  // height, sin angle, cos angle, vx, vz, omega
+constexpr float kUprightTilt = 0.785398163f;  // pi / 4: the upright rule without a healthy angle range
 
 // Clips to [-1, 1]; NaN becomes 0, so a broken policy cannot poison the physics.
 float clip_action(float a) {
@@ -40,6 +41,7 @@ std::span<const float> WalkerEnv::Reset(Stream& rng) {
     world_->set_link_angular_velocity(l, static_cast<float>(rng.uniform(-n, n)));
   std::fill(prev_action_.begin(), prev_action_.end(), 0.0f);
   steps_ = 0;
+  start_angle_ = world_->link_state(0).angle;
   observe();
   return obs_;
 }
@@ -56,8 +58,37 @@ StepResult WalkerEnv::Step(std::span<const float> action) {
   StepResult r;
   r.reward = reward_->reward(*world_, params_);
   r.truncated = steps_ >= params_.episode_steps;
+  if (params_.has_health_rule()) {
+    r.healthy = healthy();
+    r.terminated = params_.terminate_when_unhealthy && !r.healthy;
+  }
+  // Only when set: the thesis' reward keeps its bits (x + 0 is not always x: -0 + 0 is +0).
+  if (params_.healthy_reward != 0.0f && r.healthy) r.reward += params_.healthy_reward;
   observe();
   return r;
+}
+
+float WalkerEnv::torso_tilt() const { return world_->link_state(0).angle - start_angle_; }
+
+bool WalkerEnv::upright() const {
+  const float tilt = torso_tilt();
+  if (!params_.healthy_angle_range.unbounded()) return params_.healthy_angle_range.contains(tilt);
+  return tilt >= -kUprightTilt && tilt <= kUprightTilt;
+}
+
+bool WalkerEnv::healthy() const {
+  const sim::LinkState torso = world_->link_state(0);
+  if (!params_.healthy_z_range.contains(world_->root_height())) return false;
+  const float tilt = torso.angle - start_angle_;
+  if (!params_.healthy_angle_range.contains(tilt)) return false;
+  const ValueRange& s = params_.healthy_state_range;
+  if (s.unbounded()) return true;
+  // Gymnasium's state_vector() without the root's x and z: the tilt, the joint angles, then the
+  // velocities (torso vx, vz, omega and the joint speeds).
+  if (!s.contains(tilt) || !s.contains(torso.vx) || !s.contains(torso.vy) || !s.contains(torso.omega)) return false;
+  for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j)
+    if (!s.contains(world_->joint_angle(j)) || !s.contains(world_->joint_speed(j))) return false;
+  return true;
 }
 
 void WalkerEnv::observe() {

@@ -6,7 +6,11 @@
 //                     and, with env.observe_torso, [height, sin angle, cos angle, vx, vz, omega]
 //   action      a_i in [-1, 1] per motor (clipped), target speed a_i * sim.max_motor_speed
 //   reward      r_t = v_x - torque_cost * |u_t|^2 + p_z   (weights configurable; env.reward picks another)
-//   episode     env.episode_steps steps, never terminated early (time-limit truncation)
+//   episode     env.episode_steps steps (time-limit truncation); with env.terminate_when_unhealthy,
+//               it ends early (terminated) on the first step after which the torso is unhealthy
+//   healthy     every bounded env.healthy_*_range holds after the step (Gymnasium's rule): torso
+//               height above the ground, tilt from the start pose, every state coordinate;
+//               env.healthy_reward is added to r_t on each healthy step
 //   fitness     torso x at the end of the episode
 #include <memory>
 #include <span>
@@ -21,8 +25,10 @@
 namespace erl2d::env {
 
 struct StepResult {
-  float reward = 0;        // r_t
-  bool truncated = false;  // true on the last step of the episode
+  float reward = 0;         // r_t
+  bool truncated = false;   // true on the step that reaches env.episode_steps (the time limit)
+  bool terminated = false;  // true when the health rule ends the episode here (env.terminate_when_unhealthy)
+  bool healthy = true;      // the torso is healthy after this step (always, without a health rule)
 };
 
 class WalkerEnv {
@@ -40,12 +46,19 @@ class WalkerEnv {
   std::span<const float> observation() const { return obs_; }
   int steps() const { return steps_; }
   float fitness() const { return world_->root_x(); }   // torso x, m
+  // Torso angle minus its angle at the reset (the start pose), rad, counter-clockwise; not wrapped.
+  float torso_tilt() const;
+  // Whether the torso is upright now: its tilt inside env.healthy_angle_range when that is
+  // bounded, else within 45 degrees of the start pose (the gait measures' rule).
+  bool upright() const;
   const sim::World& world() const { return *world_; }
   sim::World& world() { return *world_; }
   const sim::Model& model() const { return model_; }
+  const EnvParams& params() const { return params_; }
 
  private:
   void observe();
+  bool healthy() const;  // the health rule after the last step
   const sim::Model& model_;
   EnvParams params_;
   std::unique_ptr<const Reward> reward_;  // made from params_.reward
@@ -54,6 +67,7 @@ class WalkerEnv {
   std::vector<float> obs_;
   std::vector<float> prev_action_;
   int steps_ = 0;
+  float start_angle_ = 0;  // the torso's angle at the reset
 };
 
 }  // namespace erl2d::env

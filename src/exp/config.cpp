@@ -124,6 +124,21 @@ class Section {
       out = std::move(v);
     }
   }
+  // [lo, hi]: two numbers (inf and -inf allowed), lo <= hi.
+  void read(const char* key, ValueRange& out) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    const auto number = [](const toml::node& e) { return e.value<double>(); };
+    if (!a || a->size() != 2 || !number((*a)[0]) || !number((*a)[1]))
+      throw InputError(at(*n, fmt::format("config key {}.{} must be a range [lo, hi] of two numbers (inf allowed)",
+                                          name_, key)));
+    const double lo = *number((*a)[0]), hi = *number((*a)[1]);
+    if (std::isnan(lo) || std::isnan(hi) || lo > hi)
+      throw InputError(at(*n, fmt::format("config key {}.{} must be a range [lo, hi] with lo <= hi and no nan", name_,
+                                          key)));
+    out = ValueRange{static_cast<float>(lo), static_cast<float>(hi)};
+  }
   void read(const char* key, std::size_t& out) {
     int v = static_cast<int>(out);
     read(key, v);
@@ -312,6 +327,7 @@ std::string toml_value(double v) { return num(v); }
 std::string toml_value(bool v) { return v ? "true" : "false"; }
 std::string toml_value(const std::string& v) { return quoted(v); }
 std::string toml_value(const std::vector<int>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); }
+std::string toml_value(const ValueRange& v) { return fmt::format("[{}, {}]", num(v.lo), num(v.hi)); }
 
 std::string to_toml(const Config& c) { return config_toml(c, false); }
 

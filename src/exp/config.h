@@ -52,6 +52,7 @@ std::string toml_value(double v);
 std::string toml_value(bool v);
 std::string toml_value(const std::string& v);
 std::string toml_value(const std::vector<int>& v);
+std::string toml_value(const ValueRange& v);  // [lo, hi], inf as inf
 template <class E>
   requires std::is_enum_v<E>
 std::string toml_value(E v) {

@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::uint32_t kTaskVersion = 2;    // layout of a task's bytes; bump on any change. 2 appended the
                                              // controller (written only when not 0: such tasks keep version 1's bytes)
-constexpr std::uint32_t kResultVersion = 1;  // layout of a result's bytes
+constexpr std::uint32_t kResultVersion = 2;  // layout of a result's bytes; 2 appended each episode's gait measures
 constexpr std::uint64_t kMinEpisodeRecordBytes = 80;  // smaller than any encoded EpisodeRecord
 
 std::uint64_t check_version(io::ValueReader& r, std::uint32_t newest, const char* what, const std::string& source) {
@@ -71,6 +71,10 @@ std::string encode_result(const EvaluationResult& result) {
     w.i32(u.minibatches);
     w.text(u.fault);
     w.text(e.failure);
+    const env::GaitMeasures& g = e.gait;
+    for (double v : {g.torso_height, g.torso_contact, g.upright}) w.f64(v);
+    w.i32(g.falls);
+    w.i32(g.terminations);
   }
   w.boolean(result.failed);
   return w.bytes();
@@ -78,7 +82,7 @@ std::string encode_result(const EvaluationResult& result) {
 
 EvaluationResult decode_result(std::string_view bytes, const std::string& source) {
   io::ValueReader r(bytes, source);
-  check_version(r, kResultVersion, "an evaluation result", source);
+  const std::uint64_t version = check_version(r, kResultVersion, "an evaluation result", source);
   EvaluationResult res;
   if (r.boolean("a result's has-learner flag")) res.learner = r.learner();
   const std::uint64_t n = r.count("a result's episode list", kMinEpisodeRecordBytes);
@@ -94,6 +98,12 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
     u.minibatches = r.i32();
     u.fault = r.text("an update's fault text");
     e.failure = r.text("an episode's failure text");
+    if (version >= 2) {
+      env::GaitMeasures& g = e.gait;
+      for (double* v : {&g.torso_height, &g.torso_contact, &g.upright}) *v = r.f64();
+      g.falls = r.i32();
+      g.terminations = r.i32();
+    }
   }
   res.failed = r.boolean("a result's failed flag");
   r.finish();

@@ -219,7 +219,8 @@ class GenerationLoop {
       else if (!results[t].episodes.empty())
         learners_[key] = results[t].learner;
       for (const EpisodeRecord& r : results[t].episodes)
-        state_.generation_episodes[j].push_back({r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure});
+        state_.generation_episodes[j].push_back(
+            {r.episode, r.episode_return, r.final_x, r.learner_hash, r.failure, gait_cells(r.gait)});
       if (!io::evaluation_finished(state_, j, per_individual)) generation_done = false;
     }
     return generation_done;
@@ -259,9 +260,10 @@ class GenerationLoop {
                                         .last_return = last.episode_return,
                                         .morphology_file = runfolder::morphology_file(pop[i].id),
                                         .morphology_hash = morph::morphology_hash(pop[i].morphology),
-                                        .learner_hash = last.learner_hash});
+                                        .learner_hash = last.learner_hash,
+                                        .gait = last.gait});
       for (const io::EpisodeDone& e : episodes)
-        state_.episode_rows.push_back({g, pop[i].id, e.episode, e.final_x, e.episode_return, e.learner_hash});
+        state_.episode_rows.push_back({g, pop[i].id, e.episode, e.final_x, e.episode_return, e.learner_hash, e.gait});
       if (controllers_ > 1)
         for (std::size_t k = 0; k < k_count; ++k)
           for (const io::EpisodeDone& e : state_.generation_episodes[i * k_count + k])

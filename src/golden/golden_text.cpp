@@ -158,6 +158,12 @@ GoldenFile parse_golden(std::string_view text, const std::string& file, const Go
       if (want_header) fail(line_no, fmt::format("section [{}] has no header line", current->name));
       if (line.back() != ']') fail(line_no, "a section line reads [name]");
       const std::string name(line.substr(1, line.size() - 2));
+      // Optional sections the file leaves out (empty ones are not written) read as empty.
+      std::size_t skip = next_section;
+      while (skip < shape.sections.size() && skip >= shape.optional_from && shape.sections[skip].name != name) ++skip;
+      if (skip < shape.sections.size() && shape.sections[skip].name == name)
+        for (; next_section < skip; ++next_section)
+          g.sections.push_back(Section{shape.sections[next_section].name, shape.sections[next_section].columns, {}, {}});
       if (next_section >= shape.sections.size() || shape.sections[next_section].name != name) {
         std::string names;
         for (const Section& s : shape.sections) names += (names.empty() ? "[" : ", [") + s.name + "]";

@@ -49,6 +49,15 @@ Section controllers_section() {
           {}, {}};
 }
 
+// Only in goldens of trials whose episodes.csv has the gait measures (erl2d since the gait
+// measures; goldens made before them have no [gait] and are compared without it).
+Section gait_section() {
+  return {"gait", {{"trial", Kind::kInt, true}, {"generation", Kind::kInt, true}, {"individual", Kind::kInt, true},
+                   {"episode", Kind::kInt, true}, {"torso_height", Kind::kF64}, {"torso_contact", Kind::kF64},
+                   {"upright", Kind::kF64}, {"falls", Kind::kInt}, {"terminations", Kind::kInt}},
+          {}, {}};
+}
+
 // A results file of the trial folder, read through the run-folder schema.
 template <class Row>
 runfolder::ParsedTable<Row> read_table(const std::string& file) {
@@ -100,6 +109,17 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
              hash_cell(r.learner_hash)});
     eps.lines.push_back(episodes.lines[i]);
   }
+  if (episodes.version >= 2) {  // the gait measures: in episodes.csv since its version 2
+    Section& gait = g.section("gait");
+    for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
+      const runfolder::EpisodeRow& r = episodes.rows[i];
+      gait.add({int_cell(m.trial), int_cell(r.generation), int_cell(static_cast<std::int64_t>(r.individual)),
+                int_cell(static_cast<std::int64_t>(r.episode)), f64_cell(r.gait.torso_height),
+                f64_cell(r.gait.torso_contact), f64_cell(r.gait.upright), int_cell(r.gait.falls),
+                int_cell(r.gait.terminations)});
+      gait.lines.push_back(episodes.lines[i]);
+    }
+  }
   const fs::path controllers = dir / runfolder::kControllersFile;
   if (std::error_code ec; !fs::exists(controllers, ec)) return;  // one controller per body
   Section& ctl = g.section("controllers");
@@ -118,8 +138,8 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
 GoldenFile trial_golden_shape() {
   GoldenFile g;
   g.name = "trial";
-  g.sections = {trials_section(), generations_section(), episodes_section(), controllers_section()};
-  g.optional_from = 3;  // [controllers]: trials with several controllers per body only
+  g.sections = {trials_section(), generations_section(), episodes_section(), controllers_section(), gait_section()};
+  g.optional_from = 3;  // [controllers]: trials with several controllers per body only; [gait]: runs with gait measures
   return g;
 }
 
@@ -147,6 +167,8 @@ GoldenFile read_run(const std::string& run_dir, const std::string& command) {
   if (!g.section("controllers").rows.empty())  // only then: one-controller goldens keep their text
     g.set_meta("what", g.meta_value("what") + "; per episode of every controller its row of controllers.csv "
                                               "(several controllers per body)");
+  if (!g.section("gait").rows.empty())
+    g.set_meta("what", g.meta_value("what") + "; per episode its gait measures (episodes.csv)");
   return g;
 }
 

@@ -95,8 +95,12 @@ VerifyReport verify_run(const std::string& run_dir, const std::string& golden_fi
     for (std::int64_t g : generations_of(run.sections[1], t)) gens.insert(g);
     for (std::int64_t g : generations_of(golden.sections[2], t)) gens.insert(g);
     for (std::int64_t g : generations_of(run.sections[2], t)) gens.insert(g);
+    // [gait] is compared where the golden holds it: goldens made before the gait measures lack it.
+    const bool golden_has_gait = !subset(golden.sections[4], t, -1).rows.empty();
     for (const std::int64_t g : gens) {
-      for (const std::size_t s : {3u, 2u, 1u}) {  // every controller's episodes, the episodes, then the generation's rows
+      // Every controller's episodes, the episodes, their gait measures, then the generation's rows.
+      for (const std::size_t s : {3u, 2u, 4u, 1u}) {
+        if (s == 4 && !golden_has_gait) continue;
         if (auto d = first_divergence(subset(golden.sections[s], t, g), subset(run.sections[s], t, g))) {
           rep.divergence = d;
           return rep;

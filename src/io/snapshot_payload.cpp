@@ -34,7 +34,7 @@ CEREAL_CLASS_VERSION(erl2d::nn::MlpParams<float>, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::PolicyParams, 1)
 CEREAL_CLASS_VERSION(erl2d::nn::AdamState<erl2d::nn::PolicyParams>, 1)
 CEREAL_CLASS_VERSION(erl2d::rl::LearnerState, erl2d::io::kLearnerStateClassVersion)
-CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 1)
+CEREAL_CLASS_VERSION(erl2d::io::EpisodeDone, 2)  // 2 added the gait measures
 CEREAL_CLASS_VERSION(erl2d::runfolder::GenerationRow, erl2d::runfolder::kGenerationRowVersion)
 CEREAL_CLASS_VERSION(erl2d::runfolder::EpisodeRow, erl2d::runfolder::kEpisodeRowVersion)
 CEREAL_CLASS_VERSION(erl2d::runfolder::FailureRow, erl2d::runfolder::kFailureRowVersion)
@@ -498,11 +498,22 @@ void load(InArchive& ar, erl2d::rl::LearnerState& s, std::uint32_t version) {
 void save(OutArchive& ar, const io::EpisodeDone& e, std::uint32_t) {
   ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
   io::put_string(ar, e.failure);
+  erl2d::runfolder::visit_gait_columns(e.gait, 2, [&](const erl2d::runfolder::Column&, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, int>) io::put_int(ar, v);
+    else ar(v);
+  });
 }
 void load(InArchive& ar, io::EpisodeDone& e, std::uint32_t version) {
-  io::check_version(version, "EpisodeDone");
+  io::check_version(version, "EpisodeDone", 2);
   ar(e.episode, e.episode_return, e.final_x, e.learner_hash);
   e.failure = io::get_string(ar, "an episode's failure text");
+  if (version < 2) return;  // before the gait measures: not measured
+  erl2d::runfolder::visit_gait_columns(e.gait, 2, [&](const erl2d::runfolder::Column&, auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, int>) v = io::get_int(ar);
+    else ar(v);
+  });
 }
 
 namespace rf = erl2d::runfolder;

@@ -25,6 +25,7 @@ struct EpisodeDone {
   float final_x = 0;               // torso x after the last step, m
   std::uint64_t learner_hash = 0;  // hash of the learner state after the episode's update
   std::string failure;             // non-empty: the evaluation failed in this episode (NaN or infinity: where)
+  runfolder::Gait gait = {};            // its gait measures (class version 2; version 1 reads as not measured)
 };
 
 // The learner of one of an individual's controllers 1..K-1 (controller 0's is in `learners`).

@@ -4,8 +4,15 @@
 // sees observations, actions and rewards only:
 //
 //   env.Reset(rng); learner.begin_episode();
-//   while (!done) { a = learner.act(env.observation()); r = env.Step(a); learner.record(r.reward); }
+//   for (each of the rollout's steps) {
+//     a = learner.act(env.observation()); r = env.Step(a); learner.record(r.reward);
+//     if (r.terminated) { learner.terminate(); env.Reset(rng); }  // health rules only
+//   }
 //   stats = learner.end_episode(env.observation());
+//
+// A rollout is one "episode" of the learner's life (its episodes() count, its one update); with
+// a health rule it may hold several of the environment's episodes, each ended by termination
+// but the last, which the rollout's end cuts (bootstrapped, a truncation).
 //
 // Its whole state is a LearnerState (snapshots store it; `state()` and a constructor from it
 // round-trip every bit). An algorithm is added in its own files with one line in exp's learner
@@ -42,6 +49,9 @@ class Learner {
   virtual std::span<const float> act(std::span<const float> obs) = 0;
   // The reward of the last act()'s step.
   virtual void record(float reward) = 0;
+  // The last record()'s step ended the environment's episode by termination: nothing is
+  // bootstrapped past it, and the next act() begins a new episode (after the caller's reset).
+  virtual void terminate() = 0;
   // Ends the episode with the observation after its last step and learns from it.
   virtual UpdateStats end_episode(std::span<const float> final_obs) = 0;
   // The deterministic action for evaluation and replays; changes no state.

@@ -93,6 +93,7 @@ void PpoLearner::normalize(std::span<const float> obs, bool update) {
 
 void PpoLearner::begin_episode() {
   buffer_.size = 0;
+  buffer_.terminals = 0;
   reward_scaler_.end_episode();
 }
 
@@ -111,7 +112,16 @@ std::span<const float> PpoLearner::act(std::span<const float> obs) {
 void PpoLearner::record(float reward) {
   const int t = buffer_.size;
   buffer_.rewards[t] = params_.normalize_reward ? reward_scaler_.scale(reward) : reward;
+  buffer_.terminal[t] = 0;
   buffer_.size = t + 1;
+}
+
+void PpoLearner::terminate() {
+  const int t = buffer_.size - 1;
+  if (t < 0) throw RuntimeError("PPO learner: terminate() before any recorded step");
+  buffer_.terminal[t] = 1;
+  ++buffer_.terminals;
+  reward_scaler_.end_episode();
 }
 
 std::span<const float> PpoLearner::act_deterministic(std::span<const float> obs) {
@@ -124,9 +134,12 @@ UpdateStats PpoLearner::end_episode(std::span<const float> final_obs) {
   normalize(final_obs, true);
   const float bootstrap = policy_.value(norm_obs_, scratch_);
   const int n = buffer_.size;
+  // Terminal flags only when the rollout has a termination: without, GAE runs its thesis loop.
+  const std::span<const std::uint8_t> terminal =
+      buffer_.terminals > 0 ? std::span<const std::uint8_t>(buffer_.terminal.data(), n) : std::span<const std::uint8_t>();
   compute_gae(std::span<const float>(buffer_.rewards.data(), n), std::span<const float>(buffer_.values.data(), n),
               bootstrap, params_.gamma, params_.gae_lambda, std::span<float>(buffer_.advantages.data(), n),
-              std::span<float>(buffer_.returns.data(), n));
+              std::span<float>(buffer_.returns.data(), n), terminal);
   const UpdateStats stats = update();
   ++episodes_;
   return stats;

@@ -41,8 +41,11 @@ class PpoLearner final : public Learner {
   std::span<const float> act(std::span<const float> obs) override;
   // The reward of the last act()'s step (scaled and recorded).
   void record(float reward) override;
-  // Bootstraps from the observation after the last step (time-limit truncation), computes
-  // GAE and runs the PPO update.
+  // Marks the last recorded step terminal (GAE stops there) and restarts the reward scaler's
+  // discounted return, as at an episode's start.
+  void terminate() override;
+  // Bootstraps from the observation after the last step (time-limit truncation; ignored when
+  // that step was terminal), computes GAE and runs the PPO update.
   UpdateStats end_episode(std::span<const float> final_obs) override;
 
   // The deterministic action (the Gaussian mean) for evaluation and replays; no recording,

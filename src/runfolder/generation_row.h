@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "runfolder/column.h"
+#include "runfolder/gait_cells.h"
 
 namespace erl2d::runfolder {
 
@@ -22,10 +23,12 @@ struct GenerationRow {
   std::string morphology_file;       // the body's file, relative to the trial folder (morphology_file())
   std::uint64_t morphology_hash = 0; // morph::morphology_hash of the body
   std::uint64_t learner_hash = 0;    // hash of the controller after the last episode
+  // The last episode's gait measures (version 2; gait_cells.h).
+  Gait gait = {};
 };
 
 // The row's class version in snapshots: the highest `since` of its columns.
-inline constexpr int kGenerationRowVersion = 1;
+inline constexpr int kGenerationRowVersion = 2;
 
 // The columns, in file order (csv_table.h). A new column is one line here (with `since` the
 // next version, and kGenerationRowVersion raised to it) plus its line in docs/experiments.md.
@@ -43,6 +46,7 @@ void visit_columns(Row& r, Visit&& v) {
   v(Column{.name = "morphology_file", .format = CellFormat::kText}, r.morphology_file);
   v(Column{.name = "morphology_hash", .format = CellFormat::kHex64}, r.morphology_hash);
   v(Column{.name = "learner_hash", .format = CellFormat::kHex64}, r.learner_hash);
+  visit_gait_columns(r.gait, 2, v);
 }
 
 }  // namespace erl2d::runfolder

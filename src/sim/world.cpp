@@ -132,4 +132,11 @@ int World::ground_contacts() const {
   return n;
 }
 
+bool World::root_touches_ground() const {
+  // Links never collide with each other (kRobotGroup), so every contact of the torso is with the ground.
+  for (const b2ContactEdge* e = links_[0]->GetContactList(); e; e = e->next)
+    if (e->contact->IsTouching()) return true;
+  return false;
+}
+
 }  // namespace erl2d::sim

@@ -49,6 +49,7 @@ class World {
                                       // flat ground its y; else y - model.ground.height_at(x))
   float root_vx() const;              // torso centre-of-mass x velocity, m/s
   int ground_contacts() const;        // touching robot-ground contact points now
+  bool root_touches_ground() const;   // whether the torso link touches the ground now (a gait measure)
 
   const Model& model() const { return model_; }
   b2World& box2d() { return *world_; }  // for benchmarks and tests that step it raw
