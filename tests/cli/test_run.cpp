@@ -6,6 +6,8 @@
 #include <regex>
 #include <sstream>
 
+#include "runfolder/csv_table.h"
+#include "runfolder/episode_row.h"
 #include "support/run_cli.h"
 #include "support/files.h"
 
@@ -118,11 +120,14 @@ TEST_CASE("SIGINT finishes the current episodes, writes the snapshot, says how t
 
 TEST_CASE("trials stopped inside generations and resumed on other threads equal one run straight through",
           "[cli][run][resume][determinism]") {
+  // The thesis' task, and one whose health rule ends episodes inside rollouts (the gait columns too).
+  const std::string config = GENERATE(as<std::string>{}, "configs/smoke.toml", "configs/smoke-health.toml");
+  INFO(config);
   const fs::path straight = fresh_dir("partial_straight"), stopped = fresh_dir("partial_stopped");
-  REQUIRE(run_cli("run configs/smoke.toml --trials 0 --threads 1 --out " + straight.string()).code == 0);
+  REQUIRE(run_cli("run " + config + " --trials 0 --threads 1 --out " + straight.string()).code == 0);
   // Stops at episode counts that fall inside generations, on 1, 2 and 3 threads.
   const auto first =
-      run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after-episodes 3 --out " + stopped.string());
+      run_cli("run " + config + " --trials 0 --threads 2 --stop-after-episodes 3 --out " + stopped.string());
   INFO(first.output);
   REQUIRE(first.code == 75);
   CHECK(first.output.find("stopped inside generation 0 ") != std::string::npos);
@@ -145,7 +150,7 @@ TEST_CASE("trials stopped inside generations and resumed on other threads equal 
     ++files;
   }
   CHECK(files > 10);
-  CHECK(slurp(trial / "episodes.csv").rfind("generation,individual,episode,final_x,episode_return,learner_hash\n", 0) == 0);
+  CHECK(slurp(trial / "episodes.csv").rfind(erl2d::runfolder::header_line<erl2d::runfolder::EpisodeRow>() + "\n", 0) == 0);
   fs::remove_all(straight);
   fs::remove_all(stopped);
 }

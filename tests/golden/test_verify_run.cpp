@@ -146,8 +146,10 @@ TEST_CASE("one changed bit in a run's episodes.csv is the first divergence", "[g
   // The last digit of the last episode's return in trial 1 (generation 2, the last individual).
   const fs::path csv = erl / "trial_01" / "episodes.csv";
   std::string text = slurp(csv);
-  const auto end = text.rfind(',');
-  const auto begin = text.rfind(',', end - 1);
+  // episode_return is the fifth cell of the last line (generation,individual,episode,final_x,episode_return,...).
+  auto begin = text.rfind('\n', text.size() - 2);
+  for (int comma = 0; comma < 4; ++comma) begin = text.find(',', begin + 1);
+  const auto end = text.find(',', begin + 1);
   std::string value = text.substr(begin + 1, end - begin - 1);
   value.back() = value.back() == '1' ? '2' : '1';
   text.replace(begin + 1, end - begin - 1, value);

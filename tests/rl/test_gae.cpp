@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <vector>
 
 #include "rl/gae.h"
@@ -30,4 +31,28 @@ TEST_CASE("GAE with lambda 1 gives discounted returns minus values", "[rl][gae]"
   CHECK(ret[1] == Approx(g1));
   CHECK(ret[3] == Approx(g3));
   CHECK(adv[0] == Approx(g0 - 0.1));
+}
+
+TEST_CASE("GAE stops at a terminal step and leaves the rest as without terminals", "[rl][gae]") {
+  // Four steps, the second terminal (an episode ended by the health rule), the rollout cut after the fourth.
+  const std::vector<float> r = {1.0f, 0.5f, 2.0f, 1.0f}, v = {0.5f, 1.0f, 1.5f, 0.25f};
+  const std::vector<std::uint8_t> terminal = {0, 1, 0, 0};
+  std::vector<float> adv(4), ret(4);
+  erl2d::rl::compute_gae(r, v, 3.0f, 0.9, 0.5, adv, ret, terminal);
+  // The second episode (steps 2, 3) as its own truncated rollout: d3 = 1 + 0.9*3 - 0.25 = 3.45,
+  // d2 = 2 + 0.9*0.25 - 1.5 = 0.725, A3 = 3.45, A2 = 0.725 + 0.45*3.45 = 2.2775.
+  CHECK(adv[3] == Approx(3.45));
+  CHECK(adv[2] == Approx(2.2775));
+  // The terminal step: no bootstrap, nothing of step 2 reaches back: A1 = 0.5 - 1 = -0.5.
+  CHECK(adv[1] == Approx(-0.5));
+  CHECK(ret[1] == Approx(0.5));  // the reward itself
+  // Step 0 sees the terminal step's value: d0 = 1 + 0.9*1 - 0.5 = 1.4, A0 = 1.4 + 0.45*(-0.5) = 1.175.
+  CHECK(adv[0] == Approx(1.175));
+  // All-zero flags give exactly the bits of no flags.
+  std::vector<float> adv_none(4), ret_none(4), adv_zero(4), ret_zero(4);
+  erl2d::rl::compute_gae(r, v, 3.0f, 0.9, 0.5, adv_none, ret_none);
+  erl2d::rl::compute_gae(r, v, 3.0f, 0.9, 0.5, adv_zero, ret_zero, std::vector<std::uint8_t>(4, 0));
+  CHECK(adv_none == adv_zero);
+  CHECK(ret_none == ret_zero);
+  CHECK(adv_none != adv);
 }

@@ -84,14 +84,16 @@ TEST_CASE("rows write as erl2d always wrote them and read back to the same bits"
   const std::vector<GenerationRow> gens = {
       {0, 0, -1, 0, 13, 8, 0.1f, 109.07887011766434, morphology_file(0), 0x5ea71189a61a917cull, 0x60718250a04501fdull},
       {3, 12, 7, 2, 10, 6, nan_f, -nan_d, morphology_file(12), 1, 0xffffffffffffffffull},
-      {3, 13, 7, 0, 10, 6, -0.0f, 1e300, morphology_file(13), 0, 2}};
+      {3, 13, 7, 0, 10, 6, -0.0f, 1e300, morphology_file(13), 0, 2, Gait{0.75, 0.125, 1, 0, 3}}};
   const std::string text = table_text(gens);
+  // Version 1's columns as they always were, then version 2's gait columns (nan and -1: not measured).
   CHECK(text ==
         "generation,individual,parent,age,segments,motors,fitness,last_return,morphology_file,morphology_hash,"
-        "learner_hash\n"
-        "0,0,-1,0,13,8,0.1,109.07887011766434,morphologies/ind_0000.xml,5ea71189a61a917c,60718250a04501fd\n"
-        "3,12,7,2,10,6,nan,-nan,morphologies/ind_0012.xml,0000000000000001,ffffffffffffffff\n"
-        "3,13,7,0,10,6,-0,1e+300,morphologies/ind_0013.xml,0000000000000000,0000000000000002\n");
+        "learner_hash,torso_height,torso_contact,upright,falls,terminations\n"
+        "0,0,-1,0,13,8,0.1,109.07887011766434,morphologies/ind_0000.xml,5ea71189a61a917c,60718250a04501fd,"
+        "nan,nan,nan,-1,-1\n"
+        "3,12,7,2,10,6,nan,-nan,morphologies/ind_0012.xml,0000000000000001,ffffffffffffffff,nan,nan,nan,-1,-1\n"
+        "3,13,7,0,10,6,-0,1e+300,morphologies/ind_0013.xml,0000000000000000,0000000000000002,0.75,0.125,1,0,3\n");
   const ParsedTable<GenerationRow> back = parse_table<GenerationRow>(text, "g.csv");
   CHECK(same_rows(back.rows, gens));
   CHECK(back.lines == std::vector<int>{2, 3, 4});
@@ -104,11 +106,23 @@ TEST_CASE("rows write as erl2d always wrote them and read back to the same bits"
   CHECK(ftext == "generation,individual,episode,reason\n4,9,41,\"physics: the \"\"torso\"\" x is not finite, step 12\"\n");
   CHECK(same_rows(parse_table<FailureRow>(ftext, "f.csv").rows, failures));
 
-  const std::vector<EpisodeRow> eps = {{1, 4, 10, 0.8378206f, 172.16339695453644, 0x066c25886c4e1ef0ull}};
+  const std::vector<EpisodeRow> eps = {
+      {1, 4, 10, 0.8378206f, 172.16339695453644, 0x066c25886c4e1ef0ull, Gait{0.6277823053598404, 0, 0.995, 1, 2}}};
   const std::string etext = table_text(eps);
-  CHECK(etext == "generation,individual,episode,final_x,episode_return,learner_hash\n"
-                 "1,4,10,0.8378206,172.16339695453644,066c25886c4e1ef0\n");
+  CHECK(etext == "generation,individual,episode,final_x,episode_return,learner_hash,torso_height,torso_contact,"
+                 "upright,falls,terminations\n"
+                 "1,4,10,0.8378206,172.16339695453644,066c25886c4e1ef0,0.6277823053598404,0,0.995,1,2\n");
   CHECK(same_rows(parse_table<EpisodeRow>(etext + "\r\n\n", "e.csv").rows, eps));  // blank lines at the end
+  // A file written before the gait measures (version 1) still reads: its rows are not measured.
+  const ParsedTable<EpisodeRow> old = parse_table<EpisodeRow>(
+      "generation,individual,episode,final_x,episode_return,learner_hash\n1,4,10,0.8378206,172.16339695453644,"
+      "066c25886c4e1ef0\n", "old.csv");
+  CHECK(old.version == 1);
+  REQUIRE(old.rows.size() == 1);
+  CHECK(old.rows[0].learner_hash == 0x066c25886c4e1ef0ull);
+  CHECK(std::isnan(old.rows[0].gait.torso_height));
+  CHECK(old.rows[0].gait.falls == -1);
+  CHECK(old.rows[0].gait.terminations == -1);
 }
 
 TEST_CASE("bad results files are refused naming FILE:LINE and the column", "[runfolder]") {
