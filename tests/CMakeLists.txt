@@ -131,6 +131,10 @@ set_tests_properties(build_refuses_an_include_of_an_unlinked_module PROPERTIES L
 # trial list the page names (tools/results-page --check); its figures are the report's too.
 add_test(NAME results_page_matches_report
          COMMAND ${PROJECT_SOURCE_DIR}/tools/results-page --check --erl2d $<TARGET_FILE:erl2d>)
+# golden/thesis-rerun/ (the published thesis trials rerun with their gait measured) holds its
+# originals' rows exactly, plus a gait row per episode.
+add_test(NAME thesis_rerun_matches_thesis
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/thesis_rerun_matches.sh ${PROJECT_SOURCE_DIR})
 # The published course-size reports (docs/results/robots/, docs/results/future-work/) equal
 # `erl2d report` of their runs' goldens (golden/robots/, golden/future-work/).
 add_test(NAME published_reports_match_their_runs

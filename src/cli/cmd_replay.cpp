@@ -5,16 +5,26 @@
 // Without -o it writes out/walk_genG.svg (out/ is ignored by git); the output's folder is created.
 // With several controllers per body it replays the individual's best controller (the one
 // generations.csv reports), or --controller K, checked against its last row of controllers.csv.
+// The episode's gait measures are recomputed too and checked against generations.csv's gait
+// columns where the file has them (version 2). --strip draws a film strip instead (PNG, PDF or
+// SVG, default out/strip_genG.png): --frames N panels at even times (default 8), or one every
+// --interval seconds, from --from seconds on (default 0). With a terminating health rule the replayed rollout can hold several
+// environment episodes (a reset after each termination): the pictures mark every reset.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
+#include "cli/figure_files.h"
 #include "cli/trial_folder.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "draw/svg_canvas.h"
 #include "exp/replay.h"
 #include "io/snapshot_file.h"
 #include "raster/cairo_canvas.h"
@@ -24,6 +34,7 @@
 #include "runfolder/csv_table.h"
 #include "runfolder/trial_files.h"
 #include "viz/episode_frame.h"
+#include "viz/episode_strip.h"
 #include "viz/episode_svg.h"
 
 namespace erl2d::cli {
@@ -39,7 +50,91 @@ struct ReplayArgs {
   int controller = -1;           // -1: the individual's best controller (the only one when K = 1)
   int trial = 0;
   int every = 4;
+  bool strip = false;  // a film strip (PNG, PDF or SVG) instead of the animation
+  int frames = 8;      // the strip's panels
+  double interval = 0; // > 0: the strip's panels this many seconds apart
+  double from = 0;     // the strip's first panel, seconds into the episode
+  // Which of the options the command line gave (combinations are checked before the replay).
+  bool every_given = false, frames_given = false, interval_given = false, from_given = false;
 };
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// The options that only make sense together, checked before the replay's seconds.
+void check_combination(const ReplayArgs& a) {
+  const std::string ext = lower_extension(a.out);
+  if (a.strip) {
+    if (ext != ".png" && ext != ".pdf" && ext != ".svg")
+      throw InputError(fmt::format("-o {}: --strip writes a picture: .png, .pdf or .svg (a video is -o walk.mp4 or "
+                                   "walk.gif without --strip)", a.out));
+    if (a.every_given)
+      throw InputError("--every: sets the animated SVG's or the video's frame rate; a --strip's panels are set by "
+                       "--frames N or --interval SECONDS");
+    if (a.interval_given && !(a.interval > 0 && std::isfinite(a.interval)))
+      throw InputError(fmt::format("--interval {}: must be a number of seconds > 0", a.interval));
+    if (a.from_given && !(a.from >= 0 && std::isfinite(a.from)))
+      throw InputError(fmt::format("--from {}: must be a number of seconds >= 0", a.from));
+  } else {
+    if (a.frames_given || a.interval_given || a.from_given)
+      throw InputError(fmt::format("{}: sets a film strip's panels; add --strip (-o strip.png, .pdf or .svg)",
+                                   a.frames_given ? "--frames" : a.interval_given ? "--interval" : "--from"));
+    if (ext == ".png" || ext == ".pdf")
+      throw InputError(fmt::format("-o {}: a PNG or PDF of the episode is a film strip: add --strip (the animation "
+                                   "is .svg, a video .mp4 or .gif)", a.out));
+  }
+}
+
+// The rollout steps the strip's panels show, from --from seconds (default 0) on: --frames N at
+// even times from there to the rollout's end (N = 1: its end), or every --interval seconds (N of
+// them with --frames, else as many as fit).
+std::vector<int> strip_targets(const ReplayArgs& a, int total, double dt) {
+  std::vector<int> out;
+  const int first = static_cast<int>(std::lround(a.from / dt));
+  if (first >= total)
+    throw InputError(fmt::format("--from {}: at or past the episode's end ({} s)", a.from,
+                                 viz::strip_seconds(total * dt)));
+  const int span = total - first;
+  if (a.interval_given) {
+    const double every = a.interval / dt;
+    if (every < 0.5)
+      throw InputError(fmt::format("--interval {}: shorter than one step ({} s)", a.interval, dt));
+    const int fit = static_cast<int>(std::floor(span / every + 1e-9)) + 1;
+    const int n = a.frames_given ? a.frames : fit;
+    if (n > fit)
+      throw InputError(fmt::format("--interval {} --frames {}: the last panel at {} s is past the episode's end ({} s)",
+                                   a.interval, a.frames, a.from + a.interval * (n - 1), viz::strip_seconds(total * dt)));
+    if (n > 50)
+      throw InputError(fmt::format("--interval {}: {} panels (at most 50; give --frames N or a longer interval)",
+                                   a.interval, n));
+    for (int i = 0; i < n; ++i) out.push_back(first + static_cast<int>(std::lround(i * every)));
+  } else if (a.frames == 1) {
+    out.push_back(total);
+  } else {
+    for (int i = 0; i < a.frames; ++i)
+      out.push_back(first + static_cast<int>(std::lround(static_cast<double>(i) * span / (a.frames - 1))));
+  }
+  return out;
+}
+
+std::string percent(double fraction) { return fmt::format("{:.1f} %", 100 * fraction); }
+
+std::string gait_text(const env::GaitMeasures& g) {
+  return fmt::format("torso height {:.3f} m, torso contact {}, upright {}, falls {}, terminations {}", g.torso_height,
+                     percent(g.torso_contact), percent(g.upright), g.falls, g.terminations);
+}
+
+// The gait cells as the results files write them (shortest round-trip decimals: equal text is equal bits).
+std::vector<std::pair<std::string, std::string>> gait_fields(const runfolder::Gait& g) {
+  return {{"torso_height", fmt::format("{}", g.torso_height)},
+          {"torso_contact", fmt::format("{}", g.torso_contact)},
+          {"upright", fmt::format("{}", g.upright)},
+          {"falls", fmt::format("{}", g.falls)},
+          {"terminations", fmt::format("{}", g.terminations)}};
+}
 
 // The trial state at the start of generation g: snapshots/gen_GGG.bin when the trial kept its
 // history ([snapshots] keep = "all"), else snapshot.prev.bin or snapshot.bin if one of them is
@@ -65,9 +160,11 @@ io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
 }
 
 int run_replay(ReplayArgs a) {
+  if (a.out.empty()) a.out = a.strip ? fmt::format("out/strip_gen{}.png", a.generation) : "";
+  check_combination(a);
   a.out = picture_path(a.out, fmt::format("walk_gen{}.svg", a.generation));
   raster::VideoFormat format{};
-  const bool video = raster::video_format_of(a.out, format);
+  const bool video = !a.strip && raster::video_format_of(a.out, format);
   if (video) raster::require_ffmpeg(a.out);  // before the replay's seconds, not after
   const std::string dir = resolve_trial_folder(a.dir, a.trial);
   const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
@@ -83,6 +180,7 @@ int run_replay(ReplayArgs a) {
   const io::LoadedSnapshot loaded = snapshot_at_start_of(dir, a.generation);
   const io::TrialSnapshot& s = loaded.snapshot;
   const exp::Config config = exp::parse_config(s.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
+  if (a.strip) strip_targets(a, config.env.episode_steps, config.sim.dt);  // a bad --interval before the replay
 
   exp::EvaluationTask task;
   task.trial_seed = s.seed;
@@ -106,6 +204,7 @@ int run_replay(ReplayArgs a) {
   double expect_return = row.last_return;
   std::uint64_t expect_hash = row.learner_hash;
   task.controller = 0;
+  int best_controller = 0;  // the controller generations.csv reports
   if (controllers > 1) {
     const std::string file = (fs::path(dir) / runfolder::kControllersFile).string();
     const auto table = runfolder::parse_table<runfolder::ControllerRow>(read_file(file, 256u << 20, "results file"), file);
@@ -114,6 +213,8 @@ int run_replay(ReplayArgs a) {
       if (c.generation != a.generation || c.individual != row.individual) continue;
       if (a.controller < 0 ? c.best == 1 : c.controller == a.controller) last = &c;
     }
+    for (const runfolder::ControllerRow& c : table.rows)
+      if (c.generation == a.generation && c.individual == row.individual && c.best == 1) best_controller = c.controller;
     if (!last)
       throw InputError(fmt::format("{}: no row of individual {}'s controller{} in generation {}", file, row.individual,
                                    a.controller < 0 ? "s" : fmt::format(" {}", a.controller), a.generation));
@@ -131,7 +232,8 @@ int run_replay(ReplayArgs a) {
   }
 
   sim::initialize_box2d_globals();
-  const exp::Replay r = exp::replay_evaluation(task, config, a.every);
+  // A strip picks its panels' steps from every step of the episode.
+  const exp::Replay r = exp::replay_evaluation(task, config, a.strip ? 1 : a.every);
   const exp::EpisodeRecord& last = r.episodes.back();
   const std::string final_x = fmt::format("{}", last.final_x), ret = fmt::format("{}", last.episode_return),
                     hash = hex64(last.learner_hash);
@@ -139,27 +241,99 @@ int run_replay(ReplayArgs a) {
   const std::string row_fitness = fmt::format("{}", expect_x), row_return = fmt::format("{}", expect_return),
                     row_hash = hex64(expect_hash);
   const char* record = controllers > 1 ? "controllers.csv" : "generations.csv";
-  const bool same = final_x == row_fitness && ret == row_return && hash == row_hash;
+  const bool same_record = final_x == row_fitness && ret == row_return && hash == row_hash;
+  // The gait measures, recomputed, against generations.csv's (the best controller's last episode):
+  // checked where the file has them (version 2) and generations.csv reports this controller.
+  const runfolder::Gait gait = exp::gait_cells(last.gait);
+  const bool reported = controllers == 1 || a.controller < 0 || a.controller == best_controller;
+  const bool gait_recorded = row.gait.falls >= 0 && row.gait.terminations >= 0;
+  std::string gait_check, gait_caption;
+  bool gait_same = true;
+  if (!gait_recorded) {
+    gait_check = "not checked: generations.csv has no gait columns (a version 1 file, written before erl2d measured gaits)";
+    gait_caption = "not in generations.csv (version 1)";
+  } else if (!reported) {
+    gait_check = fmt::format("not checked: generations.csv holds the gait of controller {}, the best", best_controller);
+    gait_caption = "not recorded for this controller";
+  } else {
+    const auto mine = gait_fields(gait), theirs = gait_fields(row.gait);
+    std::string diff, both;
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      both += fmt::format("{}{} {}", i ? ", " : "", mine[i].first, mine[i].second);
+      if (mine[i].second != theirs[i].second)
+        diff += fmt::format("{}{} {} (generations.csv {})", diff.empty() ? "" : ", ", mine[i].first, mine[i].second,
+                            theirs[i].second);
+    }
+    gait_same = diff.empty();
+    gait_check = gait_same ? fmt::format("equal to generations.csv bit for bit ({})", both)
+                           : fmt::format("DIFFERENT from generations.csv: {}", diff);
+    gait_caption = gait_same ? "equal to generations.csv bit for bit" : "DIFFERENT from generations.csv";
+  }
+  const bool same = same_record && gait_same;
 
+  // The frames on the rollout's clock; where the environment was reset (a health rule's
+  // termination), the frame after the reset starts a new environment episode.
   std::vector<std::vector<sim::LinkState>> poses;
   std::vector<int> steps;
-  for (const exp::ReplayFrame& f : r.frames) {
+  std::vector<std::size_t> resets, terminals;
+  for (std::size_t i = 0; i < r.frames.size(); ++i) {
+    const exp::ReplayFrame& f = r.frames[i];
     poses.push_back(f.links);
-    steps.push_back(f.step);
+    steps.push_back(f.rollout_step);
+    if (i > 0 && f.episode != r.frames[i - 1].episode) resets.push_back(i);
+    if (f.terminated) terminals.push_back(i);
   }
   viz::EpisodeSvgOptions opt;
   opt.seconds_per_step = config.sim.dt;
+  opt.resets = resets;
+  if (!terminals.empty()) opt.final_x = last.final_x;  // the last complete episode's, not the cut one's
+  const std::string episodes_note =
+      last.gait.terminations > 0
+          ? fmt::format("the rollout of {} steps held {} environment episode{}: the health rule ended {} (a reset after "
+                        "each); final x and return are the last complete one's",
+                        config.env.episode_steps, resets.size() + 1, resets.size() ? "s" : "", last.gait.terminations)
+          : "";
   opt.caption = {
       fmt::format("generation {}, individual {} (parent {}, age {}; {} segments, {} motors): episode {} of {}",
                   a.generation, row.individual, row.parent, row.age, row.segments, row.motors, task.episodes,
                   task.episodes),
       fmt::format("final x {} m, return {:.1f}{}: {}", final_x, last.episode_return,
                   controllers > 1 ? fmt::format(", controller {} of {}", task.controller, controllers) : "",
-                  same ? fmt::format("recomputed from the snapshot, equal to {} bit for bit", record)
+                  same_record ? fmt::format("recomputed from the snapshot, equal to {} bit for bit", record)
                        : fmt::format("recomputed from the snapshot, DIFFERENT from {}", record)),
+      fmt::format("gait: {} ({})", gait_text(last.gait), gait_caption),
       fmt::format("{} ({} seed {:016x})", dir, config_name(config.experiment.method), s.seed)};
+  if (!episodes_note.empty()) opt.caption.insert(opt.caption.end() - 1, episodes_note);
   std::string what = "animated SVG";
-  if (video) {
+  if (a.strip) {
+    const std::vector<int> targets = strip_targets(a, steps.back(), config.sim.dt);
+    const std::vector<std::size_t> picks = viz::strip_frames(steps, targets);
+    viz::StripOptions so;
+    so.seconds_per_step = config.sim.dt;
+    so.caption = opt.caption;
+    so.resets = resets;
+    so.terminals = terminals;
+    const viz::StripSize size = viz::episode_strip_size(r.model, poses, picks, so);
+    const auto drawing = [&](draw::Canvas& c) { viz::draw_episode_strip(c, r.model, poses, steps, picks, so); };
+    const std::string ext = lower_extension(a.out);
+    if (ext == ".png") {
+      write_file_atomically(a.out, raster::render_png(size.width, size.height, drawing, kPngScale));
+      what = fmt::format("film strip, PNG {:.0f}x{:.0f}", std::round(size.width * kPngScale),
+                         std::round(size.height * kPngScale));
+    } else if (ext == ".pdf") {
+      write_file_atomically(a.out, raster::render_pdf(size.width, size.height, drawing));
+      what = fmt::format("film strip, PDF {:.0f}x{:.0f} pt", size.width, size.height);
+    } else {
+      draw::SvgCanvas canvas(size.width, size.height, opt.caption.front());
+      drawing(canvas);
+      write_file_atomically(a.out, canvas.finish());
+      what = fmt::format("film strip, SVG {:.0f}x{:.0f}", size.width, size.height);
+    }
+    std::string times;
+    for (const std::size_t p : picks)
+      times += fmt::format("{}{}", times.empty() ? "" : ", ", viz::strip_seconds(steps[p] * config.sim.dt));
+    what += fmt::format(", {} frames at t = {} s", picks.size(), times);
+  } else if (video) {
     // One frame per recorded pose, played in real time: `every` simulated steps per frame.
     const viz::FrameSize size = viz::episode_frame_size(r.model, poses, opt);
     const double fps = 1.0 / (static_cast<double>(a.every) * static_cast<double>(config.sim.dt));
@@ -181,10 +355,16 @@ int run_replay(ReplayArgs a) {
              controllers > 1 ? fmt::format(" controller {} ({})", task.controller,
                                            a.controller < 0 ? "its best" : "as asked")
                              : "",
-             loaded.path, task.episodes, a.every, r.frames.size());
+             loaded.path, task.episodes, a.strip ? 1 : a.every, r.frames.size());
   fmt::print("  final x      {} m ({} {})\n  return       {} ({} {})\n"
              "  learner hash {} ({} {})\n",
              final_x, record, row_fitness, ret, record, row_return, hash, record, row_hash);
+  fmt::print("  gait         {}\n               {}\n", gait_text(last.gait), gait_check);
+  if (!episodes_note.empty()) {
+    std::string at;
+    for (const std::size_t i : resets) at += fmt::format("{}{}", at.empty() ? "" : ", ", viz::strip_seconds(steps[i] * config.sim.dt));
+    fmt::print("  resets       {}; reset at t = {} s\n", episodes_note, at.empty() ? "(none: the last step)" : at);
+  }
   fmt::print("{}\nwrote {} ({})\n",
              same ? "bit-identical: the recomputed episode equals the trial's record"
                   : "MISMATCH: the recomputed episode differs from the trial's record (another build or machine "
@@ -202,12 +382,29 @@ Run setup_replay(CLI::App& sub) {
       ->required();
   add_decimal_option(sub, "--individual", a->individual, "Individual id (default: the generation's best)",
                      std::int64_t{0}, std::numeric_limits<std::int64_t>::max());
-  sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg); default out/walk_genG.svg");
+  sub.add_option("-o,--output", a->out, "Output: an animated SVG, or a video when it ends in .mp4 or .gif (needs ffmpeg); default out/walk_genG.svg; with --strip .png, .pdf or .svg");
   add_decimal_option(sub, "--controller", a->controller,
                      "With several controllers per body: which one (default: the individual's best)", 0, 15);
   add_decimal_option(sub, "--trial", a->trial, "Trial index when RUN is a run folder (default 0)", 0, 99);
-  add_decimal_option(sub, "--every", a->every, "Record a frame every K steps (default 4)", 1, 1000);
-  return [a] { return run_replay(*a); };
+  CLI::Option* every = add_decimal_option(sub, "--every", a->every, "Record a frame every K steps (default 4)", 1, 1000);
+  sub.add_flag("--strip", a->strip,
+               "Draw a film strip (frames side by side on one scale, with times and the torso's x) as -o strip.png, "
+               ".pdf or .svg (default out/strip_genG.png)");
+  CLI::Option* frames = add_decimal_option(sub, "--frames", a->frames,
+                                           "With --strip: how many frames, at even times from --from (default 0) to the end (default 8)", 1, 50);
+  CLI::Option* interval = sub.add_option("--interval", a->interval,
+                                         "With --strip: a frame every SECONDS of simulated time from --from (with --frames N: N of them)")
+                              ->type_name("SECONDS");
+  CLI::Option* from = sub.add_option("--from", a->from,
+                                     "With --strip: the first frame at SECONDS of simulated time (default 0)")
+                          ->type_name("SECONDS");
+  return [a, every, frames, interval, from] {
+    a->from_given = from->count() > 0;
+    a->every_given = every->count() > 0;
+    a->frames_given = frames->count() > 0;
+    a->interval_given = interval->count() > 0;
+    return run_replay(*a);
+  };
 }
 
 }  // namespace erl2d::cli

@@ -1,6 +1,7 @@
 // erl2d report DIR... [--label NAME=DIR ...] [-o OUTDIR] [--trials LIST]: the thesis' Table 2.1
 // (Markdown), the statistical tests between every two groups and Figure 2.3 (SVG), with the same
-// numbers as tidy CSV (report_curves.csv, report_table.csv), from the trial folders a run wrote
+// numbers as tidy CSV (report_curves.csv, report_table.csv), and the gait of the best agents
+// (a table, and report_gait.svg/.png/.pdf) where the runs measured it, from the trial folders a run wrote
 // or from a golden set (golden/thesis/), which holds the same numbers. Trials group by method;
 // --label names a folder's group, so two variants of one method compare (and when one method
 // comes from several folders without labels, each folder is labelled by its config's name, or
@@ -21,6 +22,8 @@
 #include "golden/golden_set.h"
 #include "report/aggregate.h"
 #include "report/curve_svg.h"
+#include "report/gait_summary.h"
+#include "report/gait_table.h"
 #include "report/markdown_table.h"
 #include "report/report_csv.h"
 #include "report/population.h"
@@ -191,6 +194,7 @@ int run_report(const ReportArgs& a) {
   read_count = static_cast<int>(trials.size());
   const report::PopulationSummary population = report::population_summary(trials);  // every individual
   const report::Summary summary = report::aggregate(std::move(trials));
+  const report::GaitSummary gait = report::gait_summary(summary);  // empty for runs made before gait measures
 
   const fs::path out = a.out.empty() ? fs::path(sources.front().dir) : fs::path(a.out);
   std::error_code ec;
@@ -205,20 +209,24 @@ int run_report(const ReportArgs& a) {
   src.population_svg = "report_population.svg";  // written by write_report_figures below
   src.body_size_svg = "report_body_size.svg";
   src.lineage_svg = "report_lineage.svg";
+  if (!gait.methods.empty()) src.gait_svg = "report_gait.svg";
   const std::string md = (out / "report.md").string(), ret = (out / src.return_svg).string(),
                     fit = (out / src.fitness_svg).string();
   write_file_atomically(ret, report::curve_svg(summary, report::Quantity::kLastReturn));
   write_file_atomically(fit, report::curve_svg(summary, report::Quantity::kFitness));
-  write_file_atomically(md, report::report_markdown(summary, src));
+  write_file_atomically(md, report::report_markdown(summary, src, gait));
   const std::string curves = (out / "report_curves.csv").string(), table = (out / "report_table.csv").string();
-  write_file_atomically(curves, report::curves_csv(summary));
-  write_file_atomically(table, report::table_csv(summary));
+  write_file_atomically(curves, report::curves_csv(summary, gait));
+  write_file_atomically(table, report::table_csv(summary, gait));
   // PNG and PDF of the curves, and the population figures (cli/figure_files.h).
-  const std::vector<std::string> pictures = write_report_figures(out, summary, population);
+  const std::vector<std::string> pictures = write_report_figures(out, summary, population, gait);
 
   fmt::print("{}", report::final_table_markdown(summary));
   if (!summary.comparisons.empty()) fmt::print("\n{}", report::comparison_table_markdown(summary));
+  if (!gait.methods.empty()) fmt::print("\nGait of the final best agents:\n\n{}", report::gait_table_markdown(gait));
   for (const std::string& n : summary.notes) fmt::print("note: {}\n", n);
+  for (const std::string& n : gait.notes) fmt::print("note: {}\n", n);
+  if (gait.methods.empty()) fmt::print("{}\n", report::kGaitNotMeasured);
   // On the terminal only: report.md stays what the same trials give from a golden set.
   for (const std::string& p : plans) fmt::print("{}\n", p);
   fmt::print("wrote {}, {}, {}, {}, {} ({} trials)\n", md, ret, fit, curves, table, read_count);

@@ -3,6 +3,7 @@
 #include "core/file_io.h"
 #include "raster/cairo_canvas.h"
 #include "report/curve_svg.h"
+#include "report/gait_figure.h"
 
 namespace erl2d::cli {
 
@@ -24,7 +25,8 @@ std::vector<std::string> write_figure_files(const std::filesystem::path& dir, co
 }
 
 std::vector<std::string> write_report_figures(const std::filesystem::path& dir, const report::Summary& summary,
-                                              const report::PopulationSummary& population) {
+                                              const report::PopulationSummary& population,
+                                              const report::GaitSummary& gait) {
   std::vector<std::string> written =
       write_figure_files(dir,
                          {report::curve_figure(summary, report::Quantity::kLastReturn),
@@ -35,6 +37,8 @@ std::vector<std::string> write_report_figures(const std::filesystem::path& dir, 
                                             report::lineage_figure(population)},
                                            true))
     written.push_back(std::move(p));
+  if (!gait.methods.empty())
+    for (std::string& p : write_figure_files(dir, {report::gait_figure(gait)}, true)) written.push_back(std::move(p));
   return written;
 }
 

@@ -7,6 +7,7 @@
 
 #include "report/aggregate.h"
 #include "report/figure.h"
+#include "report/gait_summary.h"
 #include "report/population.h"
 
 namespace erl2d::cli {
@@ -19,8 +20,10 @@ std::vector<std::string> write_figure_files(const std::filesystem::path& dir, co
                                             bool svg);
 
 // What erl2d report adds to its SVG curves: report_return and report_fitness as PNG and PDF, and
-// report_population, report_body_size and report_lineage as SVG, PNG and PDF.
+// report_population, report_body_size and report_lineage as SVG, PNG and PDF; and report_gait as
+// SVG, PNG and PDF when some group has gait measures (none otherwise: old runs, the old files).
 std::vector<std::string> write_report_figures(const std::filesystem::path& dir, const report::Summary& summary,
-                                              const report::PopulationSummary& population);
+                                              const report::PopulationSummary& population,
+                                              const report::GaitSummary& gait);
 
 }  // namespace erl2d::cli

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -13,6 +14,7 @@
 #include "golden/trial_golden.h"
 #include "report/trial_folders.h"
 #include "runfolder/csv_table.h"
+#include "runfolder/gait_cells.h"
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
 
@@ -48,6 +50,30 @@ std::string trial_ranges(std::vector<int> v) {
     while (j + 1 < v.size() && v[j + 1] == v[j] + 1) ++j;
     out += (out.empty() ? "" : ", ") + (j == i ? std::to_string(v[i]) : fmt::format("{}-{}", v[i], v[j]));
     i = j + 1;
+  }
+  return out;
+}
+
+// An individual's gait in a generation, as generations.csv holds it: its last episode's row of
+// [gait] (the highest episode index; goldens without [gait] have none, and the rows keep the
+// "not measured" NaN and -1).
+using GaitKey = std::tuple<std::int64_t, std::int64_t, std::int64_t>;  // trial, generation, individual
+struct LastGait {
+  std::int64_t episode = -1;
+  runfolder::Gait gait;
+};
+std::map<GaitKey, LastGait> last_gaits(const GoldenFile& g) {
+  std::map<GaitKey, LastGait> out;
+  const Section* s = g.find_section("gait");
+  if (!s) return out;
+  const int c_trial = s->column("trial"), c_gen = s->column("generation"), c_ind = s->column("individual"),
+            c_ep = s->column("episode"), c_h = s->column("torso_height"), c_c = s->column("torso_contact"),
+            c_u = s->column("upright"), c_f = s->column("falls"), c_t = s->column("terminations");
+  for (const auto& r : s->rows) {
+    LastGait& last = out[{r[c_trial].i, r[c_gen].i, r[c_ind].i}];
+    if (r[c_ep].i < last.episode) continue;
+    last.episode = r[c_ep].i;
+    last.gait = {r[c_h].f, r[c_c].f, r[c_u].f, static_cast<int>(r[c_f].i), static_cast<int>(r[c_t].i)};
   }
   return out;
 }
@@ -107,6 +133,7 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
               c_age = gens.column("age"), c_seg = gens.column("segments"), c_mot = gens.column("motors"),
               c_fit = gens.column("fitness"), c_ret = gens.column("last_return"),
               c_mh = gens.column("morphology_hash"), c_lh = gens.column("learner_hash");
+    const std::map<GaitKey, LastGait> gait = last_gaits(g);
     for (const auto& trow : trials.rows) {
       report::Manifest m;
       m.trial = static_cast<int>(trow[0].i);
@@ -134,6 +161,7 @@ std::vector<report::TrialTable> golden_trial_tables(const std::string& path) {
                                              hex64(r[c_lh].u));
         rows.push_back(runfolder::parse_line<report::TrialRow>(text, f, line, 1));
         rows.back().morphology_file = runfolder::morphology_file(rows.back().individual);
+        if (const auto it = gait.find({r[0].i, r[c_gen].i, r[c_ind].i}); it != gait.end()) rows.back().gait = it->second.gait;
         lines.push_back(line);
       }
       m.planned_generations = last_gen + 1;

@@ -35,7 +35,9 @@ std::vector<GoldenTrial> golden_set_trials(const std::string& path);
 
 // The trials of a golden set as a report reads trial folders: the manifest's fields from the
 // [trials] row and the file's build line, generations.csv's rows from [generations], with the
-// numbers a run folder's CSV would give (a float fitness through its shortest decimal).
+// numbers a run folder's CSV would give (a float fitness through its shortest decimal), and
+// each row's gait from its individual's last episode in [gait] (goldens without [gait]: the
+// "not measured" NaN and -1 of a file written before erl2d measured gaits).
 std::vector<report::TrialTable> golden_trial_tables(const std::string& path);
 
 // One run trial against the set.

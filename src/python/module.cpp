@@ -122,7 +122,8 @@ class Env {
     py::dict info;
     info["x"] = env_.fitness();
     info["steps"] = env_.steps();
-    return py::make_tuple(copy_floats(env_.observation()), py::float_(s.reward), false, s.truncated, info);
+    info["healthy"] = s.healthy;
+    return py::make_tuple(copy_floats(env_.observation()), py::float_(s.reward), s.terminated, s.truncated, info);
   }
 
   int obs_dim() const { return env_.obs_dim(); }

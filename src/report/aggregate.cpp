@@ -34,7 +34,7 @@ std::vector<BestAgent> best_per_generation(const TrialTable& trial) {
     if (best)
       out.push_back({best->generation, static_cast<int>(best->individual), best->segments,
                      runfolder::decimal_double(best->fitness),  // the statistics read the file's decimals
-                     best->last_return});
+                     best->last_return, best->gait});
   };
   for (const TrialRow& r : trial.rows) {
     if (best && r.generation != best->generation) {
@@ -118,6 +118,7 @@ Summary aggregate(std::vector<TrialTable> trials) {
       ms.curve.push_back(gs);
     }
     for (const auto& b : bests) ms.finals.push_back(b[static_cast<std::size_t>(ms.common_generations - 1)]);
+    ms.bests = bests;
     if (ms.common_generations != ms.longest_generations) {
       std::vector<int> short_ones;
       for (const TrialTable* t : ts)

@@ -17,6 +17,7 @@ struct BestAgent {
   int segments = 0;        // its body's segments
   double fitness = 0;      // its fitness, final torso x, m (NaN when every individual failed)
   double last_return = 0;  // its last episode's cumulative reward
+  runfolder::Gait gait;    // its last episode's gait measures (NaN and -1: not measured, a file before them)
 };
 
 // Highest fitness wins; NaN ranks below every number; ties go to the lower individual id.
@@ -37,6 +38,7 @@ struct MethodSummary {
   std::vector<int> incomplete;         // those of them whose manifest says complete false
   std::vector<GenerationStats> curve;  // generation 0 .. longest - 1
   std::vector<BestAgent> finals;       // per trial (order of `trials`), its best agent at generation common - 1
+  std::vector<std::vector<BestAgent>> bests;  // per trial (order of `trials`), its best agent of every generation
   int common_generations = 0;          // generations every trial reached: final values are at common - 1
   int longest_generations = 0;         // generations the longest trial reached
   const GenerationStats& final_stats() const { return curve[static_cast<std::size_t>(common_generations - 1)]; }

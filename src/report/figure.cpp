@@ -25,8 +25,10 @@ void draw_axes(draw::Canvas& c, const Axes& a, const AxesText& t) {
   const PlotArea& p = a.area;
   const draw::Colour ink = draw::Colour::hex("#222222");
   const double mid = (p.left + p.right) / 2;
-  c.text({mid, 28}, t.title, {.size = 17, .bold = true, .anchor = draw::Anchor::kMiddle, .colour = {}});
-  c.text({mid, 50}, t.subtitle, {.size = 12, .anchor = draw::Anchor::kMiddle, .colour = draw::Colour::hex("#444444")});
+  // Above the plot area (28 and 50 px from the top for a figure of one plot), so that a figure
+  // of several plots stacks them.
+  c.text({mid, p.top - 42}, t.title, {.size = 17, .bold = true, .anchor = draw::Anchor::kMiddle, .colour = {}});
+  c.text({mid, p.top - 20}, t.subtitle, {.size = 12, .anchor = draw::Anchor::kMiddle, .colour = draw::Colour::hex("#444444")});
   const draw::Stroke grid{draw::Colour::hex("#e4e4e4"), 1};
   for (const double v : a.y.values) c.line({p.left, a.Y(v)}, {p.right, a.Y(v)}, grid);
   for (const double g : a.x.values) c.line({a.X(g), p.top}, {a.X(g), p.bottom}, grid);

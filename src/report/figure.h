@@ -38,7 +38,7 @@ struct AxesText {
   std::string x_label, y_label;
 };
 
-// Title, subtitle, grid, zero line, axes with ticks and labels.
+// Title and subtitle (42 and 20 px above the plot area), grid, zero line, axes with ticks and labels.
 void draw_axes(draw::Canvas& c, const Axes& axes, const AxesText& text);
 
 // A method's colour: erl blue, rl-only red, further methods the next colours (by index).

@@ -2,11 +2,36 @@
 
 #include <fmt/format.h>
 
+#include "report/gait_table.h"
 #include "report/markdown_table.h"
 
 namespace erl2d::report {
 
-std::string report_markdown(const Summary& summary, const ReportSources& sources) {
+namespace {
+
+// The gait section: the final best agents' gait per group and per trial, and the figure.
+std::string gait_section(const GaitSummary& gait, const std::string& svg) {
+  std::string out = "\n## Gait of the final best agents\n\n";
+  out += gait_table_markdown(gait);
+  out +=
+      "\nThe best agents of Table 2.1 (same generation, same rule), described by their last episode, as their fitness "
+      "is: the mean torso height above the ground over the episode's steps (m), the fraction of steps the torso "
+      "touches the ground, the fraction of steps it is upright, the falls (upright to not upright) and the episodes "
+      "the health rule ended inside the rollout. Mean ± sample standard deviation over the trials with gait "
+      "measures (Trials counts them). The same numbers per generation are in report_curves.csv.\n";
+  if (!gait.notes.empty()) {
+    out += "\nNotes:\n\n";
+    for (const std::string& n : gait.notes) out += fmt::format("- {}\n", n);
+  }
+  out += "\n### Per trial\n\n";
+  out += gait_per_trial_markdown(gait);
+  if (!svg.empty()) out += fmt::format("\n![Best agent's torso height and upright fraction per generation]({})\n", svg);
+  return out;
+}
+
+}  // namespace
+
+std::string report_markdown(const Summary& summary, const ReportSources& sources, const GaitSummary& gait) {
   std::string dirs;
   for (std::size_t i = 0; i < sources.dirs.size(); ++i) dirs += fmt::format("{}`{}`", i ? ", " : "", sources.dirs[i]);
   std::string out = "# ERL vs RL only: results (thesis Table 2.1 and Figure 2.3)\n\n";
@@ -32,6 +57,7 @@ std::string report_markdown(const Summary& summary, const ReportSources& sources
   }
   out += "\n## Per trial: the best agent at the final generation\n\n";
   out += per_trial_table_markdown(summary);
+  if (!gait.methods.empty()) out += gait_section(gait, sources.gait_svg);
   out += "\n## Figure 2.3: per generation, mean ± 1 std over trials\n\n";
   out += fmt::format("![Best agent's last-episode return per generation]({})\n\n", sources.return_svg);
   out += fmt::format("![Best agent's fitness per generation]({})\n", sources.fitness_svg);

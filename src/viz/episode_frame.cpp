@@ -91,13 +91,19 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
       c.text({X(gx), gy + 25}, fmt::format("{:.0f} m", gx + 0.0), {.size = 13, .anchor = draw::Anchor::kMiddle, .colour = ink});
   }
   c.line({X(0), Y(l.top_m)}, {X(0), Y(0)}, {draw::Colour::hex("#22aa77"), 2, {6, 4}});
-  const double last_x = frames.back()[0].x;
+  const double last_x = std::isnan(o.final_x) ? frames.back()[0].x : o.final_x;
   const draw::Colour red = draw::Colour::hex("#cc3333");
   c.line({X(last_x), Y(l.top_m)}, {X(last_x), Y(flat ? 0.0 : ground.height_at(static_cast<float>(last_x)))}, {red, 2, {6, 4}});
   c.text({X(last_x) + 5, Y(l.top_m) + 16}, fmt::format("final x {:.3f} m", last_x), {.size = 13, .colour = red});
-  // The torso's path so far.
+  // The torso's path so far (broken at each reset of the environment).
   std::vector<draw::Point> path;
-  for (std::size_t f = 0; f <= i; ++f) path.push_back({X(frames[f][0].x), Y(frames[f][0].y)});
+  for (std::size_t f = 0; f <= i; ++f) {
+    if (std::find(o.resets.begin(), o.resets.end(), f) != o.resets.end()) {
+      if (path.size() > 1) c.polyline(path, {draw::Colour::hex("#999999"), 1.5, {3, 3}});
+      path.clear();
+    }
+    path.push_back({X(frames[f][0].x), Y(frames[f][0].y)});
+  }
   if (path.size() > 1) c.polyline(path, {draw::Colour::hex("#999999"), 1.5, {3, 3}});
   // The body at this pose, on the same pixel map as the SVG pictures' link shapes.
   const PixelMap m{static_cast<float>(cam - half), static_cast<float>(l.top_m + l.caption_h / k), static_cast<float>(k)};
@@ -108,6 +114,12 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
   }
   for (std::size_t li = 0; li < model.links.size(); ++li)
     draw_link_hinges(c, model, li, pose[li], m, std::max(2.5f, 0.025f * static_cast<float>(k)));
+  const int episode = episode_of_frame(o, i);
+  if (episode > 0)
+    c.text({12, l.caption_h + 22},
+           fmt::format("episode {} of {}: reset after a fall (the health rule ended episode {})", episode + 1,
+                       o.resets.size() + 1, episode),
+           {.size = 15, .bold = true, .colour = red});
   c.pop_clip();
 
   // Time bar.
@@ -117,6 +129,11 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
   c.rect(12, by, bw, 10, {.fill = draw::Colour::hex("#dddddd"), .stroke = {}});
   c.rect(12, by, steps.back() > 0 ? bw * steps[i] / steps.back() : bw, 10, {.fill = draw::Colour::hex("#4f81bd"), .stroke = {}});
   c.text({bw + 20, by + 10}, fmt::format("{:.1f} / {:.1f} s, step {}", seconds, total, steps[i]), {.size = 13, .colour = ink});
+  for (const std::size_t r : o.resets) {  // each reset marked on the bar
+    const double rx = 12 + (steps.back() > 0 ? bw * steps[r] / steps.back() : 0);
+    c.line({rx, by - 3}, {rx, by + 13}, {red, 2});
+    c.text({rx, by + 25}, "reset", {.size = 11, .anchor = draw::Anchor::kMiddle, .colour = red});
+  }
 }
 
 }  // namespace erl2d::viz

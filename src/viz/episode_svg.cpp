@@ -18,6 +18,12 @@ constexpr float kPi = 3.14159265358979f;
 
 }  // namespace
 
+int episode_of_frame(const EpisodeSvgOptions& o, std::size_t i) {
+  int e = 0;
+  for (const std::size_t r : o.resets) e += r <= i ? 1 : 0;
+  return e;
+}
+
 std::string render_episode_svg(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                                std::span<const int> steps, const EpisodeSvgOptions& o) {
   const float k = o.pixels_per_metre, w = o.width;
@@ -90,16 +96,19 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
   out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#2a7\" stroke-width=\"2\" "
                      "stroke-dasharray=\"6,4\"/>\n",
                      m.X(0), m.Y(top_m), m.Y(0));
-  const float last_x = frames.back()[0].x;
+  const float last_x = std::isnan(o.final_x) ? frames.back()[0].x : o.final_x;
   out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#c33\" stroke-width=\"2\" "
                      "stroke-dasharray=\"6,4\"/>\n<text x=\"{3:.1f}\" y=\"{4:.1f}\" font-size=\"13\" fill=\"#c33\">"
                      "final x {5:.3f} m</text>\n",
                      m.X(last_x), m.Y(top_m), m.Y(ground.height_at(last_x)), m.X(last_x) + 5, m.Y(top_m) + 16, last_x);
-  // The torso's path over the whole episode.
-  std::string path;
-  for (const auto& f : frames) path += fmt::format("{:.1f},{:.1f} ", m.X(f[0].x), m.Y(f[0].y));
-  out += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#999\" stroke-width=\"1.5\" "
-                     "stroke-dasharray=\"3,3\"/>\n", path);
+  // The torso's path over the whole episode (one line per environment episode when it was reset).
+  for (std::size_t seg = 0; seg <= o.resets.size(); ++seg) {
+    const std::size_t from = seg == 0 ? 0 : o.resets[seg - 1], to = seg < o.resets.size() ? o.resets[seg] : frames.size();
+    std::string path;
+    for (std::size_t f = from; f < to; ++f) path += fmt::format("{:.1f},{:.1f} ", m.X(frames[f][0].x), m.Y(frames[f][0].y));
+    out += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#999\" stroke-width=\"1.5\" "
+                       "stroke-dasharray=\"3,3\"/>\n", path);
+  }
 
   // Each link drawn once in its own frame, moved by its recorded pose.
   const PixelMap local{0, 0, k};
@@ -123,7 +132,21 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
     out += link_hinges_svg(model, l, origin, local, std::max(2.5f, 0.025f * k));
     out += "</g>\n";
   }
-  out += "</g>\n</svg>\n";
+  out += "</g>\n";
+  // After a reset: which episode is showing, in the scene's corner while it plays (hidden in a still).
+  const float total = static_cast<float>(std::max(1, steps.back()));
+  for (std::size_t r = 0; r < o.resets.size(); ++r) {
+    const float t0 = static_cast<float>(steps[o.resets[r]]) / total;
+    const bool last = r + 1 == o.resets.size();
+    const float t1 = last ? 1.0f : static_cast<float>(steps[o.resets[r + 1]]) / total;
+    out += fmt::format("<text x=\"12\" y=\"22\" font-size=\"15\" font-weight=\"bold\" fill=\"#c33\" opacity=\"0\">"
+                       "episode {} of {}: reset after a fall (the health rule ended episode {})\n"
+                       "<animate attributeName=\"opacity\" calcMode=\"discrete\" dur=\"{}\" repeatCount=\"indefinite\" "
+                       "values=\"{}\" keyTimes=\"{}\"/></text>\n",
+                       r + 2, o.resets.size() + 1, r + 1, dur, last ? "0;1" : "0;1;0",
+                       last ? fmt::format("0;{:.4f}", t0) : fmt::format("0;{:.4f};{:.4f}", t0, t1));
+  }
+  out += "</svg>\n";
 
   // Time bar.
   const float by = caption_h + scene_h + 14, bw = w - 190;
@@ -133,6 +156,13 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
                      "</rect>\n", by, bw, dur);
   out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\" fill=\"#333\">{:.1f} s, {} steps</text>\n", bw + 20,
                      by + 10, seconds, steps.back());
+  // Each reset marked on the time bar.
+  for (std::size_t r = 0; r < o.resets.size(); ++r) {
+    const float rx = 12 + bw * static_cast<float>(steps[o.resets[r]]) / total;
+    out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#c33\" stroke-width=\"2\"/>\n"
+                       "<text x=\"{0:.1f}\" y=\"{3:.1f}\" font-size=\"11\" fill=\"#c33\" text-anchor=\"middle\">reset</text>\n",
+                       rx, by - 3, by + 13, by + 25);
+  }
   out += "</svg>\n";
   return out;
 }

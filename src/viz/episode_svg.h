@@ -2,6 +2,7 @@
 // An episode as a self-contained animated SVG (SMIL, no script): every link moves as the
 // recorded poses say, the view follows the torso, a bar shows the time. Plays in a browser,
 // loops; a still frame (no animation support) shows the first pose.
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,9 +17,21 @@ struct EpisodeSvgOptions {
   float width = 960;                 // picture width, px
   float seconds_per_step = 1.0f / 60;  // simulated time per step (sim.dt): the animation plays in real time
   std::vector<std::string> caption;  // lines above the picture, first in bold
+  // Frames that begin a new environment episode inside the recorded rollout (the env reset after
+  // a health rule's termination: erl2d replay), ascending, each > 0. Empty: one episode, drawn as
+  // before. Otherwise the torso's path breaks at each reset, the time bar marks it, and the scene
+  // says which episode is showing.
+  std::vector<std::size_t> resets;
+  // The episode's final x (its fitness) where it is not the last frame's torso x (a rollout with
+  // resets: the last complete episode's); NaN: the last frame's.
+  float final_x = std::numeric_limits<float>::quiet_NaN();
 };
 
-// frames[i] is the pose (one LinkState per link) after steps[i] steps; at least one frame.
+// Which environment episode frame i belongs to: the resets at or before it (0 without resets).
+int episode_of_frame(const EpisodeSvgOptions& options, std::size_t i);
+
+// frames[i] is the pose (one LinkState per link) after steps[i] steps of the recording (the
+// rollout's steps, never decreasing); at least one frame.
 std::string render_episode_svg(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                                std::span<const int> steps, const EpisodeSvgOptions& options);
 

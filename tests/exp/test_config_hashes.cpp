@@ -33,6 +33,12 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"smoke-hopper.toml", "dedf2c2ce6fc16de"},      {"smoke-hopper-rl-only.toml", "ef5a584e7f6df6c4"},
       {"smoke-walker2d.toml", "3801af572a50321e"},    {"smoke-walker2d-rl-only.toml", "63314b745b4e10c4"},
       {"smoke-half-cheetah.toml", "bf57e032dfa384d2"}, {"smoke-half-cheetah-rl-only.toml", "b272ec980ec8731c"},
+      // Health rules (docs/ppo.md): Gymnasium's for its robots, the upright AntWalker's, the smoke's.
+      {"hopper-gym.toml", "5a15ea5ee3750391"},        {"hopper-gym-rl-only.toml", "cad9a9208fd10e87"},
+      {"walker2d-gym.toml", "31143a0ab32e0adf"},      {"walker2d-gym-rl-only.toml", "eff0bdcc01b95899"},
+      {"course-upright.toml", "0"},                   {"course-rl-only-upright.toml", "0"},
+      {"thesis-erl-upright.toml", "0"},               {"thesis-rl-only-upright.toml", "0"},
+      {"smoke-health.toml", "fc4a3a391deb9fbe"},
   };
   int seen = 0;
   for (const auto& e : fs::directory_iterator(ERL2D_SOURCE_DIR "/configs")) {

@@ -93,6 +93,15 @@ TEST_CASE("a golden set verifies each trial against its own golden and names the
     REQUIRE(from_set.code == 0);
     CHECK(report_body(dir / "rep_runs" / "report.md") == report_body(dir / "rep_set" / "report.md"));
     CHECK(slurp(dir / "rep_runs" / "report_fitness.svg") == slurp(dir / "rep_set" / "report_fitness.svg"));
+    // The gait (smoke runs measure it; the goldens hold it in [gait]): each best agent's last
+    // episode there is its row of generations.csv here, so table, CSV and figure agree.
+    CHECK(report_body(dir / "rep_set" / "report.md").find("\n## Gait of the final best agents\n") != std::string::npos);
+    CHECK(from_set.output.find("Gait of the final best agents:") != std::string::npos);
+    for (const char* f : {"report_table.csv", "report_curves.csv", "report_gait.svg"}) {
+      INFO(f);
+      CHECK(slurp(dir / "rep_runs" / f) == slurp(dir / "rep_set" / f));
+    }
+    CHECK(slurp(dir / "rep_set" / "report_table.csv").find("\nerl,erl,2,3,torso_height,") != std::string::npos);
     CHECK(from_set.output.find("| erl vs rl-only (n = 2, 1) |") != std::string::npos);
     // --trials keeps the chosen trial indices of every method.
     const auto only0 = run_cli("report " + set.string() + " --trials 0 -o " + (dir / "rep0").string());

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "support/run_cli.h"
 #include "support/files.h"
@@ -20,6 +22,7 @@ const std::string kGoldenRlOnly = "golden/trial-smoke-rl-only.csv";
 const std::string kGoldenHopper = "golden/trial-smoke-hopper.csv";
 const std::string kGoldenBodyEdit = "golden/trial-smoke-body-edit.csv";
 const std::string kGoldenControllers = "golden/trial-smoke-controllers.csv";
+const std::string kGoldenHealth = "golden/trial-smoke-health.csv";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
@@ -118,6 +121,55 @@ TEST_CASE("the smoke trials with two controllers per body equal their golden, ev
   const auto c = run_cli("verify " + run.string() + " --golden " + kGoldenErl);
   CHECK(c.code == 1);
   fs::remove_all(run);
+}
+
+TEST_CASE("the smoke trials with a terminating health rule equal their golden on 1, 2 and 3 threads, gait included",
+          "[golden][trials][health]") {
+  // The golden's episodes end inside PPO's rollouts: its [gait] rows, one per episode, count
+  // terminations.
+  const std::string golden = slurp(fs::path(ERL2D_SOURCE_DIR) / kGoldenHealth);
+  auto section_rows = [&](const std::string& name) {
+    const std::size_t at = golden.find("\n[" + name + "]\n");
+    REQUIRE(at != std::string::npos);
+    std::istringstream in(golden.substr(at + name.size() + 4));
+    std::vector<std::string> rows;
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line) && !line.empty() && line[0] != '[') rows.push_back(line);
+    return rows;
+  };
+  const std::vector<std::string> gait = section_rows("gait"), episodes = section_rows("episodes");
+  CHECK(gait.size() == episodes.size());
+  int terminating = 0;
+  for (const std::string& row : gait) terminating += std::stoi(row.substr(row.rfind(',') + 1)) > 0 ? 1 : 0;
+  CHECK(terminating * 4 > static_cast<int>(gait.size()));
+  for (const int threads : {1, 2, 3}) {
+    const fs::path run = fresh_dir("health_" + std::to_string(threads));
+    const auto r = run_cli("run configs/smoke-health.toml --trials 0-1 --threads " + std::to_string(threads) +
+                           " --out " + run.string());
+    INFO(r.output);
+    REQUIRE(r.code == 0);
+    const auto a = run_cli("verify " + run.string() + " --golden " + kGoldenHealth);
+    INFO(a.output);
+    CHECK(a.code == 0);
+    CHECK(a.output.find("identical: ") != std::string::npos);
+    if (threads == 3) {
+      // One gait cell moved (the last episode's torso height, last digit) is the first divergence.
+      const fs::path csv = run / "trial_01" / "episodes.csv";
+      std::string text = slurp(csv);
+      const std::size_t line = text.rfind('\n', text.size() - 2) + 1;
+      std::size_t cell = text.size() - 1;  // back over the last five cells to the end of torso_height
+      for (int comma = 0; comma < 4; ++comma) cell = text.rfind(',', cell - 1);
+      REQUIRE(cell > line);
+      text[cell - 1] = text[cell - 1] == '1' ? '2' : '1';
+      spit(csv, text);
+      const auto b = run_cli("verify " + run.string() + " --golden " + kGoldenHealth);
+      INFO(b.output);
+      CHECK(b.code == 1);
+      CHECK(b.output.find("torso_height") != std::string::npos);
+    }
+    fs::remove_all(run);
+  }
 }
 
 TEST_CASE("changing one reward constant makes verify fail at generation 0 naming episode_return", "[golden][trials]") {

@@ -87,3 +87,34 @@ def test_hopper_from_gymnasium_loads_and_steps():
     for _ in range(100):
         obs, *_ = env.step(env.action_space.sample())
     assert np.all(np.isfinite(obs))
+
+
+def _health_config(path, z_range):
+    path.write_text(f"[env]\nterminate_when_unhealthy = true\nhealthy_z_range = {z_range}\n")
+    return str(path)
+
+
+def test_step_is_terminated_where_the_health_rule_fires(tmp_path):
+    # The torso can never be 5 m above the ground: the first step is unhealthy and ends the episode.
+    env = erl2d.WalkerEnv(BASELINE, config=_health_config(tmp_path / "high.toml", "[5.0, 10.0]"))
+    env.reset(seed=3)
+    obs, reward, terminated, truncated, info = env.step(np.zeros(env.action_space.shape, np.float32))
+    assert terminated is True and truncated is False
+    assert info["healthy"] is False and info["steps"] == 1
+    assert obs.shape == env.observation_space.shape
+    # After reset() the next episode starts again (Gymnasium's contract), and ends at once again.
+    env.reset()
+    *_, terminated, _, info = env.step(np.zeros(env.action_space.shape, np.float32))
+    assert terminated is True and info["steps"] == 1
+
+
+def test_step_is_not_terminated_while_healthy(tmp_path):
+    env = erl2d.WalkerEnv(BASELINE, config=_health_config(tmp_path / "wide.toml", "[-1.0, 10.0]"))
+    env.reset(seed=3)
+    for _ in range(20):
+        *_, terminated, truncated, info = env.step(np.zeros(env.action_space.shape, np.float32))
+        assert terminated is False and truncated is False and info["healthy"] is True
+    plain = erl2d.WalkerEnv(BASELINE)
+    plain.reset(seed=3)
+    *_, terminated, _, info = plain.step(np.zeros(plain.action_space.shape, np.float32))
+    assert terminated is False and info["healthy"] is True  # no health rule: always healthy

@@ -14,6 +14,8 @@ from conftest import SOURCE
 
 SMOKE = os.path.join(SOURCE, "configs", "smoke.toml")
 GOLDEN = os.path.join(SOURCE, "golden", "trial-smoke-erl.csv")
+GAIT_FLOATS = ("torso_height", "torso_contact", "upright")
+GAIT_COUNTS = ("falls", "terminations")
 
 
 def test_run_matches_the_golden_and_read_run_is_exact(tmp_path):
@@ -41,9 +43,38 @@ def test_run_matches_the_golden_and_read_run_is_exact(tmp_path):
             assert float(row["last_return"]) == mine["last_return"][i]
             assert row["learner_hash"] == mine["learner_hash"][i]
             assert int(row["individual"]) == mine["individual"][i]
+    # The gait measures (generations.csv and episodes.csv version 2) come through erl2d's reader.
+    for table in (gens, eps):
+        for name in GAIT_FLOATS:
+            assert table[name].dtype == np.float64 and table[name].notna().all()
+        for name in GAIT_COUNTS:
+            assert table[name].dtype == np.int64 and (table[name] >= 0).all()
+        assert ((table["torso_contact"] >= 0) & (table["torso_contact"] <= 1)).all()
+        assert ((table["upright"] >= 0) & (table["upright"] <= 1)).all()
+    assert (eps["terminations"] == 0).all()  # smoke has no health rule
+    for k in (0, 1):
+        with open(os.path.join(out, f"trial_{k:02d}", "episodes.csv")) as f:
+            rows = list(csv.DictReader(f))
+        mine = eps[eps["trial"] == k].reset_index(drop=True)
+        for i, row in enumerate(rows):
+            assert float(row["torso_height"]) == mine["torso_height"][i]
+            assert int(row["falls"]) == mine["falls"][i]
     one_trial = erl2d.read_run(os.path.join(out, "trial_01"))
     assert one_trial.generations.drop(columns="trial").equals(
         gens[gens["trial"] == 1].drop(columns="trial").reset_index(drop=True))
+
+
+def test_read_run_has_the_terminations_of_a_health_rule(tmp_path):
+    with open(SMOKE) as f:
+        text = f.read()
+    text = text.replace('"../', '"' + SOURCE + '/').replace(
+        "[env]\n", "[env]\nterminate_when_unhealthy = true\nhealthy_angle_range = [-0.3, 0.3]\n")
+    config = tmp_path / "falls.toml"
+    config.write_text(text)
+    out = erl2d.run(str(config), trials="0", threads=2, out=tmp_path / "falls")
+    gens, eps = erl2d.read_run(out)
+    assert list(gens.columns[-5:]) == list(GAIT_FLOATS + GAIT_COUNTS)
+    assert eps["terminations"].sum() > 0 and (eps["falls"] >= 0).all()
 
 
 def test_read_run_of_a_folder_without_trials_raises(tmp_path):

@@ -53,7 +53,7 @@ TEST_CASE("Table 2.1 of the fixture, exactly", "[report]") {
 
 TEST_CASE("the report document holds the table, what it means, and the figures", "[report]") {
   const report::Summary s = summarize({report_data("uneven")});
-  report::ReportSources src{{"runs/a"}, 2, "report_return.svg", "report_fitness.svg", "", "", ""};
+  report::ReportSources src{{"runs/a"}, 2, "report_return.svg", "report_fitness.svg", "", "", "", ""};
   const std::string md = report::report_markdown(s, src);
   CHECK(md.rfind("# ERL vs RL only", 0) == 0);
   CHECK(md.find("Read from `runs/a` (2 trials).") != std::string::npos);

@@ -95,8 +95,11 @@ class WalkerEnv:
     reset(seed=None, options=None) -> (obs, info). With a seed, the reset noise is the stream
     `erl2d simulate --seed SEED` resets with; without, the next episode of the last seed (0 at first).
     step(action) -> (obs, reward, terminated, truncated, info): obs a float32 array of
-    observation_space.shape, reward a float (a float32 value), terminated always False (the
-    task has no terminal state), truncated True on the last step of env.episode_steps.
+    observation_space.shape, reward a float (a float32 value), terminated True when the health
+    rule ends the episode ([env] terminate_when_unhealthy with a healthy_*_range; always False
+    without one, the thesis' task), truncated True on the last step of env.episode_steps; info
+    holds the torso's x, the steps done and whether the torso is healthy after the step.
+    After terminated or truncated, call reset() (Gymnasium's contract).
     trajectory_hash and episode_return are `erl2d simulate`'s hash and return of the episode so far.
     """
 
