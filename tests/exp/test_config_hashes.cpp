@@ -37,7 +37,7 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"hopper-gym.toml", "5a15ea5ee3750391"},        {"hopper-gym-rl-only.toml", "cad9a9208fd10e87"},
       {"walker2d-gym.toml", "31143a0ab32e0adf"},      {"walker2d-gym-rl-only.toml", "eff0bdcc01b95899"},
       {"course-upright.toml", "c6fa36f3ea9de1b2"},    {"course-rl-only-upright.toml", "05329ce286133fe0"},
-      {"thesis-erl-upright.toml", "8add2286a3b52979"},              {"thesis-rl-only-upright.toml", "064f5c29fd2e034f"},
+      {"thesis-erl-upright.toml", "8add2286a3b52979"},  {"thesis-rl-only-upright.toml", "064f5c29fd2e034f"},
       {"smoke-health.toml", "fc4a3a391deb9fbe"},
   };
   int seen = 0;

@@ -9,7 +9,7 @@ src=$1
 rerun=$src/golden/thesis-rerun
 n=0 bad=0
 sections() {  # FILE: every line from the first section header on, without [gait] and below
-  awk '/^\[/ { on = 1 } /^\[gait\]$/ { exit } on' "$1"
+  awk '/^\[/ { on = 1 } /^\[gait\]$/ { exit } on && NF' "$1"
 }
 for f in "$rerun"/*/trial_*.csv; do
   [ -e "$f" ] || continue
