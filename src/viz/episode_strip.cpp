@@ -221,12 +221,17 @@ void draw_episode_strip(draw::Canvas& c, const sim::Model& model, std::span<cons
   }
   c.line({ax0, py1}, {ax1, py1}, {grey, 1});
   c.line({ax0, py0}, {ax0, py1}, {grey, 1});
-  // Resets: where the environment started again from the start pose.
+  // Resets: where the environment started again from the start pose. Every reset gets its line;
+  // a label only where it does not run into the one before (a body falling every half second
+  // would otherwise bury the plot's top in text).
+  double labelled_until = -1e300;
   for (const std::size_t r : o.resets) {
     const double t = seconds_of(r);
     if (t < ta - 1e-9 || t > tb + 1e-9) continue;
     c.line({T(t), py0}, {T(t), py1}, {red, 1.5, {5, 3}});
+    if (T(t) < labelled_until) continue;
     c.text({T(t) + 3, py0 + 11}, "reset after fall", {.size = 10, .colour = red});
+    labelled_until = T(t) + 3 + 80;  // the label is about 75 px wide at size 10
   }
   // The curve, broken at each reset.
   std::vector<draw::Point> curve;

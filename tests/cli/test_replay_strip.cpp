@@ -222,7 +222,10 @@ TEST_CASE("erl2d replay of a rollout a terminating health rule resets: frames re
   CHECK_THAT(strip.output, Contains("12 frames at t = 0, "));
   const std::string text = slurp(d / "strip.svg");
   CHECK(count(text, ">t = ") == 12);
-  CHECK(count(text, ">reset after fall<") == static_cast<std::size_t>(resets));
+  // Every reset its dashed line on the plot; labels where they do not overlap (at least the first).
+  CHECK(count(text, "stroke-dasharray=\"5.00,3.00\"") == static_cast<std::size_t>(resets));
+  CHECK(count(text, ">reset after fall<") <= static_cast<std::size_t>(resets));
+  if (resets > 0) CHECK(count(text, ">reset after fall<") >= 1);
   if (resets > 0) CHECK_THAT(text, Contains(">after reset 1<"));
   CHECK(parses_as_xml(d / "strip.svg"));
   const auto png = run_cli("replay " + trial + " --generation 2 --strip --frames 12 -o " + (d / "strip.png").string());
