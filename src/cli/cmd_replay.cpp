@@ -13,7 +13,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -58,15 +57,9 @@ struct ReplayArgs {
   bool every_given = false, frames_given = false, interval_given = false, from_given = false;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 // The options that only make sense together, checked before the replay's seconds.
 void check_combination(const ReplayArgs& a) {
-  const std::string ext = lower_extension(a.out);
+  const std::string ext = lowercase_extension(a.out);
   if (a.strip) {
     if (ext != ".png" && ext != ".pdf" && ext != ".svg")
       throw InputError(fmt::format("-o {}: --strip writes a picture: .png, .pdf or .svg (a video is -o walk.mp4 or "
@@ -93,10 +86,10 @@ void check_combination(const ReplayArgs& a) {
 // them with --frames, else as many as fit).
 std::vector<int> strip_targets(const ReplayArgs& a, int total, double dt) {
   std::vector<int> out;
-  const int first = static_cast<int>(std::lround(a.from / dt));
-  if (first >= total)
+  if (a.from / dt >= total - 0.5)  // compared in double: a huge --from must not wrap as an int
     throw InputError(fmt::format("--from {}: at or past the episode's end ({} s)", a.from,
                                  viz::strip_seconds(total * dt)));
+  const int first = static_cast<int>(std::lround(a.from / dt));
   const int span = total - first;
   if (a.interval_given) {
     const double every = a.interval / dt;
@@ -112,7 +105,7 @@ std::vector<int> strip_targets(const ReplayArgs& a, int total, double dt) {
                                    a.interval, n));
     for (int i = 0; i < n; ++i) out.push_back(first + static_cast<int>(std::lround(i * every)));
   } else if (a.frames == 1) {
-    out.push_back(total);
+    out.push_back(a.from_given ? first : total);  // one panel: at --from, else the end
   } else {
     for (int i = 0; i < a.frames; ++i)
       out.push_back(first + static_cast<int>(std::lround(static_cast<double>(i) * span / (a.frames - 1))));
@@ -315,7 +308,7 @@ int run_replay(ReplayArgs a) {
     so.terminals = terminals;
     const viz::StripSize size = viz::episode_strip_size(r.model, poses, picks, so);
     const auto drawing = [&](draw::Canvas& c) { viz::draw_episode_strip(c, r.model, poses, steps, picks, so); };
-    const std::string ext = lower_extension(a.out);
+    const std::string ext = lowercase_extension(a.out);
     if (ext == ".png") {
       write_file_atomically(a.out, raster::render_png(size.width, size.height, drawing, kPngScale));
       what = fmt::format("film strip, PNG {:.0f}x{:.0f}", std::round(size.width * kPngScale),

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -86,6 +87,12 @@ void write_file_atomically(const std::string& path, std::string_view content, co
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename of " + tmp);
   sync_folder(path);
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 }  // namespace erl2d

@@ -1,5 +1,5 @@
 #pragma once
-// Whole-file reads with a size cap, and crash-safe whole-file writes.
+// Whole-file reads with a size cap, crash-safe whole-file writes, and a path's extension.
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -26,5 +26,9 @@ struct ReplaceOptions {
 // removed, an old file moved aside is put back (best effort), and RuntimeError says
 // "PATH: cannot write (STEP failed: OS ERROR); INTACT". The one crash-safe write of erl2d.
 void write_file_atomically(const std::string& path, std::string_view content, const ReplaceOptions& how = {});
+
+// The path's extension in lower case, with its dot (".png" for "out/Strip.PNG"; "" for none): an
+// output's format is chosen by it, in any case.
+std::string lowercase_extension(const std::string& path);
 
 }  // namespace erl2d

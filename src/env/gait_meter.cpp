@@ -17,7 +17,10 @@ void GaitMeter::step(const WalkerEnv& env, const StepResult& step) {
 
 GaitMeasures GaitMeter::measures() const {
   GaitMeasures m;
-  if (steps_ == 0) return m;
+  if (steps_ == 0) {
+    m.torso_height = m.torso_contact = m.upright = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
   m.torso_height = height_sum_ / steps_;
   m.torso_contact = static_cast<double>(contact_steps_) / steps_;
   m.upright = static_cast<double>(upright_steps_) / steps_;

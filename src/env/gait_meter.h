@@ -8,6 +8,8 @@
 //   falls           steps on which the torso goes from upright to not upright within an episode
 //                   (a reset starts upright again)
 //   terminations    episodes the health rule ended (env.terminate_when_unhealthy)
+#include <limits>
+
 #include "env/walker_env.h"
 
 namespace erl2d::env {
@@ -26,7 +28,9 @@ class GaitMeter {
   void start_episode(const WalkerEnv& env);
   // After each step of `env`; `step` is what the step returned.
   void step(const WalkerEnv& env, const StepResult& step);
-  // The measures over the steps so far (all 0 before the first step).
+  // The measures over the steps so far; before the first step (an evaluation that failed at
+  // once) the three means are NaN, "no steps to average", and the counts 0. A rollout that
+  // failed later is measured over the steps it made.
   GaitMeasures measures() const;
 
  private:

@@ -79,7 +79,7 @@ bool WalkerEnv::upright() const {
 bool WalkerEnv::healthy() const {
   const sim::LinkState torso = world_->link_state(0);
   if (!params_.healthy_z_range.contains(world_->root_height())) return false;
-  const float tilt = torso.angle - start_angle_;
+  const float tilt = torso_tilt();
   if (!params_.healthy_angle_range.contains(tilt)) return false;
   const ValueRange& s = params_.healthy_state_range;
   if (s.unbounded()) return true;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -137,6 +138,16 @@ class Section {
     if (std::isnan(lo) || std::isnan(hi) || lo > hi)
       throw InputError(at(*n, fmt::format("config key {}.{} must be a range [lo, hi] with lo <= hi and no nan", name_,
                                           key)));
+    // The range is kept in float: a finite end beyond float's range would silently become inf.
+    constexpr double kMax = std::numeric_limits<float>::max();
+    for (const double v : {lo, hi})
+      if (std::isfinite(v) && std::fabs(v) > kMax)
+        throw InputError(at(*n, fmt::format("config key {}.{}: {} is beyond a float's range (|x| <= {:g}); write inf "
+                                            "for no bound",
+                                            name_, key, v, kMax)));
+    if (std::isinf(lo) && lo == hi)
+      throw InputError(at(*n, fmt::format("config key {}.{} must be a range [lo, hi] that contains a number, not [{}, {}]",
+                                          name_, key, lo, hi)));
     out = ValueRange{static_cast<float>(lo), static_cast<float>(hi)};
   }
   void read(const char* key, std::size_t& out) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "core/error.h"
 #include "io/value_codec.h"
 
@@ -103,6 +105,10 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
       for (double* v : {&g.torso_height, &g.torso_contact, &g.upright}) *v = r.f64();
       g.falls = r.i32();
       g.terminations = r.i32();
+    } else {  // a result from a build before the gait measures: "not measured", as a version 1 file reads
+      env::GaitMeasures& g = e.gait;
+      g.torso_height = g.torso_contact = g.upright = std::numeric_limits<double>::quiet_NaN();
+      g.falls = g.terminations = -1;
     }
   }
   res.failed = r.boolean("a result's failed flag");

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 extern char** environ;
 
@@ -73,8 +74,7 @@ std::string tail_of(std::FILE* f) {
 }  // namespace
 
 bool video_format_of(const std::string& path, VideoFormat& format) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowercase_extension(path);
   if (ext == ".mp4") format = VideoFormat::kMp4;
   else if (ext == ".gif") format = VideoFormat::kGif;
   else return false;

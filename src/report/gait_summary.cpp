@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace erl2d::report {
 
 bool gait_measured(const runfolder::Gait& g) { return g.falls >= 0; }
@@ -35,8 +37,11 @@ GaitSummary gait_summary(const Summary& summary) {
     mg.group_trials = static_cast<int>(m.trials.size());
     mg.generations = m.common_generations;
     std::vector<runfolder::Gait> finals;
+    // A best agent whose fitness is NaN (every individual of its generation failed) has no gait
+    // to describe.
+    auto described = [](const BestAgent& b) { return gait_measured(b.gait) && !std::isnan(b.fitness); };
     for (std::size_t i = 0; i < m.finals.size(); ++i)
-      if (gait_measured(m.finals[i].gait)) {
+      if (described(m.finals[i])) {
         mg.trials.push_back(m.trials[i]);
         mg.finals.push_back(m.finals[i]);
         finals.push_back(m.finals[i].gait);
@@ -49,7 +54,7 @@ GaitSummary gait_summary(const Summary& summary) {
     for (int g = 0; g < m.longest_generations; ++g) {
       std::vector<runfolder::Gait> at;  // in trial order, as the fitness curve
       for (const std::vector<BestAgent>& b : m.bests)
-        if (g < static_cast<int>(b.size()) && gait_measured(b[static_cast<std::size_t>(g)].gait))
+        if (g < static_cast<int>(b.size()) && described(b[static_cast<std::size_t>(g)]))
           at.push_back(b[static_cast<std::size_t>(g)].gait);
       mg.curve.push_back({g, gait_stats(at)});
     }

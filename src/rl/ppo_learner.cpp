@@ -131,9 +131,17 @@ std::span<const float> PpoLearner::act_deterministic(std::span<const float> obs)
 }
 
 UpdateStats PpoLearner::end_episode(std::span<const float> final_obs) {
-  normalize(final_obs, true);
-  const float bootstrap = policy_.value(norm_obs_, scratch_);
   const int n = buffer_.size;
+  // A rollout whose last step was terminal has nothing to bootstrap, and its terminal
+  // observation is no input the policy will act on: like every terminal observation inside a
+  // rollout (the reset's follows it), it stays out of the observation statistics (SB3's
+  // VecNormalize keeps terminal observations out too). Without terminations: the thesis' path.
+  const bool ends_terminal = buffer_.terminals > 0 && n > 0 && buffer_.terminal[n - 1] != 0;
+  float bootstrap = 0;
+  if (!ends_terminal) {
+    normalize(final_obs, true);
+    bootstrap = policy_.value(norm_obs_, scratch_);
+  }
   // Terminal flags only when the rollout has a termination: without, GAE runs its thesis loop.
   const std::span<const std::uint8_t> terminal =
       buffer_.terminals > 0 ? std::span<const std::uint8_t>(buffer_.terminal.data(), n) : std::span<const std::uint8_t>();

@@ -44,8 +44,9 @@ class PpoLearner final : public Learner {
   // Marks the last recorded step terminal (GAE stops there) and restarts the reward scaler's
   // discounted return, as at an episode's start.
   void terminate() override;
-  // Bootstraps from the observation after the last step (time-limit truncation; ignored when
-  // that step was terminal), computes GAE and runs the PPO update.
+  // Bootstraps from the observation after the last step (time-limit truncation), computes GAE
+  // and runs the PPO update. When the last step was terminal, final_obs is not read: no
+  // bootstrap, and no update of the observation statistics.
   UpdateStats end_episode(std::span<const float> final_obs) override;
 
   // The deterministic action (the Gaussian mean) for evaluation and replays; no recording,

@@ -114,7 +114,7 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
   }
   for (std::size_t li = 0; li < model.links.size(); ++li)
     draw_link_hinges(c, model, li, pose[li], m, std::max(2.5f, 0.025f * static_cast<float>(k)));
-  const int episode = episode_of_frame(o, i);
+  const int episode = episode_of_frame(o.resets, i);
   if (episode > 0)
     c.text({12, l.caption_h + 22},
            fmt::format("episode {} of {}: reset after a fall (the health rule ended episode {})", episode + 1,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viz/episode_svg.h"
 #include "viz/ground.h"
 #include "viz/link_shapes.h"
 
@@ -82,12 +83,6 @@ double nice_step(double span, int want) {
 }
 
 bool contains(const std::vector<std::size_t>& v, std::size_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
-
-int episode_at(const StripOptions& o, std::size_t i) {
-  int e = 0;
-  for (const std::size_t r : o.resets) e += r <= i ? 1 : 0;
-  return e;
-}
 
 }  // namespace
 
@@ -178,7 +173,7 @@ void draw_episode_strip(draw::Canvas& c, const sim::Model& model, std::span<cons
     }
     for (std::size_t li = 0; li < model.links.size(); ++li)
       draw_link_hinges(c, model, li, frames[f][li], m, std::max(2.0f, 0.025f * static_cast<float>(k)));
-    const int episode = episode_at(o, f);
+    const int episode = episode_of_frame(o.resets, f);
     if (contains(o.terminals, f))
       c.text({px + 6, sy + 15}, "fell: episode ends", {.size = 11, .bold = true, .colour = red});
     else if (episode > 0)

@@ -18,9 +18,9 @@ constexpr float kPi = 3.14159265358979f;
 
 }  // namespace
 
-int episode_of_frame(const EpisodeSvgOptions& o, std::size_t i) {
+int episode_of_frame(std::span<const std::size_t> resets, std::size_t i) {
   int e = 0;
-  for (const std::size_t r : o.resets) e += r <= i ? 1 : 0;
+  for (const std::size_t r : resets) e += r <= i ? 1 : 0;
   return e;
 }
 

@@ -27,8 +27,9 @@ struct EpisodeSvgOptions {
   float final_x = std::numeric_limits<float>::quiet_NaN();
 };
 
-// Which environment episode frame i belongs to: the resets at or before it (0 without resets).
-int episode_of_frame(const EpisodeSvgOptions& options, std::size_t i);
+// Which environment episode frame i belongs to: the resets (frames that begin a new episode,
+// ascending) at or before it; 0 without resets. The strip and the video frames use it too.
+int episode_of_frame(std::span<const std::size_t> resets, std::size_t i);
 
 // frames[i] is the pose (one LinkState per link) after steps[i] steps of the recording (the
 // rollout's steps, never decreasing); at least one frame.

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "exp/config.h"
 
@@ -47,4 +49,29 @@ TEST_CASE("config errors name the file, line and key", "[exp][config]") {
   CHECK_THAT(error_of("[sim]\ndt = = 3\n"), Catch::Contains("cfg.toml:2:"));
   CHECK_THAT(error_of("[simulation]\n"), Catch::Contains("cfg.toml:1: unknown config section"));
   CHECK_THAT(error_of("sim = 3\n"), Catch::Contains("'sim' must be a table"));
+}
+
+TEST_CASE("health rule keys: ranges read with inf, round-trip, and bad ranges name the key", "[exp][config][health]") {
+  const exp::Config c = exp::parse_config(
+      "[env]\nterminate_when_unhealthy = true\nhealthy_z_range = [0.5, inf]\nhealthy_angle_range = [-0.2, 0.2]\n"
+      "healthy_reward = 1.0\n",
+      "h.toml");
+  CHECK(c.env.terminate_when_unhealthy);
+  CHECK(c.env.healthy_z_range.lo == 0.5f);
+  CHECK(std::isinf(c.env.healthy_z_range.hi));
+  CHECK(c.env.healthy_angle_range.lo == -0.2f);
+  CHECK(exp::to_toml(exp::parse_config(exp::to_toml(c), "again.toml")) == exp::to_toml(c));
+  // At their defaults the keys are left out of the resolved config (every published hash stays).
+  CHECK(exp::to_toml(exp::Config{}).find("healthy") == std::string::npos);
+  CHECK_THAT(error_of("[env]\nhealthy_z_range = 0.5\n"),
+             Catch::Contains("cfg.toml:2: config key env.healthy_z_range must be a range [lo, hi] of two numbers"));
+  CHECK_THAT(error_of("[env]\nhealthy_z_range = [1, 0.5]\n"), Catch::Contains("env.healthy_z_range must be a range [lo, hi] with lo <= hi"));
+  CHECK_THAT(error_of("[env]\nhealthy_z_range = [nan, 1]\n"), Catch::Contains("no nan"));
+  CHECK_THAT(error_of("[env]\nhealthy_state_range = [-1e39, 1e39]\n"),
+             Catch::Contains("env.healthy_state_range: -1e+39 is beyond a float's range"));
+  CHECK_THAT(error_of("[env]\nhealthy_angle_range = [inf, inf]\n"),
+             Catch::Contains("env.healthy_angle_range must be a range [lo, hi] that contains a number, not [inf, inf]"));
+  CHECK_THAT(error_of("[env]\nterminate_when_unhealthy = true\n"),
+             Catch::Contains("env.terminate_when_unhealthy") && Catch::Contains("no healthy range is bounded"));
+  CHECK_THAT(error_of("[env]\nhealthy_reward = inf\n"), Catch::Contains("env.healthy_reward") && Catch::Contains("finite"));
 }

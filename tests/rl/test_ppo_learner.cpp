@@ -75,6 +75,31 @@ TEST_CASE("a learner rebuilt from its state continues bit-identically", "[rl][pp
   CHECK(straight.state() == resumed.state());
 }
 
+TEST_CASE("a rollout ending on a terminal step neither bootstraps nor lets its last observation into the statistics",
+          "[rl][ppo][health]") {
+  const ShortTask task(200, 1.0f);
+  env::WalkerEnv env(task.model, task.env_params);
+  Stream reset(3, Purpose::kEnvReset, {0});
+  env.Reset(reset);
+  // Two learners fed the same 50 steps, ending on a terminal step; then one final observation
+  // each, as different as can be.
+  auto rollout = [&](bool terminal, float final_value) {
+    rl::PpoLearner l(env.obs_dim(), env.act_dim(), 200, rl::PpoParams{}, exp::learner_seeds(3, {0}));
+    l.begin_episode();
+    std::vector<float> obs(env.obs_dim());
+    for (int t = 0; t < 50; ++t) {
+      for (int i = 0; i < env.obs_dim(); ++i) obs[i] = 0.01f * static_cast<float>((t * 7 + i * 3) % 11);
+      l.act(obs);
+      l.record(0.1f * static_cast<float>(t % 5));
+    }
+    if (terminal) l.terminate();
+    l.end_episode(std::vector<float>(env.obs_dim(), final_value));
+    return l.state();
+  };
+  CHECK(rollout(true, 0.0f) == rollout(true, 1000.0f));      // the terminal observation is not read
+  CHECK_FALSE(rollout(false, 0.0f) == rollout(false, 1000.0f));  // a truncation's is: statistics and bootstrap
+}
+
 // The fast learning check: 40 short episodes (500 steps) with the velocity term only, so
 // improvement is visible within seconds. Measured margins of mean return, last 10 over first
 // 10 episodes: seed 1 +68.6, seed 2 +49.8, seed 3 +49.8, seed 4 +75.6 (mean +61.0).

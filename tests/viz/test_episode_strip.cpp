@@ -123,8 +123,8 @@ TEST_CASE("a reset inside the rollout: the strip, the animated SVG and the video
   CHECK(count(after, ">reset</text>") == 1);
   CHECK_THAT(after, Contains("episode 2 of 2: reset after a fall (the health rule ended episode 1)") &&
                         Contains("calcMode=\"discrete\""));
-  CHECK(viz::episode_of_frame(so, reset - 1) == 0);
-  CHECK(viz::episode_of_frame(so, reset) == 1);
+  CHECK(viz::episode_of_frame(so.resets, reset - 1) == 0);
+  CHECK(viz::episode_of_frame(so.resets, reset) == 1);
 
   // The video frames: the label from the reset on, the mark on the bar in every frame.
   const viz::FrameSize size = viz::episode_frame_size(e.model, e.frames, so);
