@@ -129,7 +129,9 @@ TEST_CASE("the gait meter measures a standing and a fallen torso", "[env][gait]"
   env.Reset(rng);
   env::GaitMeter meter;
   meter.start_episode(env);
-  CHECK(meter.measures().torso_height == 0);  // before any step
+  CHECK(std::isnan(meter.measures().torso_height));  // before any step: no steps to average
+  CHECK(std::isnan(meter.measures().upright));
+  CHECK(meter.measures().falls == 0);
   const std::vector<float> still(env.act_dim(), 0.0f);
   double height_sum = 0;
   for (int t = 0; t < 100; ++t) {
