@@ -29,11 +29,14 @@ int run_simulate(const SimulateArgs& a) {
   const exp::ScriptedResult r = exp::run_scripted(env, exp::parse_scripted_actions(a.actions), a.seed, steps);
   if (a.json) {
     // Numbers are the shortest decimal text that reads back to the same bits (final_x as a float).
-    const Json out = {{"final_x", json_float(r.final_x)}, {"return", r.total_return}, {"steps", r.steps},
-                      {"hash", hex64(r.hash)}, {"actions", a.actions}, {"seed", a.seed}};
+    Json out = {{"final_x", json_float(r.final_x)}, {"return", r.total_return}, {"steps", r.steps},
+                {"hash", hex64(r.hash)}, {"actions", a.actions}, {"seed", a.seed}};
+    // Only with a terminating health rule, so that every other output keeps its text.
+    if (body->config.env.terminate_when_unhealthy) out["terminated"] = r.terminated;
     fmt::print("{}\n", json_text(out));
   } else {
-    fmt::print("{}: {} steps of {} actions, seed {}\n", a.morph, r.steps, a.actions, a.seed);
+    fmt::print("{}: {} steps of {} actions, seed {}{}\n", a.morph, r.steps, a.actions, a.seed,
+               r.terminated ? fmt::format(" (the health rule ended the episode after step {})", r.steps) : "");
     fmt::print("  final x   {:.4f} m\n  return    {:.4f}\n  hash      {}\n", r.final_x, r.total_return, hex64(r.hash));
   }
   return 0;

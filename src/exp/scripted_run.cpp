@@ -61,8 +61,12 @@ ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::u
       for (float v : {ls.x, ls.y, ls.angle, ls.vx, ls.vy, ls.omega}) h.f32(v);
     }
     if (observe) observe(t + 1, env, r.total_return);
+    r.steps = t + 1;
+    if (s.terminated) {  // the episode is over (Gymnasium's contract): nothing steps a terminated env
+      r.terminated = true;
+      break;
+    }
   }
-  r.steps = steps;
   r.final_x = env.fitness();
   r.hash = h.value();
   return r;

@@ -21,8 +21,9 @@ ScriptedActions parse_scripted_actions(const std::string& name);
 struct ScriptedResult {
   float final_x = 0;          // torso x after the last step, m (the fitness)
   double total_return = 0;    // sum of rewards (summed in double, in step order)
-  int steps = 0;
+  int steps = 0;              // steps done: the steps asked for, or fewer when the health rule ended the episode
   std::uint64_t hash = 0;     // Hasher over every link's state and the reward, every step
+  bool terminated = false;    // the health rule ended the episode (env.terminate_when_unhealthy) after `steps`
 };
 
 // Called after each step with the steps done so far (1-based), the environment and the return

@@ -120,3 +120,21 @@ TEST_CASE("a bad config is refused with the file, line and key", "[cli][config]"
   INFO(ok.output);
   CHECK(ok.code == 0);
 }
+
+TEST_CASE("simulate stops where a terminating health rule ends the episode", "[cli][health]") {
+  const std::filesystem::path cfg = std::filesystem::temp_directory_path() / "erl2d_test_simulate_health.toml";
+  // No torso is ever 5 m up: the first step is unhealthy.
+  std::ofstream(cfg) << "[env]\nterminate_when_unhealthy = true\nhealthy_z_range = [5.0, 10.0]\n";
+  const auto r = run_cli("simulate morphologies/antwalker.xml --steps 100 --actions sine --json --config " + cfg.string());
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK(json_field(r.output, "steps") == "1");
+  CHECK(json_field(r.output, "terminated") == "true");
+  const auto text = run_cli("simulate morphologies/antwalker.xml --steps 100 --actions sine --config " + cfg.string());
+  CHECK(text.output.find("1 steps of sine actions, seed 1 (the health rule ended the episode after step 1)") !=
+        std::string::npos);
+  // Without a rule the key is not printed (every existing output keeps its text).
+  const auto plain = run_cli("simulate morphologies/antwalker.xml --steps 10 --json");
+  CHECK(plain.output.find("terminated") == std::string::npos);
+  std::filesystem::remove(cfg);
+}
