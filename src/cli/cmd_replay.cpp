@@ -327,18 +327,26 @@ int run_replay(ReplayArgs a) {
       times += fmt::format("{}{}", times.empty() ? "" : ", ", viz::strip_seconds(steps[p] * config.sim.dt));
     what += fmt::format(", {} frames at t = {} s", picks.size(), times);
   } else if (video) {
-    // One frame per recorded pose, played in real time: `every` simulated steps per frame.
+    // One video frame per `every` simulated steps, in real time: at rollout step g the pose last
+    // recorded at or before g. Without resets that is every recorded pose; with them, the
+    // terminal poses and restarts recorded off the grid are shown from the next grid step on, so
+    // the video keeps the simulated clock.
+    std::vector<std::size_t> shown;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const bool last = i + 1 == steps.size();
+      if ((steps[i] % a.every == 0 || last) && (last || steps[i + 1] != steps[i])) shown.push_back(i);
+    }
     const viz::FrameSize size = viz::episode_frame_size(r.model, poses, opt);
     const double fps = 1.0 / (static_cast<double>(a.every) * static_cast<double>(config.sim.dt));
     raster::FrameCanvas canvas(size.width, size.height);
-    raster::encode_video({a.out, format, size.width, size.height, fps}, static_cast<int>(poses.size()),
+    raster::encode_video({a.out, format, size.width, size.height, fps}, static_cast<int>(shown.size()),
                          [&](int i) -> std::span<const std::uint8_t> {
                            return canvas.render([&](draw::Canvas& c) {
-                             viz::draw_episode_frame(c, r.model, poses, steps, static_cast<std::size_t>(i), opt);
+                             viz::draw_episode_frame(c, r.model, poses, steps, shown[static_cast<std::size_t>(i)], opt);
                            });
                          });
     what = fmt::format("{} video, {}x{}, {} frames at {:.2f} fps", format == raster::VideoFormat::kMp4 ? "MP4" : "GIF",
-                       size.width, size.height, poses.size(), fps);
+                       size.width, size.height, shown.size(), fps);
   } else {
     write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
   }

@@ -129,10 +129,13 @@ void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<cons
   c.rect(12, by, bw, 10, {.fill = draw::Colour::hex("#dddddd"), .stroke = {}});
   c.rect(12, by, steps.back() > 0 ? bw * steps[i] / steps.back() : bw, 10, {.fill = draw::Colour::hex("#4f81bd"), .stroke = {}});
   c.text({bw + 20, by + 10}, fmt::format("{:.1f} / {:.1f} s, step {}", seconds, total, steps[i]), {.size = 13, .colour = ink});
-  for (const std::size_t r : o.resets) {  // each reset marked on the bar
+  double labelled_until = -1e300;  // each reset marked on the bar; a label where it clears the one before
+  for (const std::size_t r : o.resets) {
     const double rx = 12 + (steps.back() > 0 ? bw * steps[r] / steps.back() : 0);
     c.line({rx, by - 3}, {rx, by + 13}, {red, 2});
+    if (rx - 16 < labelled_until) continue;  // 16 px: half a "reset" label at size 11
     c.text({rx, by + 25}, "reset", {.size = 11, .anchor = draw::Anchor::kMiddle, .colour = red});
+    labelled_until = rx + 16;
   }
 }
 

@@ -13,6 +13,7 @@ namespace erl2d::viz {
 namespace {
 
 constexpr float kCaptionLineH = 20;  // px
+constexpr float kResetLabelHalfWidth = 16;  // px: half the width of a "reset" label at font size 11
 constexpr float kBarH = 46;          // time bar band at the bottom, px
 constexpr float kPi = 3.14159265358979f;
 
@@ -40,6 +41,17 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
   const float seconds = std::max(1e-3f, static_cast<float>(steps.back()) * o.seconds_per_step);
   const std::string dur = fmt::format("{:.3f}s", seconds);
   PixelMap m{0, top_m, k};  // scene coordinates; the camera group shifts x
+  // Frames are evenly spaced in time unless the rollout was reset: then each reset adds a frame
+  // off the `every` grid (the terminal pose and the restart share a step), and keyTimes put every
+  // frame at its own step, the restart jumping there. Without resets: no keyTimes, as before.
+  std::string key_times;
+  if (!o.resets.empty()) {
+    const double last = std::max(1, steps.back());
+    key_times = " keyTimes=\"";
+    for (std::size_t f = 0; f < steps.size(); ++f)
+      key_times += fmt::format("{}{:.5f}", f ? ";" : "", f + 1 == steps.size() ? 1.0 : steps[f] / last);
+    key_times += "\"";
+  }
 
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
@@ -59,7 +71,7 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
   camera.pop_back();
   out += fmt::format("<g transform=\"translate({:.1f},0)\">\n", w / 2 - m.X(frames[0][0].x));
   out += fmt::format("<animateTransform attributeName=\"transform\" type=\"translate\" dur=\"{}\" "
-                     "repeatCount=\"indefinite\" values=\"{}\"/>\n", dur, camera);
+                     "repeatCount=\"indefinite\" values=\"{}\"{}/>\n", dur, camera, key_times);
 
   // Ground with a tick every 0.5 m and a label every metre, past both ends of the walk.
   if (flat) {
@@ -125,9 +137,9 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
     out += fmt::format("<g fill=\"{}\" fill-opacity=\"0.9\" transform=\"translate({:.1f},{:.1f}) rotate({:.2f})\">\n",
                        link_colour(l), m.X(s0.x), m.Y(s0.y), -s0.angle * 180 / kPi);
     out += fmt::format("<animateTransform attributeName=\"transform\" type=\"translate\" dur=\"{}\" "
-                       "repeatCount=\"indefinite\" values=\"{}\"/>\n", dur, move);
+                       "repeatCount=\"indefinite\" values=\"{}\"{}/>\n", dur, move, key_times);
     out += fmt::format("<animateTransform attributeName=\"transform\" type=\"rotate\" additive=\"sum\" dur=\"{}\" "
-                       "repeatCount=\"indefinite\" values=\"{}\"/>\n", dur, turn);
+                       "repeatCount=\"indefinite\" values=\"{}\"{}/>\n", dur, turn, key_times);
     out += link_shapes_svg(model, l, origin, local);
     out += link_hinges_svg(model, l, origin, local, std::max(2.5f, 0.025f * k));
     out += "</g>\n";
@@ -156,12 +168,16 @@ std::string render_episode_svg(const sim::Model& model, std::span<const std::vec
                      "</rect>\n", by, bw, dur);
   out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"13\" fill=\"#333\">{:.1f} s, {} steps</text>\n", bw + 20,
                      by + 10, seconds, steps.back());
-  // Each reset marked on the time bar.
+  // Each reset marked on the time bar; its label only where it clears the one before.
+  float labelled_until = -1e30f;
   for (std::size_t r = 0; r < o.resets.size(); ++r) {
     const float rx = 12 + bw * static_cast<float>(steps[o.resets[r]]) / total;
-    out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#c33\" stroke-width=\"2\"/>\n"
-                       "<text x=\"{0:.1f}\" y=\"{3:.1f}\" font-size=\"11\" fill=\"#c33\" text-anchor=\"middle\">reset</text>\n",
-                       rx, by - 3, by + 13, by + 25);
+    out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#c33\" stroke-width=\"2\"/>\n",
+                       rx, by - 3, by + 13);
+    if (rx - kResetLabelHalfWidth < labelled_until) continue;
+    out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#c33\" text-anchor=\"middle\">reset</text>\n",
+                       rx, by + 25);
+    labelled_until = rx + kResetLabelHalfWidth;
   }
   out += "</svg>\n";
   return out;

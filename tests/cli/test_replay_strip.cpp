@@ -210,7 +210,14 @@ TEST_CASE("erl2d replay of a rollout a terminating health rule resets: frames re
   CHECK(episodes >= terminations);
   const int resets = episodes - 1;
   const std::string svg = slurp(d / "walk.svg");
-  CHECK(count(svg, ">reset</text>") == static_cast<std::size_t>(resets));  // the time bar's marks
+  // The time bar: a mark per reset, labelled where the labels do not overlap.
+  CHECK(count(svg, "stroke=\"#c33\" stroke-width=\"2\"/>") == static_cast<std::size_t>(resets));
+  CHECK(count(svg, ">reset</text>") <= static_cast<std::size_t>(resets));
+  if (resets > 0) {
+    CHECK(count(svg, ">reset</text>") >= 1);
+    // Frames off the `every` grid: every animation is timed by its frames' steps.
+    CHECK(count(svg, "keyTimes=\"0.00000;") == count(svg, "<animateTransform"));
+  }
   CHECK(count(svg, "reset after a fall (the health rule ended episode ") == static_cast<std::size_t>(resets));
   CHECK(count(svg, "stroke-dasharray=\"3,3\"/>") == static_cast<std::size_t>(episodes));  // the path, broken at resets
   CHECK(parses_as_xml(d / "walk.svg"));
@@ -234,5 +241,14 @@ TEST_CASE("erl2d replay of a rollout a terminating health rule resets: frames re
   const erl2d::raster::Size size = erl2d::raster::png_size(slurp(d / "strip.png"));
   CHECK(size.width == std::stoi(m[1].str()));
   CHECK(size.height == std::stoi(m[2].str()));
+  // The video keeps the simulated clock: one frame per 4 steps, 200 / 4 + 1 of them, resets or not.
+  const auto video = run_cli("replay " + trial + " --generation 2 --every 4 -o " + (d / "walk.gif").string());
+  INFO(video.output);
+  if (video.code == 2 && video.output.find("needs ffmpeg") != std::string::npos) {
+    WARN("SKIPPED: ffmpeg not installed: the video's frame count not checked");
+  } else {
+    REQUIRE(video.code == 0);
+    CHECK_THAT(video.output, Contains(", 51 frames at 15.00 fps"));
+  }
   fs::remove_all(d);
 }
