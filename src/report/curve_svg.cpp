@@ -65,23 +65,9 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
       const MethodSummary& m = summary.methods[mi];
       const draw::Colour colour = method_colour(m.method, mi);
       for (const auto& run : runs_of(m, q)) {
-        std::vector<draw::Point> upper, lower, mean;
-        for (const GenerationStats* g : run) {
-          const MeanStd& s = value_of(*g, q);
-          upper.push_back({a.X(g->generation), a.Y(s.mean + s.std)});
-          lower.push_back({a.X(g->generation), a.Y(s.mean - s.std)});
-          mean.push_back({a.X(g->generation), a.Y(s.mean)});
-        }
-        if (layer == 0) {
-          fill_band(c, upper, lower, colour, 0.13);
-        } else if (layer == 1) {
-          c.polyline(upper, {colour, 1.3, {2, 3}});
-          c.polyline(lower, {colour, 1.3, {2, 3}});
-        } else {
-          c.polyline(mean, {colour, 2.2, {}, true});
-          if (m.curve.size() <= 60)  // few points: mark each, so a single generation still shows
-            for (const draw::Point& pt : mean) c.circle(pt, 2.6, {.fill = colour, .stroke = {}});
-        }
+        std::vector<CurvePoint> points;
+        for (const GenerationStats* g : run) points.push_back({g->generation, value_of(*g, q)});
+        draw_curve_layer(c, a, points, colour, layer, m.curve.size() <= 60);  // few points: mark each
       }
     }
   c.pop_clip();

@@ -109,4 +109,24 @@ void fill_band(draw::Canvas& c, const std::vector<draw::Point>& upper, const std
   c.polygon(band, {.fill = colour, .stroke = {}});
 }
 
+void draw_curve_layer(draw::Canvas& c, const Axes& a, std::span<const CurvePoint> run, draw::Colour colour, int layer,
+                      bool mark_points) {
+  std::vector<draw::Point> upper, lower, mean;
+  for (const CurvePoint& g : run) {
+    upper.push_back({a.X(g.generation), a.Y(g.stat.mean + g.stat.std)});
+    lower.push_back({a.X(g.generation), a.Y(g.stat.mean - g.stat.std)});
+    mean.push_back({a.X(g.generation), a.Y(g.stat.mean)});
+  }
+  if (layer == 0) {
+    fill_band(c, upper, lower, colour, 0.13);
+  } else if (layer == 1) {
+    c.polyline(upper, {colour, 1.3, {2, 3}});
+    c.polyline(lower, {colour, 1.3, {2, 3}});
+  } else {
+    c.polyline(mean, {colour, 2.2, {}, true});
+    if (mark_points)
+      for (const draw::Point& pt : mean) c.circle(pt, 2.6, {.fill = colour, .stroke = {}});
+  }
+}
+
 }  // namespace erl2d::report

@@ -2,10 +2,12 @@
 // A report figure as drawing code (draw::Canvas): the same code gives the SVG (here), and the
 // PNG and PDF (raster's Cairo backend, in the cli).
 #include <functional>
+#include <span>
 #include <string>
 
 #include "draw/canvas.h"
 #include "report/nice_ticks.h"
+#include "report/sample_stats.h"
 
 namespace erl2d::report {
 
@@ -67,5 +69,17 @@ void clip_to_plot(draw::Canvas& c, const PlotArea& area);
 // A shaded band: `upper` left to right, then `lower` back, filled with `colour` at `alpha`.
 void fill_band(draw::Canvas& c, const std::vector<draw::Point>& upper, const std::vector<draw::Point>& lower,
                draw::Colour colour, double alpha);
+
+// One point of a mean ± 1 std curve: its generation and the statistic there.
+struct CurvePoint {
+  int generation = 0;
+  MeanStd stat;
+};
+// One layer of one unbroken run of such a curve, so that a figure drawing layer 0 of every group,
+// then 1, then 2, puts every band under every dotted edge and every edge under every mean:
+// 0 the shaded band, 1 the dotted mean ± std edges, 2 the mean line (each point marked when
+// mark_points: a single generation still shows).
+void draw_curve_layer(draw::Canvas& c, const Axes& a, std::span<const CurvePoint> run, draw::Colour colour, int layer,
+                      bool mark_points);
 
 }  // namespace erl2d::report

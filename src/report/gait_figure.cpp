@@ -41,23 +41,9 @@ void draw_plot(draw::Canvas& c, const GaitSummary& gait, const Axes& a, Measure 
     for (const MethodGait& m : gait.methods) {
       const draw::Colour colour = method_colour(m.method, m.index);
       for (const auto& run : runs_of(m, q)) {
-        std::vector<draw::Point> upper, lower, mean;
-        for (const GaitPoint* g : run) {
-          const MeanStd& s = q(g->stats);
-          upper.push_back({a.X(g->generation), a.Y(s.mean + s.std)});
-          lower.push_back({a.X(g->generation), a.Y(s.mean - s.std)});
-          mean.push_back({a.X(g->generation), a.Y(s.mean)});
-        }
-        if (layer == 0) {
-          fill_band(c, upper, lower, colour, 0.13);
-        } else if (layer == 1) {
-          c.polyline(upper, {colour, 1.3, {2, 3}});
-          c.polyline(lower, {colour, 1.3, {2, 3}});
-        } else {
-          c.polyline(mean, {colour, 2.2, {}, true});
-          if (m.curve.size() <= 60)  // few points: mark each, so a single generation still shows
-            for (const draw::Point& pt : mean) c.circle(pt, 2.6, {.fill = colour, .stroke = {}});
-        }
+        std::vector<CurvePoint> points;
+        for (const GaitPoint* g : run) points.push_back({g->generation, q(g->stats)});
+        draw_curve_layer(c, a, points, colour, layer, m.curve.size() <= 60);  // few points: mark each
       }
     }
   c.pop_clip();
