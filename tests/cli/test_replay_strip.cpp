@@ -18,13 +18,10 @@ using erl2d::test::slurp;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
+using erl2d::test::count;
+
 namespace {
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-  return n;
-}
 
 // Whether python3's XML parser reads the file (true when there is no python3 to ask).
 bool parses_as_xml(const fs::path& file) {

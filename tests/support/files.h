@@ -1,5 +1,6 @@
 #pragma once
-// Files for the tests that run erl2d: read one whole, make an empty scratch folder.
+// Files for the tests that run erl2d: read one whole, make an empty scratch folder, count a
+// text's occurrences in what they wrote.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,6 +22,13 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
+}
+
+// How many times `what` occurs in `s` (overlapping occurrences each count).
+inline std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
 }
 
 }  // namespace erl2d::test

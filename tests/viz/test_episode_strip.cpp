@@ -2,6 +2,8 @@
 // environment's resets in the animated SVG and the video frames.
 #include <catch2/catch.hpp>
 
+#include "support/files.h"
+
 #include <string>
 
 #include "draw/svg_canvas.h"
@@ -15,13 +17,10 @@
 using namespace erl2d;
 using Catch::Matchers::Contains;
 
+using erl2d::test::count;
+
 namespace {
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-  return n;
-}
 
 // The baseline falling from rest for 120 steps, a frame every 10, and (with a reset) the rest
 // pose again after step 60, as a rollout the env reset: steps keep counting.

@@ -3,6 +3,8 @@
 // every caption and frames the highlighted cell.
 #include <catch2/catch.hpp>
 
+#include "support/files.h"
+
 #include <string>
 
 #include "morph/mjcf_reader.h"
@@ -13,6 +15,8 @@
 
 using namespace erl2d;
 
+using erl2d::test::count;
+
 namespace {
 
 sim::Model baseline() {
@@ -20,11 +24,6 @@ sim::Model baseline() {
   return sim::compile(m, sim::SimParams{});
 }
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-  return n;
-}
 
 }  // namespace
 
