@@ -57,9 +57,8 @@ std::string unknown_subcommand(std::string_view word) {
                      close ? fmt::format(" (did you mean '{}'?)", best->name) : "");
 }
 
-// A usage error: printed with the erl2d: error: prefix (exit 2), or thrown as InputError.
-int usage_error(const std::string& message, const std::string& help_command, bool usage_errors_throw) {
-  if (usage_errors_throw) throw erl2d::InputError(message);
+// A usage error: printed with the erl2d: error: prefix (exit 2).
+int usage_error(const std::string& message, const std::string& help_command) {
   std::fprintf(stderr, "erl2d: error: %s\nRun `%s --help` for the options.\n", message.c_str(), help_command.c_str());
   return 2;
 }
@@ -68,7 +67,7 @@ int usage_error(const std::string& message, const std::string& help_command, boo
 
 namespace erl2d::cli {
 
-int run_command_line(int argc, const char* const* argv, bool usage_errors_throw) {
+int run_command_line(int argc, const char* const* argv) {
   CLI::App app{"erl2d: evolution chooses planar bodies, PPO trains their brains, Box2D simulates them; "
                "every run bit-reproducible."};
   app.name("erl2d");
@@ -92,7 +91,7 @@ int run_command_line(int argc, const char* const* argv, bool usage_errors_throw)
     const std::string_view word = argv[1];
     const auto& table = command_table();
     if (std::none_of(table.begin(), table.end(), [&](const Command& c) { return word == c.name; }))
-      return usage_error(unknown_subcommand(word), "erl2d", usage_errors_throw);
+      return usage_error(unknown_subcommand(word), "erl2d");
   }
   try {
     app.parse(argc, argv);
@@ -105,10 +104,9 @@ int run_command_line(int argc, const char* const* argv, bool usage_errors_throw)
   } catch (const CLI::ParseError& e) {
     std::string where = "erl2d";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    return usage_error(e.what(), where, usage_errors_throw);
+    return usage_error(e.what(), where);
   }
   if (!run) {  // bare `erl2d`: what there is to run
-    if (usage_errors_throw) throw InputError("a subcommand is required");
     std::fputs(app.help().c_str(), stderr);
     std::fputs("erl2d: error: a subcommand is required (one of the above)\n", stderr);
     return 2;

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "cli/decimal_option.h"
-#include "cli/stop_signal.h"
+#include "exp/stop_signal.h"
 #include "core/error.h"
 #ifdef ERL2D_HAVE_MPI
 #include "mpi/dispatcher.h"
@@ -42,7 +42,7 @@ Evaluators::Evaluators(const MpiOptions& mpi, int threads) : threads_(threads), 
 #ifdef ERL2D_HAVE_MPI
   mpi_ = std::make_unique<Mpi>();
   if (mpi_->session.rank() == 0)
-    mpi_->dispatcher = std::make_unique<mpi::MpiDispatcher>(mpi_->session, timeout_s_, [] { request_stop(); });
+    mpi_->dispatcher = std::make_unique<mpi::MpiDispatcher>(mpi_->session, timeout_s_, [] { exp::request_stop(); });
 #else
   throw InputError(
       "--mpi: this erl2d was built without MPI (CMake found no OpenMPI); install libopenmpi-dev and openmpi-bin "

@@ -30,7 +30,7 @@ ScriptedActions parse_scripted_actions(const std::string& name) {
 }
 
 ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps,
-                            const StepObserver& observe) {
+                            const ScriptedStepObserver& observe) {
   require_default_fp_env("erl2d simulate");
   Stream reset_rng(seed, Purpose::kEnvReset, {0});
   Stream action_rng(seed, Purpose::kSimActions);

@@ -28,10 +28,10 @@ struct ScriptedResult {
 
 // Called after each step with the steps done so far (1-based), the environment and the return
 // so far: the physics golden samples the trajectory through it without changing a bit of it.
-using StepObserver = std::function<void(int step, const env::WalkerEnv& env, double return_so_far)>;
+using ScriptedStepObserver = std::function<void(int step, const env::WalkerEnv& env, double return_so_far)>;
 
 // Runs `steps` steps from a reset with stream (seed, kEnvReset, {0}).
 ScriptedResult run_scripted(env::WalkerEnv& env, ScriptedActions actions, std::uint64_t seed, int steps,
-                            const StepObserver& observe = {});
+                            const ScriptedStepObserver& observe = {});
 
 }  // namespace erl2d::exp

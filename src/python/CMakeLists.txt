@@ -1,9 +1,9 @@
 # python: the erl2d Python module (docs/python.md). The native part `erl2d._erl2d` (pybind11)
 # links the same static libraries as the erl2d executable, with the same flags, plus the CLI's
-# objects (cli/entry.h: erl2d.run, erl2d.resume, python3 -m erl2d); the package's Python files
+# objects (cli/entry.h: python3 -m erl2d; cli/run_display.h: erl2d.run's progress lines); the package's Python files
 # (erl2d/) lie beside it in BUILD/python/erl2d, so PYTHONPATH=BUILD/python imports the build.
 # On top of the stack: nothing includes it.
-pybind11_add_module(erl2d_python MODULE NO_EXTRAS module.cpp train.cpp course.cpp libm_route.cpp)
+pybind11_add_module(erl2d_python MODULE NO_EXTRAS module.cpp run.cpp train.cpp course.cpp libm_route.cpp)
 set_target_properties(erl2d_python PROPERTIES OUTPUT_NAME _erl2d
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/erl2d)
 target_link_libraries(erl2d_python PRIVATE erl2d_cli_objects)

@@ -1,7 +1,7 @@
 // The erl2d Python module's native part, `erl2d._erl2d` (the package erl2d, src/python/erl2d/,
 // wraps it): bodies, the walker environment stepped from Python, simulate and train as the CLI
-// computes them, the command line in-process (run, resume, python3 -m erl2d) and the run
-// folder's tables read exactly. Every computation is erl2d's own library code, built with the
+// computes them, run and resume through the library (python/run.h), the command line in-process
+// (python3 -m erl2d) and the run folder's tables read exactly. Every computation is erl2d's own library code, built with the
 // project's flags; errors arrive as erl2d.InputError (a ValueError) and erl2d.RuntimeError with
 // the message the CLI prints after "erl2d: error: ".
 #include <fmt/format.h>
@@ -20,8 +20,6 @@
 
 #include "cli/body_loading.h"
 #include "cli/entry.h"
-#include "cli/stop_signal.h"
-#include "cli/stopped.h"
 #include "core/build_info.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -32,8 +30,10 @@
 #include "core/rng.h"
 #include "env/walker_env.h"
 #include "exp/scripted_run.h"
+#include "exp/stop_signal.h"
 #include "python/course.h"
 #include "python/libm_route.h"
+#include "python/run.h"
 #include "python/train.h"
 #include "runfolder/csv_table.h"
 #include "runfolder/episode_row.h"
@@ -205,40 +205,12 @@ std::string simulate_json(const std::string& morph, int steps, const std::string
   return json_text(out);
 }
 
-struct CommandResult {
-  int code = 0;
-  bool stopped = false;        // cli::Stopped: stopped before the end, snapshots written
-  bool by_signal = false;      // ... by Ctrl-C, SIGTERM or SIGUSR1
-  std::string message;         // the Stopped message (how to resume)
-};
-
 std::vector<const char*> argv_of(const std::vector<std::string>& args) {
   std::vector<const char*> argv;
   argv.push_back("erl2d");
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   return argv;
-}
-
-// `erl2d ARGS...` in this process without the GIL; errors propagate as exceptions (usage errors
-// as InputError). The CLI's stop handlers (cli/stop_signal.h) are Python's again afterwards.
-CommandResult run_command(const std::vector<std::string>& args) {
-  const std::vector<const char*> argv = argv_of(args);
-  CommandResult r;
-  struct Restore {
-    ~Restore() { cli::uninstall_stop_signal_handlers(); }
-  } restore;
-  try {
-    py::gil_scoped_release release;
-    r.code = cli::run_command_line(static_cast<int>(args.size() + 1), argv.data(), true);
-  } catch (const cli::Stopped& e) {
-    r.stopped = true;
-    r.by_signal = cli::stop_requested();
-    r.message = e.what();
-    r.code = 75;
-  }
-  std::fflush(stdout);
-  return r;
 }
 
 // `python3 -m erl2d ARGS...`: main()'s behaviour, exit code returned.
@@ -251,7 +223,7 @@ int main_command(const std::vector<std::string>& args) {
     std::fflush(stdout);
     std::fflush(stderr);
   }
-  cli::uninstall_stop_signal_handlers();
+  exp::uninstall_stop_signal_handlers();
   return code;
 }
 
@@ -369,10 +341,7 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_simulate_json", &simulate_json, py::arg("morphology"), py::arg("steps"), py::arg("actions"),
         py::arg("seed"), py::arg("config"));
   m.def("_train_json", &train_json, py::arg("morphology"), py::arg("episodes"), py::arg("seed"), py::arg("config"));
-  m.def("_run_command", [](const std::vector<std::string>& args) {
-    const CommandResult r = run_command(args);
-    return py::make_tuple(r.code, r.stopped, r.by_signal, r.message);
-  });
+  add_run(m);  // erl2d.run and erl2d.resume, through the library's run (python/run.h)
   m.def("_main", &main_command, py::arg("args"));
   m.def("_read_generations", &read_table<runfolder::GenerationRow>, py::arg("file"));
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));

@@ -1,6 +1,5 @@
 #pragma once
-// erl2d.train's native part, in a file of its own: exp/evaluator.h and exp/scripted_run.h each
-// declare an exp::StepObserver, so no file includes both.
+// erl2d.train's native part: PPO episodes on one body, as `erl2d train --json` computes them.
 #include <cstdint>
 #include <string>
 

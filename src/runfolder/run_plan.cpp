@@ -169,7 +169,7 @@ RunPlan write_plan(const std::string& run_dir, const RunPlan& plan) {
 
 }  // namespace
 
-RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool replace) {
+RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool replace, const std::string& remedy) {
   std::error_code ec;
   fs::create_directories(run_dir, ec);
   if (ec) throw RuntimeError(fmt::format("{}: cannot create the run folder: {}", run_dir, ec.message()));
@@ -181,9 +181,9 @@ RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool re
     if (old.config_hash != plan.config_hash) {
       if (!replace)
         throw InputError(fmt::format("{}: the run was planned with {} (config hash {}), not {} (config hash {}); a run "
-                                     "folder holds one config: choose another --out, or pass --force to plan the run "
-                                     "anew",
-                                     file, old.config, hex64(old.config_hash), plan.config, hex64(plan.config_hash)));
+                                     "folder holds one config: {}",
+                                     file, old.config, hex64(old.config_hash), plan.config, hex64(plan.config_hash),
+                                     remedy));
       return write_plan(run_dir, out);
     }
     for (const PlannedTrial& t : old.trials) {
@@ -193,9 +193,8 @@ RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool re
         out.trials.push_back(t);
       } else if (it->seed != t.seed) {  // the seed list changed under the same config: the trials differ
         if (!replace)
-          throw InputError(fmt::format("{}: trial {} was planned with seed {:016x}, the seed list now gives {:016x}; "
-                                       "choose another --out, or pass --force to plan the run anew",
-                                       file, t.trial, t.seed, it->seed));
+          throw InputError(fmt::format("{}: trial {} was planned with seed {:016x}, the seed list now gives {:016x}; {}",
+                                       file, t.trial, t.seed, it->seed, remedy));
         return write_plan(run_dir, plan);
       }
     }

@@ -53,6 +53,8 @@ RunPlan make_run_plan(const std::string& config_file, std::uint64_t config_hash,
 // another config is an InputError naming both, unless `replace` (run --force) replaces it.
 // Holds an exclusive lock on the folder while it reads and writes, so concurrent runs into
 // one folder (a job array) never lose each other's trials. Returns the plan written.
-RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool replace);
+// `remedy` ends that message: what the caller's user can do, in the caller's spelling.
+RunPlan record_run_plan(const std::string& run_dir, const RunPlan& plan, bool replace,
+                        const std::string& remedy = "choose another --out, or pass --force to plan the run anew");
 
 }  // namespace erl2d::runfolder

@@ -114,3 +114,48 @@ def test_stop_after_returns_the_run_folder_resumable(tmp_path):
     assert (tmp_path / "part" / "trial_00" / "snapshot.bin").exists()
     assert erl2d.resume(out, threads=1) == out
     assert erl2d.main(["verify", out, "--golden", GOLDEN]) == 0
+
+
+def test_progress_callback_sees_every_event_in_order(tmp_path):
+    events = []
+    out = erl2d.run(SMOKE, trials="0-1", threads=2, out=tmp_path / "events", parallel_trials=1,
+                    progress=events.append)
+    assert erl2d.main(["verify", out, "--golden", GOLDEN]) == 0  # a callback changes no bit
+    for k in (0, 1):
+        mine = [e for e in events if e.get("trial") == k]
+        assert mine[0]["event"] == "trial_started" and not mine[0]["resumed"]
+        assert mine[-1]["event"] == "trial_finished" and mine[-1]["complete"]
+        steps = [e for e in mine if e["event"] == "progress"]
+        done = [e["episodes_done"] for e in steps]
+        assert done == list(range(1, steps[0]["episodes_total"] + 1))
+        assert all(e["trials_total"] == 2 and e["trial_eta_s"] >= 0 for e in steps)
+    assert [e["event"] for e in events].count("trial_finished") == 2
+
+
+def test_an_exception_in_the_progress_callback_stops_the_run_resumably(tmp_path):
+    class Enough(Exception):
+        pass
+
+    def stop_at_third(event):
+        if event["event"] == "progress" and event["episodes_done"] == 3:
+            raise Enough("three episodes are enough")
+
+    with pytest.raises(Enough):
+        erl2d.run(SMOKE, trials="0", threads=1, out=tmp_path / "cb", progress=stop_at_third)
+    assert (tmp_path / "cb" / "trial_00" / "snapshot.bin").exists()
+    events = []
+    erl2d.resume(tmp_path / "cb", threads=2, progress=events.append)
+    assert events[0]["event"] == "trial_started" and events[0]["resumed"]
+    assert erl2d.main(["verify", str(tmp_path / "cb" / "trial_00"), "--golden", GOLDEN]) == 0
+
+
+def test_refusals_name_the_python_keywords(tmp_path):
+    out = erl2d.run(SMOKE, trials="0", threads=2, out=tmp_path / "twice", stop_after=1)
+    with pytest.raises(erl2d.InputError, match=r"erl2d\.resume\(.*\)` \(or run with resume=True\), or pass force=True"):
+        erl2d.run(SMOKE, trials="0", threads=2, out=out)
+    with pytest.raises(erl2d.InputError, match="force=True and resume=True exclude each other"):
+        erl2d.run(SMOKE, trials="0", out=out, force=True, resume=True)
+    with pytest.raises(erl2d.InputError, match="threads=0: must be in"):
+        erl2d.run(SMOKE, trials="0", threads=0, out=out)
+    assert erl2d.run(SMOKE, trials="0", threads=2, out=out, resume=True) == out
+    assert erl2d.main(["verify", os.path.join(out, "trial_00"), "--golden", GOLDEN]) == 0

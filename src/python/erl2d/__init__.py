@@ -176,7 +176,9 @@ def _label(fn):
     return f"{name}() ({path}:{code.co_firstlineno})"
 
 
-def _command(args, run_dir, selection_override=None):
+def _with_overrides(selection_override, call):
+    """call() with the Python selections of selection_override standing in for the registered ones
+    (an exception in one, or a bad return, is chained as the RuntimeError's __cause__)."""
     overrides = []
     try:
         for name, fn in dict(selection_override or {}).items():
@@ -184,7 +186,7 @@ def _command(args, run_dir, selection_override=None):
                 raise InputError(f"selection_override[{name!r}]: {fn!r} is not callable (a function survivors(pop, rng))")
             overrides.append(_erl2d._SelectionOverride(str(name), fn, _label(fn)))
         try:
-            code, stopped, by_signal, message = _erl2d._run_command([str(a) for a in args])
+            return call()
         except RuntimeError as e:
             cause = next((o.error for o in overrides if o.error is not None), None)
             if cause is None:
@@ -193,20 +195,39 @@ def _command(args, run_dir, selection_override=None):
     finally:
         for o in overrides:
             o.close()
-    if stopped and by_signal:
+
+
+def _finish(outcome):
+    """The run folder of a run or resume, or erl2d.Stopped when a signal stopped it."""
+    run_dir, complete, total, by_signal, message = outcome
+    if complete < total and by_signal:
         raise Stopped(message, run_dir)
-    if code != 0 and not stopped:
-        raise RuntimeError(f"erl2d {args[0]} exited with code {code}")
     return run_dir
 
 
+def _count(name, value):
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise InputError(f"{name}={value!r}: must be a whole number")
+    return value
+
+
 def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_after=None,  # noqa: A002
-        stop_after_episodes=None, stop_after_seconds=None, parallel_trials=None, selection_override=None):
-    """`erl2d run CONFIG --trials TRIALS --threads THREADS [--out OUT] ...` in this process, the GIL
-    released. Returns the run folder (OUT, default runs/<config's name>). Ctrl-C stops it as it
-    stops the command (every evaluation finishes its episode, snapshots written) and raises
-    erl2d.Stopped; erl2d.resume(run_folder) continues. A stop asked for by stop_after* returns
-    the run folder with the trials resumable.
+        stop_after_episodes=None, stop_after_seconds=None, parallel_trials=None, selection_override=None,
+        resume=False, progress=None):
+    """What `erl2d run CONFIG --trials TRIALS --threads THREADS [--out OUT] ...` does, through the
+    library (exp/run.h) in this process with the GIL released. Returns the run folder (OUT, default
+    runs/<config's name>). Ctrl-C stops it as it stops the command (every evaluation finishes its
+    episode, snapshots written) and raises erl2d.Stopped; erl2d.resume(run_folder) continues. A
+    stop asked for by stop_after* returns the run folder with the trials resumable.
+
+    force=True deletes the trials' folders when they hold results; resume=True continues those with
+    a snapshot and starts the others. progress: a function called with each event of the run, a
+    dict with "event" one of "trial_started", "progress" (after every episode: trial, generation,
+    episodes_done, episodes_total, trial_eta_s, run_eta_s, ...), "trial_finished" (complete,
+    stopped, best_fitness, ...), "warning", "note"; an exception in it stops the run (snapshots
+    written) and is raised.
 
     selection_override: {registered selection name: function survivors(pop, rng)}: for this run the
     function stands in for the C++ operator of that name, config unchanged (docs/course/python.md).
@@ -214,28 +235,22 @@ def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_aft
     (erl2d.SelectionStream: below(n)), and returns ascending indices into pop; an exception in it, or
     a bad return value, stops the run with erl2d.RuntimeError naming the function (the exception
     chained as its __cause__)."""
-    config = _path(config)
-    out = _path(out) or _os.path.join("runs", _os.path.splitext(_os.path.basename(config))[0])
-    args = ["run", config, "--trials", str(trials), "--threads", str(threads), "--out", out]
-    if force:
-        args.append("--force")
-    for s in ([set] if isinstance(set, str) else set):
-        args += ["--set", s]
-    for name, v in (("--stop-after", stop_after), ("--stop-after-episodes", stop_after_episodes),
-                    ("--stop-after-seconds", stop_after_seconds), ("--parallel-trials", parallel_trials)):
-        if v is not None:
-            args += [name, str(v)]
-    return _command(args, out, selection_override)
+    overrides = [set] if isinstance(set, str) else [str(s) for s in set]
+    return _finish(_with_overrides(selection_override, lambda: _erl2d._run(
+        _path(config), str(trials), _count("threads", threads), _path(out), bool(force), bool(resume), overrides,
+        _count("stop_after", stop_after), _count("stop_after_episodes", stop_after_episodes),
+        _count("stop_after_seconds", stop_after_seconds), _count("parallel_trials", parallel_trials), progress)))
 
 
-def resume(run_dir, threads=2, stop_after_seconds=None, selection_override=None):
-    """`erl2d resume RUN_DIR --threads THREADS` in this process (as erl2d.run; a run made with a
-    selection_override needs the same one to resume it the same). Returns RUN_DIR."""
-    run_dir = _path(run_dir)
-    args = ["resume", run_dir, "--threads", str(threads)]
-    if stop_after_seconds is not None:
-        args += ["--stop-after-seconds", str(stop_after_seconds)]
-    return _command(args, run_dir, selection_override)
+def resume(run_dir, threads=2, stop_after=None, stop_after_episodes=None, stop_after_seconds=None,
+           parallel_trials=None, selection_override=None, progress=None):
+    """What `erl2d resume RUN_DIR --threads THREADS` does, through the library in this process (as
+    erl2d.run; a run made with a selection_override needs the same one to resume it the same).
+    Returns RUN_DIR."""
+    return _finish(_with_overrides(selection_override, lambda: _erl2d._resume(
+        _path(run_dir), _count("threads", threads), _count("stop_after", stop_after),
+        _count("stop_after_episodes", stop_after_episodes), _count("stop_after_seconds", stop_after_seconds),
+        _count("parallel_trials", parallel_trials), progress)))
 
 
 class CourseScore:

@@ -1,10 +1,10 @@
-#include "cli/stop_signal.h"
+#include "exp/stop_signal.h"
 
 #include <csignal>
 #include <mutex>
 #include <unistd.h>
 
-namespace erl2d::cli {
+namespace erl2d::exp {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -51,4 +51,10 @@ void uninstall_stop_signal_handlers() {
   g_stop = false;
 }
 
-}  // namespace erl2d::cli
+StopRule stop_rule_with_signals(const StopAfter& after) {
+  StopRule rule{&install_stop_signal_handlers(), after.generations, static_cast<std::size_t>(after.episodes)};
+  if (after.seconds > 0) rule.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(after.seconds);
+  return rule;
+}
+
+}  // namespace erl2d::exp
