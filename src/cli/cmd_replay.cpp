@@ -30,7 +30,7 @@
 #include "raster/video.h"
 #include "runfolder/best_of_generation.h"
 #include "runfolder/controller_row.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
 #include "viz/episode_frame.h"
 #include "viz/episode_strip.h"
@@ -200,7 +200,7 @@ int run_replay(ReplayArgs a) {
   int best_controller = 0;  // the controller generations.csv reports
   if (controllers > 1) {
     const std::string file = (fs::path(dir) / runfolder::kControllersFile).string();
-    const auto table = runfolder::parse_table<runfolder::ControllerRow>(read_file(file, 256u << 20, "results file"), file);
+    const auto table = runfolder::read_table<runfolder::ControllerRow>(file);
     const runfolder::ControllerRow* last = nullptr;  // the chosen controller's last episode of the generation
     for (const runfolder::ControllerRow& c : table.rows) {
       if (c.generation != a.generation || c.individual != row.individual) continue;

@@ -40,8 +40,7 @@ namespace fs = std::filesystem;
 
 // The plan of a run folder (DIR/run.json), none for a trial folder or a run folder without one.
 std::optional<runfolder::RunPlan> run_folder_plan(const std::string& dir) {
-  std::error_code ec;
-  if (fs::exists(fs::path(dir) / runfolder::kManifestFile, ec) || !runfolder::has_run_plan(dir)) return std::nullopt;
+  if (runfolder::is_trial_folder(dir) || !runfolder::has_run_plan(dir)) return std::nullopt;
   return runfolder::read_run_plan(dir);
 }
 
@@ -51,9 +50,8 @@ std::string trial_dir(const std::string& dir, int trial) {
 
 // Planned trials whose folder has a manifest, i.e. that have started.
 int planned_present(const runfolder::RunPlan& plan, const std::string& dir) {
-  std::error_code ec;
   return static_cast<int>(std::count_if(plan.trials.begin(), plan.trials.end(), [&](const runfolder::PlannedTrial& t) {
-    return fs::exists(fs::path(trial_dir(dir, t.trial)) / runfolder::kManifestFile, ec);
+    return runfolder::is_trial_folder(trial_dir(dir, t.trial));
   }));
 }
 

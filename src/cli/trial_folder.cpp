@@ -6,36 +6,29 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/file_io.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
 
 namespace erl2d::cli {
-namespace {
 
 namespace fs = std::filesystem;
-constexpr std::size_t kMaxCsvBytes = 64u << 20;  // a thesis-size generations.csv is about 60 kB
-constexpr std::size_t kMaxConfigBytes = 1u << 20;
-
-}  // namespace
 
 std::string resolve_trial_folder(const std::string& dir, int trial) {
   if (runfolder::is_trial_folder(dir)) return dir;
   const fs::path t = fs::path(dir) / runfolder::trial_folder_name(trial);
   if (runfolder::is_trial_folder(t.string())) return t.string();
   throw InputError(fmt::format("{}: not a trial folder (no {}), nor a run folder with {}", dir,
-                               runfolder::kGenerationsFile, t.filename().string()));
+                               runfolder::kManifestFile, t.filename().string()));
 }
 
 exp::Config trial_config(const std::string& trial_dir) {
-  const std::string path = (fs::path(trial_dir) / runfolder::kConfigFile).string();
-  return exp::parse_config(read_file(path, kMaxConfigBytes, "config file"), path);
+  return exp::load_config((fs::path(trial_dir) / runfolder::kConfigFile).string());
 }
 
 std::vector<runfolder::GenerationRow> generation_rows(const std::string& trial_dir, int g) {
   const std::string file = (fs::path(trial_dir) / runfolder::kGenerationsFile).string();
   const runfolder::ParsedTable<runfolder::GenerationRow> all =
-      runfolder::parse_table<runfolder::GenerationRow>(read_file(file, kMaxCsvBytes, "generations.csv"), file);
+      runfolder::read_table<runfolder::GenerationRow>(file);
   std::vector<runfolder::GenerationRow> rows;
   int last_generation = -1;
   for (const runfolder::GenerationRow& r : all.rows) {

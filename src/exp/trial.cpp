@@ -26,7 +26,8 @@
 #include "morph/without_locations.h"
 #include "nn/isa.h"
 #include "runfolder/best_of_generation.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
+#include "runfolder/timing_row.h"
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
 #include "sim/terrain.h"
@@ -326,24 +327,25 @@ class GenerationLoop {
     }
   }
 
-  // Appends generation g's wall-clock time to timing.csv (runfolder::kTimingFile): seconds of
+  // Appends generation g's wall-clock time to timing.csv (runfolder::TimingRow): seconds of
   // this invocation (a generation continued after a resume counts from the resume, resumed 1),
   // and when it finished (UTC). After the snapshot: a kill in between loses only this row. The
   // file is read once per invocation (a resume appends to the earlier rows), then kept here.
   void record_time(int g, bool resumed, std::chrono::steady_clock::time_point start) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string file = path(runfolder::kTimingFile);
-    if (timing_.empty()) {
+    if (!timing_read_) {
       std::error_code ec;
-      if (fs::exists(file, ec)) timing_ = read_file(file, 64ull << 20, "timing file");
-      if (timing_.empty()) timing_ = "generation,seconds,resumed,finished_utc\n";
+      if (fs::exists(file, ec)) timing_ = runfolder::read_table<runfolder::TimingRow>(file).rows;
+      timing_read_ = true;
     }
     const std::time_t now = std::time(nullptr);
     std::tm utc{};
     gmtime_r(&now, &utc);
-    timing_ += fmt::format("{},{:.3f},{},{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z\n", g, seconds, resumed ? 1 : 0,
-                           utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec);
-    write_file_atomically(file, timing_);
+    timing_.push_back({g, std::round(seconds * 1000) / 1000, resumed ? 1 : 0,
+                       fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z", utc.tm_year + 1900, utc.tm_mon + 1,
+                                   utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec)});
+    write_file_atomically(file, runfolder::table_text(timing_));
   }
 
   // The controllers into the state (controller 0's in `learners`, the others beside them), then
@@ -375,7 +377,8 @@ class GenerationLoop {
   std::atomic<std::size_t> episodes_done_;              // episodes of the trial done, in all invocations
   std::atomic<std::size_t> episodes_this_call_{0};      // episodes done by this invocation
   TrialSummary summary_;
-  std::string timing_;  // timing.csv as written so far (empty until the first generation ends)
+  std::vector<runfolder::TimingRow> timing_;  // timing.csv as written so far
+  bool timing_read_ = false;                  // timing_ holds the file's earlier rows (a resume's)
 };
 
 TrialSummary run_generations(const Config& config, io::TrialSnapshot& state, const std::string& dir,

@@ -40,7 +40,7 @@ struct CourseRun {
 CourseRun read_course_run(const std::string& dir) {
   if (!runfolder::is_trial_folder(dir))
     throw InputError(fmt::format("{}: not a trial folder (no {}); grade one trial_KK folder", dir,
-                                 runfolder::kGenerationsFile));
+                                 runfolder::kManifestFile));
   const std::filesystem::path d(dir);
   const runfolder::Manifest m = runfolder::read_manifest((d / runfolder::kManifestFile).string());
   Section gens = trial_golden_shape().sections[1];

@@ -26,8 +26,7 @@ namespace fs = std::filesystem;
 constexpr const char* kTrialGoldenFirstLine = "# erl2d golden: trial";
 
 bool is_run_or_trial_folder(const fs::path& dir) {
-  std::error_code ec;
-  return fs::exists(dir / runfolder::kManifestFile, ec) || !runfolder::trial_folders_in(dir.string()).empty();
+  return runfolder::is_trial_folder(dir.string()) || !runfolder::trial_folders_in(dir.string()).empty();
 }
 
 std::vector<std::string> trial_golden_files_under(const fs::path& dir) {

@@ -6,10 +6,9 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/file_io.h"
 #include "golden/golden_text.h"
 #include "runfolder/controller_row.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
 #include "runfolder/episode_row.h"
 #include "runfolder/generation_row.h"
 #include "runfolder/manifest.h"
@@ -20,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kMaxCsvBytes = 256u << 20;  // a thesis trial's episodes.csv is about 0.5 MB
 
 Section trials_section() {
   return {"trials", {{"trial", Kind::kInt, true}, {"method", Kind::kText}, {"seed", Kind::kHash},
@@ -58,11 +56,7 @@ Section gait_section() {
           {}, {}};
 }
 
-// A results file of the trial folder, read through the run-folder schema.
-template <class Row>
-runfolder::ParsedTable<Row> read_table(const std::string& file) {
-  return runfolder::parse_table<Row>(read_file(file, kMaxCsvBytes, "results file"), file);
-}
+using runfolder::read_table;
 
 }  // namespace
 
@@ -143,15 +137,13 @@ GoldenFile trial_golden_shape() {
   return g;
 }
 
-bool is_trial_folder(const std::string& run_dir) { return runfolder::is_trial_folder(run_dir); }
-
 GoldenFile read_run(const std::string& run_dir, const std::string& command) {
   GoldenFile g = trial_golden_shape();
   g.set_meta("what", "per trial its seed and config hash; per generation every individual's row of generations.csv; "
                      "per episode its row of episodes.csv (docs/experiments.md)");
   g.set_meta("command", command.empty() ? "(not recorded)" : command);
   std::vector<fs::path> trials;
-  if (is_trial_folder(run_dir)) {
+  if (runfolder::is_trial_folder(run_dir)) {
     trials.push_back(run_dir);
   } else {
     std::error_code ec;

@@ -24,7 +24,4 @@ GoldenFile read_run(const std::string& run_dir, const std::string& command = "")
 runfolder::ParsedTable<runfolder::GenerationRow> read_generations_table(const std::string& file);
 void add_generation_rows(Section& generations, int trial, const runfolder::ParsedTable<runfolder::GenerationRow>& t);
 
-// True when RUN_DIR is a single trial folder (holds generations.csv).
-bool is_trial_folder(const std::string& run_dir);
-
 }  // namespace erl2d::golden

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
+#include "runfolder/trial_files.h"
 
 namespace erl2d::golden {
 namespace {
@@ -48,7 +49,7 @@ VerifyReport verify_run(const std::string& run_dir, const std::string& golden_fi
   const Section& rt = run.sections[0];
   VerifyReport rep;
   std::vector<std::int64_t> trials;
-  if (is_trial_folder(run_dir)) {
+  if (runfolder::is_trial_folder(run_dir)) {
     const std::int64_t t = rt.rows.at(0)[0].i;
     if (trial_row(gt, t) < 0) {
       std::string have;

@@ -22,7 +22,6 @@
 #include "cli/entry.h"
 #include "core/build_info.h"
 #include "core/error.h"
-#include "core/file_io.h"
 #include "core/fp_env.h"
 #include "core/hash.h"
 #include "core/json.h"
@@ -35,7 +34,8 @@
 #include "python/libm_route.h"
 #include "python/run.h"
 #include "python/train.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
+#include "runfolder/trial_files.h"
 #include "runfolder/episode_row.h"
 #include "runfolder/generation_row.h"
 
@@ -44,7 +44,6 @@ namespace py = pybind11;
 namespace erl2d::python {
 namespace {
 
-constexpr std::size_t kMaxCsvBytes = std::size_t{256} << 20;  // as report's and golden's readers
 
 // A body: the config (defaults, or a TOML file) and the compiled model, shared by every
 // environment made from it (env::WalkerEnv keeps a reference to the model).
@@ -227,6 +226,26 @@ int main_command(const std::vector<std::string>& args) {
   return code;
 }
 
+// The trial folders DIR stands for, as (trial, folder): itself when it is one (runfolder's
+// is_trial_folder), else its trial_KK folders that are; InputError when there is none.
+std::vector<std::pair<int, std::string>> trial_folders(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<int, std::string>> out;
+  if (runfolder::is_trial_folder(dir)) {
+    fs::path p = fs::path(dir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // "runs/x/trial_01/"
+    out.emplace_back(runfolder::trial_index_of(p.filename().string()).value_or(0), dir);
+    return out;
+  }
+  for (const std::string& t : runfolder::trial_folders_in(dir))
+    if (runfolder::is_trial_folder(t))
+      out.emplace_back(runfolder::trial_index_of(fs::path(t).filename().string()).value_or(0), t);
+  if (out.empty())
+    throw InputError(fmt::format("{}: not a trial folder (no {}), nor a run folder with trial_KK/ folders", dir,
+                                 runfolder::kManifestFile));
+  return out;
+}
+
 // One results table, column by column, exactly as erl2d reads it: floats with their own bits
 // (float32 columns as float32), hashes as their 16 hex digits, ids as integers.
 template <class Row>
@@ -237,7 +256,7 @@ py::list read_table(const std::string& file) {
   std::vector<runfolder::ParsedTable<Row>> holder;
   {
     py::gil_scoped_release release;
-    holder.push_back(runfolder::parse_table<Row>(read_file(file, kMaxCsvBytes, "results table"), file));
+    holder.push_back(runfolder::read_table<Row>(file));
   }
   const auto& rows = holder.front().rows;
   Row proto{};
@@ -343,6 +362,7 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_train_json", &train_json, py::arg("morphology"), py::arg("episodes"), py::arg("seed"), py::arg("config"));
   add_run(m);  // erl2d.run and erl2d.resume, through the library's run (python/run.h)
   m.def("_main", &main_command, py::arg("args"));
+  m.def("_trial_folders", &trial_folders, py::arg("dir"));
   m.def("_read_generations", &read_table<runfolder::GenerationRow>, py::arg("file"));
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
   add_course(m);  // the course's Python track (python/course.h)

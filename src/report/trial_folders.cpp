@@ -15,7 +15,7 @@ std::vector<std::string> find_trial_folders(const std::vector<std::string>& dirs
   for (const std::string& d : dirs) {
     std::error_code ec;
     if (!fs::is_directory(d, ec)) throw InputError(fmt::format("{}: no such folder", d));
-    if (fs::exists(fs::path(d) / runfolder::kManifestFile, ec)) {
+    if (runfolder::is_trial_folder(d)) {
       out.push_back(d);
       continue;
     }

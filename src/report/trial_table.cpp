@@ -6,18 +6,10 @@
 #include <set>
 
 #include "core/error.h"
-#include "core/file_io.h"
-#include "runfolder/csv_table.h"
+#include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
 
 namespace erl2d::report {
-namespace {
-
-// A 20-trial, 50-generation, 10-individual run writes ~1 MB per trial; the cap only stops a
-// wrong file from exhausting memory.
-constexpr std::size_t kMaxCsvBytes = std::size_t{256} << 20;
-
-}  // namespace
 
 TrialTable trial_table(std::vector<TrialRow> rows, std::vector<int> lines, const std::string& file,
                        const Manifest& manifest) {
@@ -73,7 +65,8 @@ TrialTable read_trial(const std::string& folder) {
   const std::filesystem::path dir(folder);
   const Manifest m = runfolder::read_manifest((dir / runfolder::kManifestFile).string());
   const std::string csv = (dir / runfolder::kGenerationsFile).string();
-  TrialTable t = parse_generations_csv(read_file(csv, kMaxCsvBytes, "generations table"), csv, m);
+  runfolder::ParsedTable<TrialRow> parsed = runfolder::read_table<TrialRow>(csv);
+  TrialTable t = trial_table(std::move(parsed.rows), std::move(parsed.lines), csv, m);
   t.folder = folder;
   return t;
 }

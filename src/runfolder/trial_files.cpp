@@ -33,7 +33,7 @@ std::string history_snapshot_file(int g) { return fmt::format("{}/gen_{:03}.bin"
 
 bool is_trial_folder(const std::string& dir) {
   std::error_code ec;
-  return fs::is_regular_file(fs::path(dir) / kGenerationsFile, ec);
+  return fs::is_regular_file(fs::path(dir) / kManifestFile, ec);
 }
 
 std::vector<std::string> trial_folders_in(const std::string& run_dir) {

@@ -55,7 +55,9 @@ std::string best_body_file(int g);
 // "snapshots/gen_004.bin": the state at the start of generation g ([snapshots] keep = "all").
 std::string history_snapshot_file(int g);
 
-// True when `dir` holds a trial's generations.csv.
+// True when `dir` is a trial folder: it holds manifest.json, which a trial writes with
+// config.toml and generations.csv before its first generation (a run folder holds trial_KK
+// folders instead). The one test every reader of run folders uses.
 bool is_trial_folder(const std::string& dir);
 
 // The trial folders directly inside `run_dir` (names trial_KK), in index order; empty when

@@ -251,9 +251,9 @@ TEST_CASE("timing.csv records each generation's wall-clock seconds, resumed gene
   INFO(timing);
   const std::regex rows(
       "generation,seconds,resumed,finished_utc\n"
-      "0,[0-9]+[.][0-9]{3},0,20[0-9]{2}-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]Z\n"
-      "1,[0-9]+[.][0-9]{3},1,[-0-9T:Z]{20}\n"
-      "2,[0-9]+[.][0-9]{3},0,[-0-9T:Z]{20}\n");
+      "0,[0-9]+([.][0-9]{1,3})?,0,20[0-9]{2}-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]Z\n"
+      "1,[0-9]+([.][0-9]{1,3})?,1,[-0-9T:Z]{20}\n"
+      "2,[0-9]+([.][0-9]{1,3})?,0,[-0-9T:Z]{20}\n");
   CHECK(std::regex_match(timing, rows));
   fs::remove_all(out);
 }

@@ -11,6 +11,7 @@
 #include "runfolder/episode_row.h"
 #include "runfolder/failure_row.h"
 #include "runfolder/generation_row.h"
+#include "runfolder/timing_row.h"
 #include "support/files.h"
 
 namespace {
@@ -54,4 +55,5 @@ TEST_CASE("docs/experiments.md documents every column of every results file, in 
   CHECK(documented_columns(doc, "- `episodes.csv`") == columns<erl2d::runfolder::EpisodeRow>());
   CHECK(documented_columns(doc, "- `failures.csv`") == columns<erl2d::runfolder::FailureRow>());
   CHECK(documented_columns(doc, "- `controllers.csv`") == columns<erl2d::runfolder::ControllerRow>());
+  CHECK(documented_columns(doc, "- `timing.csv`") == columns<erl2d::runfolder::TimingRow>());
 }

@@ -11,7 +11,6 @@ See docs/python.md.
 """
 import json as _json
 import os as _os
-import re as _re
 
 import numpy as _np
 
@@ -354,25 +353,13 @@ class RunTables:
         return f"RunTables(generations: {len(self.generations)} rows, episodes: {len(self.episodes)} rows)"
 
 
-_TRIAL = _re.compile(r"^trial_(\d+)$")
-
-
 def read_run(run_dir):
     """generations.csv and episodes.csv of a run folder (every trial_KK/) or of one trial folder,
     as pandas DataFrames (RunTables: .generations, .episodes; unpacks as a pair), read by erl2d's
     own reader: fitness and final_x float32 and the returns float64 with the bits erl2d computed,
     hashes as their 16 hex digits, a `trial` column first. Needs pandas (python3-pandas)."""
     import pandas as pd
-    run_dir = _path(run_dir)
-    if _os.path.isfile(_os.path.join(run_dir, "generations.csv")):
-        m = _TRIAL.match(_os.path.basename(_os.path.normpath(run_dir)))
-        trials = [(int(m.group(1)) if m else 0, run_dir)]
-    else:
-        trials = sorted((int(m.group(1)), _os.path.join(run_dir, n))
-                        for n in (_os.listdir(run_dir) if _os.path.isdir(run_dir) else [])
-                        if (m := _TRIAL.match(n)) and _os.path.isfile(_os.path.join(run_dir, n, "generations.csv")))
-        if not trials:
-            raise InputError(f"{run_dir}: not a trial folder (no generations.csv), nor a run folder with trial_KK/ folders")
+    trials = _erl2d._trial_folders(_path(run_dir))  # [(trial, folder)]: erl2d's own test of a trial folder
 
     def frame(reader, file_name, k, folder):
         path = _os.path.join(folder, file_name)
