@@ -1,6 +1,6 @@
 #pragma once
-// Rank 0's dispatcher of an MPI job: evaluate_all hands each task to a worker rank with a free
-// thread, oldest call first, so the tasks of several trials running at once (each calling from
+// Rank 0's dispatcher of an MPI job, a thin transport over mpi/scheduler.h's rules:
+// evaluate_all hands each task to a worker rank with a free thread, oldest call first, so the tasks of several trials running at once (each calling from
 // its own thread) keep every worker busy although one population may be smaller than the
 // workers' threads. Results go to their task's index, so they are the same bits as a
 // ThreadDispatcher's for every rank count and thread count.
@@ -48,9 +48,8 @@ class MpiDispatcher : public exp::EvaluationDispatcher {
   std::string lost() const;
 
  private:
-  struct Call;
-  struct Flight;  // a task on a worker
-  void serve();   // the MPI thread
+  struct Call;   // an evaluate_all call (mpi/scheduler.h's ScheduledCall, and how its caller waits)
+  void serve();  // the MPI thread: moves messages between the transport and the Scheduler
 
   Session& session_;
   double timeout_s_;
