@@ -206,7 +206,7 @@ int run_bench(const BenchArgs& a) {
       ind.morphology = body->morphology;
       snap.population.push_back(ind);
       rl::PpoLearner l(env.obs_dim(), env.act_dim(), 1, c.ppo, exp::learner_seeds(1, {ind.id}));
-      snap.learners.emplace_back(ind.id, l.state());
+      snap.learners.push_back({ind.id, 0, l.state()});
     }
     // The results of a finished trial, rows like real ones: 500 in generations.csv, 5000 in
     // episodes.csv.

@@ -216,13 +216,7 @@ int run_replay(ReplayArgs a) {
     expect_return = last->episode_return;
     expect_hash = last->learner_hash;
   }
-  if (task.controller == 0) {
-    for (const auto& [id, learner] : s.learners)
-      if (id == row.individual) task.learner = learner;
-  } else {
-    for (const io::ControllerLearner& c : s.controller_learners)
-      if (c.individual == row.individual && c.controller == task.controller) task.learner = c.learner;
-  }
+  if (const rl::LearnerState* learner = io::find_learner(s, row.individual, task.controller)) task.learner = *learner;
 
   sim::initialize_box2d_globals();
   // A strip picks its panels' steps from every step of the episode.

@@ -112,8 +112,7 @@ class GenerationLoop {
         episodes_done_(static_cast<std::size_t>(state.next_generation) * per_generation_ +
                        io::episodes_in_progress(state, ex_.episodes_per_generation)) {
     summary_.generations = state.next_generation;
-    for (const auto& [id, learner] : state.learners) learners_.emplace(ControllerKey{id, 0}, learner);
-    for (const io::ControllerLearner& c : state.controller_learners)
+    for (const io::ControllerLearner& c : state.learners)
       learners_.emplace(ControllerKey{c.individual, c.controller}, c.learner);
   }
 
@@ -352,11 +351,8 @@ class GenerationLoop {
   // results, snapshot and manifest (save_state).
   void persist() {
     state_.learners.clear();
-    state_.controller_learners.clear();
-    for (const auto& [key, learner] : learners_) {  // ascending (id, controller)
-      if (key.second == 0) state_.learners.emplace_back(key.first, learner);
-      else state_.controller_learners.push_back({key.first, key.second, learner});
-    }
+    for (const auto& [key, learner] : learners_)  // ascending (id, controller)
+      state_.learners.push_back({key.first, key.second, learner});
     save_state(config_, state_, dir_);
   }
 
@@ -449,17 +445,13 @@ TrialSummary resume_trial(const std::string& dir, EvaluationDispatcher& dispatch
     throw InputError(fmt::format("{}: the snapshot holds {} controllers per body, but its config's "
                                  "experiment.controllers_per_body is {}; cannot resume it exactly",
                                  loaded.path, state.controllers, config.experiment.controllers_per_body));
-  for (const io::ControllerLearner& c : state.controller_learners)
+  for (const io::ControllerLearner& c : state.learners)  // before any worker starts: the message names the file
     if (c.learner.algorithm != config.experiment.learner)
-      throw InputError(fmt::format("{}: individual {}'s controller {} was made by '{}', but the config's "
-                                   "experiment.learner is '{}'; a trial cannot change its algorithm",
-                                   loaded.path, c.individual, c.controller, c.learner.algorithm,
-                                   config.experiment.learner));
-  for (const auto& [id, learner] : state.learners)  // before any worker starts: the message names the file
-    if (learner.algorithm != config.experiment.learner)
-      throw InputError(fmt::format("{}: individual {}'s learner was made by '{}', but the config's experiment.learner "
-                                   "is '{}'; a trial cannot change its algorithm",
-                                   loaded.path, id, learner.algorithm, config.experiment.learner));
+      throw InputError(fmt::format("{}: individual {}'s {} was made by '{}', but the config's experiment.learner is "
+                                   "'{}'; a trial cannot change its algorithm",
+                                   loaded.path, c.individual,
+                                   state.controllers > 1 ? fmt::format("controller {}", c.controller) : "learner",
+                                   c.learner.algorithm, config.experiment.learner));
   // The files after the snapshot's generation may be ahead (a crash between writes): rewrite
   // them from the snapshot so the folder matches it before going on.
   write_results(state, dir);

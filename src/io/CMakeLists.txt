@@ -3,7 +3,11 @@
 find_package(cereal REQUIRED)
 add_library(erl2d_io STATIC
   trial_snapshot.cpp
+  archive.cpp
+  learner_shape.cpp
+  type_formats.cpp
   snapshot_payload.cpp
+  value_codec.cpp
   snapshot_format.cpp
   snapshot_file.cpp
   snapshot_json.cpp)

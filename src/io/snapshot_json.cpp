@@ -72,20 +72,16 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
   out["next_generation"] = s.next_generation;
   out["next_id"] = s.next_id;
   out["population"] = s.population.size();
-  out["learners"] = s.learners.size();
+  out["learners"] = static_cast<std::size_t>(std::count_if(s.learners.begin(), s.learners.end(),
+                                                           [](const ControllerLearner& c) { return c.controller == 0; }));
   out["generation_in_progress"] = in_progress;
   out["generations_csv"] = table_size(s.generation_rows);
   out["episodes_csv"] = table_size(s.episode_rows);
   out["failures_csv"] = table_size(s.failure_rows);
   out["config_toml"] = s.config_toml;
-  auto learner_of = [&s](std::uint64_t id) -> const rl::LearnerState* {
-    const auto it = std::lower_bound(s.learners.begin(), s.learners.end(), id,
-                                     [](const auto& entry, std::uint64_t key) { return entry.first < key; });
-    return it != s.learners.end() && it->first == id ? &it->second : nullptr;
-  };
   Json individuals = Json::array();
   for (const evo::Individual& ind : s.population) {
-    const rl::LearnerState* learner = learner_of(ind.id);
+    const rl::LearnerState* learner = find_learner(s, ind.id, 0);
     individuals.push_back({{"id", ind.id},
                            {"parent", ind.parent_id},
                            {"age", ind.age},
@@ -101,17 +97,17 @@ std::string snapshot_to_json(const TrialSnapshot& s, const SnapshotInfo* info) {
   if (s.controllers > 1) {  // several controllers per body (only then, so other snapshots print as before)
     out["controllers_per_body"] = s.controllers;
     Json controllers = Json::array();
-    for (const ControllerLearner& c : s.controller_learners)
-      controllers.push_back({{"id", c.individual}, {"controller", c.controller}, {"learner", learner_json(c.learner)}});
+    for (const ControllerLearner& c : s.learners)
+      if (c.controller > 0) controllers.push_back({{"id", c.individual}, {"controller", c.controller}, {"learner", learner_json(c.learner)}});
     out["controller_learners"] = std::move(controllers);
     out["controllers_csv"] = table_size(s.controller_rows);
   }
   // Learners whose individual is not in the population (none in a snapshot erl2d wrote).
   Json orphans = Json::array();
-  for (const auto& [id, learner] : s.learners) {
+  for (const ControllerLearner& c : s.learners) {
     const bool found = std::any_of(s.population.begin(), s.population.end(),
-                                   [id = id](const evo::Individual& ind) { return ind.id == id; });
-    if (!found) orphans.push_back(id);
+                                   [&](const evo::Individual& ind) { return ind.id == c.individual; });
+    if (!found && c.controller == 0) orphans.push_back(c.individual);
   }
   out["learners_without_individual"] = std::move(orphans);
   // One key per line; each individual on a line of its own.

@@ -1,5 +1,7 @@
 #include "io/trial_snapshot.h"
 
+#include <algorithm>
+
 #include <bit>
 
 #include "runfolder/csv_table.h"
@@ -35,23 +37,29 @@ std::size_t episodes_in_progress(const TrialSnapshot& s, int per_individual) {
   return n;
 }
 
+const rl::LearnerState* find_learner(const TrialSnapshot& s, std::uint64_t individual, int controller) {
+  const auto it = std::lower_bound(s.learners.begin(), s.learners.end(), std::pair{individual, controller},
+                                   [](const ControllerLearner& c, const std::pair<std::uint64_t, int>& key) {
+                                     return std::pair{c.individual, c.controller} < key;
+                                   });
+  return it != s.learners.end() && it->individual == individual && it->controller == controller ? &it->learner
+                                                                                                : nullptr;
+}
+
 bool operator==(const TrialSnapshot& a, const TrialSnapshot& b) {
   if (a.config_toml != b.config_toml || a.config_hash != b.config_hash || a.trial != b.trial || a.seed != b.seed ||
       a.next_generation != b.next_generation || a.next_id != b.next_id || !same_rows(a.generation_rows, b.generation_rows) ||
       !same_rows(a.episode_rows, b.episode_rows) || !same_rows(a.failure_rows, b.failure_rows) ||
       a.generation_episodes.size() != b.generation_episodes.size() ||
       a.population.size() != b.population.size() || a.learners.size() != b.learners.size() ||
-      a.controllers != b.controllers || a.controller_learners.size() != b.controller_learners.size() ||
-      !same_rows(a.controller_rows, b.controller_rows))
+      a.controllers != b.controllers || !same_rows(a.controller_rows, b.controller_rows))
     return false;
-  for (std::size_t i = 0; i < a.controller_learners.size(); ++i) {
-    const ControllerLearner &x = a.controller_learners[i], &y = b.controller_learners[i];
+  for (std::size_t i = 0; i < a.learners.size(); ++i) {
+    const ControllerLearner &x = a.learners[i], &y = b.learners[i];
     if (x.individual != y.individual || x.controller != y.controller || !(x.learner == y.learner)) return false;
   }
   for (std::size_t i = 0; i < a.population.size(); ++i)
     if (!same_individual(a.population[i], b.population[i])) return false;
-  for (std::size_t i = 0; i < a.learners.size(); ++i)
-    if (a.learners[i].first != b.learners[i].first || !(a.learners[i].second == b.learners[i].second)) return false;
   for (std::size_t i = 0; i < a.generation_episodes.size(); ++i) {
     const auto &x = a.generation_episodes[i], &y = b.generation_episodes[i];
     if (x.size() != y.size()) return false;

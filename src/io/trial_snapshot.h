@@ -28,10 +28,10 @@ struct EpisodeDone {
   runfolder::Gait gait = {};            // its gait measures (class version 2; version 1 reads as not measured)
 };
 
-// The learner of one of an individual's controllers 1..K-1 (controller 0's is in `learners`).
+// The learner of one of an individual's controllers (0 .. controllers_per_body - 1).
 struct ControllerLearner {
   std::uint64_t individual = 0;  // individual id
-  int controller = 1;            // 1 .. controllers_per_body - 1
+  int controller = 0;            // 0 .. controllers_per_body - 1 (0: the only one of a one-controller trial)
   rl::LearnerState learner;      // its state
 };
 
@@ -43,9 +43,10 @@ struct TrialSnapshot {
   int next_generation = 0;                   // generations completed = the generation to run next
   std::uint64_t next_id = 0;                 // id the next new individual gets
   std::vector<evo::Individual> population;   // the individuals of the next generation, in order
-  std::vector<std::pair<std::uint64_t, rl::LearnerState>> learners;  // controllers by individual id, ascending ids
-                                             // (inside a generation: after the episodes each has done); with
-                                             // several controllers per body, controller 0's
+  // Every controller's learner, ascending (individual, controller): K per individual (inside a
+  // generation: after the episodes each has done). The file keeps controller 0's where
+  // one-controller snapshots have it and the others after (snapshot_payload.cpp).
+  std::vector<ControllerLearner> learners;
   std::vector<runfolder::GenerationRow> generation_rows;  // generations.csv's rows so far
   std::vector<runfolder::EpisodeRow> episode_rows;        // episodes.csv's rows so far
   std::vector<runfolder::FailureRow> failure_rows;        // failures.csv's rows so far
@@ -55,9 +56,16 @@ struct TrialSnapshot {
   std::vector<std::vector<EpisodeDone>> generation_episodes;
   // Several controllers per body (experiment.controllers_per_body; format version 4, and only then):
   int controllers = 1;                                     // controllers per body, K; 1 = none of the below
-  std::vector<ControllerLearner> controller_learners;      // controllers 1..K-1, ascending (individual, controller)
   std::vector<runfolder::ControllerRow> controller_rows;   // controllers.csv's rows so far
 };
+
+// The order of TrialSnapshot::learners: ascending individual, then controller.
+inline bool by_individual_and_controller(const ControllerLearner& a, const ControllerLearner& b) {
+  return a.individual < b.individual || (a.individual == b.individual && a.controller < b.controller);
+}
+
+// The learner of `individual`'s controller `controller`, or null when the snapshot has none.
+const rl::LearnerState* find_learner(const TrialSnapshot& s, std::uint64_t individual, int controller = 0);
 
 // Episodes of the generation in progress that are done or will never run (those a failed
 // evaluation skips): with `per_individual` episodes each.

@@ -5,6 +5,8 @@
 // files on 1 and 3 threads and across stops between and inside generations.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -127,7 +129,8 @@ TEST_CASE("controllers_per_body = 1 writes what a trial without the key writes",
   const std::string snap = slurp(root / "one" / "snapshot.bin");
   const io::LoadedSnapshot loaded = io::read_snapshot_file((root / "one" / "snapshot.bin").string());
   CHECK(loaded.snapshot.controllers == 1);
-  CHECK(loaded.snapshot.controller_learners.empty());
+  CHECK(std::all_of(loaded.snapshot.learners.begin(), loaded.snapshot.learners.end(),
+                    [](const io::ControllerLearner& c) { return c.controller == 0; }));
   CHECK(io::encode_snapshot(loaded.snapshot) == snap);
   CHECK(io::encode_payload(loaded.snapshot).substr(1, 4) == std::string("\x03\0\0\0", 4));
   fs::remove_all(root);
@@ -160,12 +163,19 @@ TEST_CASE("controllers_per_body = 2: the same files on 1 and 3 threads and acros
   CHECK(io::decode_snapshot(io::encode_snapshot(part.snapshot), "test") == part.snapshot);
   const std::string payload = io::encode_payload(part.snapshot);
   CHECK(payload.substr(1, 4) == std::string("\x04\0\0\0", 4));  // TrialSnapshot version 4, after cereal's flag
-  // A controller index outside [1, K) is refused naming what is wrong.
+  // A controller index outside [0, K) is refused: by the writer, and by the reader naming what is wrong.
   io::TrialSnapshot bad = part.snapshot;
-  REQUIRE(!bad.controller_learners.empty());
-  bad.controller_learners.back().controller = 2;
+  REQUIRE(bad.learners.back().controller == 1);
+  bad.learners.back().controller = 2;
+  CHECK_THROWS_AS(io::encode_payload(bad), std::invalid_argument);
+  bad.controllers = 3;  // written as 3 controllers per body, then that count patched back to 2
+  std::string bytes = io::encode_payload(bad);
+  const std::string good = io::encode_payload(part.snapshot);
+  const auto at = static_cast<std::size_t>(std::mismatch(bytes.begin(), bytes.end(), good.begin()).first - bytes.begin());
+  REQUIRE(bytes[at] == 3);
+  bytes[at] = 2;
   try {
-    io::decode_payload(io::encode_payload(bad), "bad.bin");
+    io::decode_payload(bytes, "bad.bin");
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Contains("bad.bin: corrupt snapshot") && Contains("controller 2 is not in [1, 1]"));
@@ -195,6 +205,6 @@ TEST_CASE("controllers_per_body = 2: the same files on 1 and 3 threads and acros
   // The two controllers differ (their own streams), and the final snapshot holds both.
   CHECK(ctl[0].learner_hash != ctl[config.experiment.episodes_per_generation].learner_hash);
   const io::LoadedSnapshot end = io::load_latest_snapshot((root / "one").string());
-  CHECK(end.snapshot.controller_learners.size() == static_cast<std::size_t>(config.experiment.population));
+  CHECK(end.snapshot.learners.size() == 2u * static_cast<std::size_t>(config.experiment.population));
   fs::remove_all(root);
 }

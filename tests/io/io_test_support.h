@@ -61,9 +61,9 @@ inline io::TrialSnapshot make_snapshot() {
   }
   s.population[1].morphology.description = "a mutant \"with\" quotes\nand a newline";
   s.population[2].morphology.root.children.pop_back();  // a different body
-  s.learners.emplace_back(4, trained_learner(11));
-  s.learners.emplace_back(5, fresh_learner(12));
-  s.learners.emplace_back(6, fresh_learner(13));
+  s.learners.push_back({4, 0, trained_learner(11)});
+  s.learners.push_back({5, 0, fresh_learner(12)});
+  s.learners.push_back({6, 0, fresh_learner(13)});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.generation_rows = {{0, 4, -1, 0, 13, 8, 1.25f, -0.0, "morphologies/ind_0004.xml", 0x5ea71189a61a917cull, 0x1234},
                        {0, 5, 4, 0, 10, 6, std::numeric_limits<float>::quiet_NaN(), nan, "morphologies/ind_0005.xml",

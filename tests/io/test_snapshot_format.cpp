@@ -64,8 +64,8 @@ TEST_CASE("a snapshot survives encode and decode bit for bit", "[io][snapshot]")
   CHECK(io::encode_snapshot(back) == bytes);
   CHECK(std::isnan(back.population[2].fitness));
   CHECK(std::signbit(back.population[1].fitness));
-  CHECK(back.learners[0].second.adam.step > 0);  // the trained one kept its optimiser state
-  CHECK(rl::hash_learner_state(back.learners[0].second) == rl::hash_learner_state(s.learners[0].second));
+  CHECK(back.learners[0].learner.adam.step > 0);  // the trained one kept its optimiser state
+  CHECK(rl::hash_learner_state(back.learners[0].learner) == rl::hash_learner_state(s.learners[0].learner));
 
   CHECK(info.format_version == io::kSnapshotFormatVersion);
   CHECK(info.erl2d_version == build::kVersion);
@@ -96,10 +96,10 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
   CHECK(changed([](io::TrialSnapshot& t) { t.population[0].morphology.root.geoms[0].line += 1; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.population[0].morphology.source = "elsewhere.xml"; }));
   CHECK(changed([](io::TrialSnapshot& t) {
-    float& w = t.learners[1].second.policy.critic.layers[1].weight(3, 5);
+    float& w = t.learners[1].learner.policy.critic.layers[1].weight(3, 5);
     w = std::bit_cast<float>(std::bit_cast<std::uint32_t>(w) ^ 1u);
   }));
-  CHECK(changed([](io::TrialSnapshot& t) { t.learners[2].second.minibatch_stream.counter += 1; }));
+  CHECK(changed([](io::TrialSnapshot& t) { t.learners[2].learner.minibatch_stream.counter += 1; }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows.push_back({.generation = 1, .individual = 4, .morphology_file = {}}); }));
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[0].last_return = 0.0; }));  // was -0.0
   CHECK(changed([](io::TrialSnapshot& t) { t.generation_rows[1].morphology_file += "x"; }));
@@ -254,7 +254,7 @@ TEST_CASE("absurd lengths are refused before anything is allocated", "[io][snaps
   CHECK_THAT(with(5, payload.size()), Contains("the config text says") && Contains("payload bytes remain"));
 
   // The first weight matrix: rows, cols as two u64 (64 x 24 for the default hidden width).
-  const auto& w = s.learners[0].second.policy.actor.layers[0].weight;
+  const auto& w = s.learners[0].learner.policy.actor.layers[0].weight;
   std::string dims(16, '\0');
   put_u64(dims, 0, static_cast<std::uint64_t>(w.rows()));
   put_u64(dims, 8, static_cast<std::uint64_t>(w.cols()));
@@ -290,7 +290,7 @@ TEST_CASE("inconsistent snapshots are refused", "[io][snapshot][corrupt]") {
              Contains("the payload goes on for 1 bytes after the snapshot's end"));
 
   io::TrialSnapshot shapes = s;
-  shapes.learners[1].second.adam.m.critic.layers[0].bias.resize(3);
+  shapes.learners[1].learner.adam.m.critic.layers[0].bias.resize(3);
   CHECK_THAT(decode_error(io::encode_snapshot(shapes)),
              Contains("a learner's Adam moments differ in shape from its parameters"));
 

@@ -35,7 +35,7 @@ TEST_CASE("the JSON dump names counters, individuals and hashes", "[io][snapshot
   CHECK_THAT(json, Contains("\"fitness\": null, \"fitness_bits\": \"7ff8000000000000\""));
   CHECK_THAT(json, Contains("\"segments\": 13, \"motors\": 8, \"morphology_hash\": \"" +
                             hex64(morph::morphology_hash(s.population[0].morphology)) + "\""));
-  const rl::LearnerState& l = s.learners[0].second;
+  const rl::LearnerState& l = s.learners[0].learner;
   CHECK_THAT(json, Contains("\"learner\": {\"algorithm\": \"ppo\", \"hash\": \"" + hex64(rl::hash_learner_state(l)) + "\", \"episodes\": 1, " +
                             "\"obs_dim\": 24, \"act_dim\": 8"));
   CHECK_THAT(json, Contains("\"learners_without_individual\": []\n}\n"));
