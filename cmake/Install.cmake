@@ -9,7 +9,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The libraries a consumer links, from the top of the stack down (the order pkg-config lists them).
-set(ERL2D_PUBLIC_MODULES golden report exp io evo rl nn env viz draw sim morph runfolder core)
+set(ERL2D_PUBLIC_MODULES course golden report exp io evo rl nn env viz draw sim morph runfolder core)
 set(ERL2D_PUBLIC_TARGETS "")
 foreach(_m ${ERL2D_PUBLIC_MODULES})
   list(APPEND ERL2D_PUBLIC_TARGETS erl2d_${_m})
@@ -53,3 +53,6 @@ configure_file(cmake/erl2d.pc.in ${CMAKE_BINARY_DIR}/erl2d.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/erl2d.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 install(DIRECTORY morphologies configs seeds golden DESTINATION ${CMAKE_INSTALL_DATADIR}/erl2d)
+# The course's grading data (docs/course/rules/: the populations and the handout's rules in
+# words), where erl2d.grade and `erl2d grade` look for them in share/erl2d.
+install(DIRECTORY docs/course/rules DESTINATION ${CMAKE_INSTALL_DATADIR}/erl2d/docs/course)

@@ -16,9 +16,9 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "evo/registry.h"
-#include "golden/course_golden.h"
-#include "golden/course_grade.h"
-#include "golden/course_rules.h"
+#include "course/golden.h"
+#include "course/grade.h"
+#include "course/rules.h"
 
 namespace erl2d::cli {
 namespace {
@@ -36,13 +36,13 @@ struct GradeArgs {
 int run_grade(const GradeArgs& a) {
   if (!a.write_rules.empty()) {
     const auto selection = evo::make_selection("tournament");
-    write_file_atomically(a.write_rules, golden::course_rules_text(*selection, a.note));
+    write_file_atomically(a.write_rules, course::course_rules_text(*selection, a.note));
     fmt::print("wrote {} from this build's tournament selection\n", a.write_rules);
     return 0;
   }
   if (!a.write_golden.empty()) {
     if (a.dir.empty()) throw InputError("erl2d grade --write-golden: give the trial folder");
-    write_file_atomically(a.write_golden, golden::course_golden_text(a.dir, a.note));
+    write_file_atomically(a.write_golden, course::course_golden_text(a.dir, a.note));
     fmt::print("wrote {} from {}\n", a.write_golden, a.dir);
     return 0;
   }
@@ -50,7 +50,7 @@ int run_grade(const GradeArgs& a) {
     throw InputError("erl2d grade: give TRIAL --golden FILE, --rules FILE, or both (or --write-golden / --write-rules)");
   if (!a.dir.empty() && a.golden.empty()) throw InputError("erl2d grade: give --golden FILE with the trial folder");
   const auto selection = evo::make_selection("tournament");
-  const golden::CourseScore s = golden::grade_course(*selection, a.rules, a.dir, a.golden, a.generations);
+  const course::CourseScore s = course::grade_course(*selection, a.rules, a.dir, a.golden, a.generations);
   fmt::print("{}", s.report);
   return s.full_marks() ? 0 : 1;
 }

@@ -16,9 +16,6 @@ add_library(erl2d_golden STATIC
   layers.cpp
   trial_golden.cpp
   verify_run.cpp
-  golden_set.cpp
-  course_golden.cpp
-  course_rules.cpp
-  course_grade.cpp)
+  golden_set.cpp)
 target_link_libraries(erl2d_golden PUBLIC erl2d_exp erl2d_io erl2d_report erl2d_rl erl2d_env erl2d_sim erl2d_morph erl2d_core)
 erl2d_deterministic(erl2d_golden)

@@ -15,7 +15,7 @@
 #include "evo/individual.h"
 #include "evo/registry.h"
 #include "evo/selection.h"
-#include "golden/course_grade.h"
+#include "course/grade.h"
 
 namespace py = pybind11;
 
@@ -207,7 +207,7 @@ void add_course(py::module_& m) {
       [](py::object fn, std::string label, const std::string& rules, const std::string& trial_dir,
          const std::string& golden_path, int generations) {
         const PythonSelection selection("tournament", make_callable(std::move(fn), std::move(label)), false);
-        const golden::CourseScore s = golden::grade_course(selection, rules, trial_dir, golden_path, generations);
+        const course::CourseScore s = course::grade_course(selection, rules, trial_dir, golden_path, generations);
         return py::make_tuple(s.report, s.earned, s.points, s.lost);
       },
       py::arg("fn"), py::arg("label"), py::arg("rules"), py::arg("trial_dir"), py::arg("golden"), py::arg("generations"));

@@ -1,7 +1,7 @@
 #pragma once
 // The Python track of the course (docs/course/python.md): a Python function as an evo::Selection
 // (erl2d.run's selection_override, erl2d.grade) and the course's grading with it, which is
-// golden's (golden/course_grade.h), not Python's.
+// the course module's (course/grade.h), not Python's.
 #include <pybind11/pybind11.h>
 
 namespace erl2d::python {

@@ -99,9 +99,12 @@ struct ParsedTable {
 // A whole file (`file` names it in messages): the header of this or an older version exactly,
 // then rows. CRLF line ends and blank lines at the end are accepted; InputError for an empty
 // file, a wrong header, a blank line between rows, or a bad row.
-// `infinities`: accept inf in float cells (CellSource).
+// `infinities`: accept inf in float cells (CellSource). `comments`: lines starting with '#' are
+// skipped wherever they are (counted for line numbers): data files written by hand or with a
+// note on top (the course's rules); results files have none.
 template <class Row>
-ParsedTable<Row> parse_table(std::string_view text, const std::string& file, bool infinities = false) {
+ParsedTable<Row> parse_table(std::string_view text, const std::string& file, bool infinities = false,
+                             bool comments = false) {
   ParsedTable<Row> t;
   const std::string header = header_line<Row>();
   int line_no = 0;
@@ -112,6 +115,7 @@ ParsedTable<Row> parse_table(std::string_view text, const std::string& file, boo
     text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (comments && !line.empty() && line.front() == '#') continue;
     if (!header_seen) {
       t.version = header_version<Row>(line);
       if (t.version == 0)

@@ -16,10 +16,10 @@ namespace erl2d::runfolder {
 inline constexpr std::size_t kMaxTableBytes = std::size_t{256} << 20;
 
 // FILE's rows (parse_table's rules); InputError naming FILE when it is missing, larger than
-// kMaxTableBytes or malformed. `infinities`: accept inf in float cells (CellSource).
+// kMaxTableBytes or malformed. `infinities` and `comments` as parse_table's.
 template <class Row>
-ParsedTable<Row> read_table(const std::string& file, bool infinities = false) {
-  return parse_table<Row>(read_file(file, kMaxTableBytes, "results table"), file, infinities);
+ParsedTable<Row> read_table(const std::string& file, bool infinities = false, bool comments = false) {
+  return parse_table<Row>(read_file(file, kMaxTableBytes, "results table"), file, infinities, comments);
 }
 
 }  // namespace erl2d::runfolder

@@ -1,4 +1,4 @@
-#include "golden/course_rules.h"
+#include "course/rules.h"
 
 #include <fmt/format.h>
 
@@ -7,21 +7,21 @@
 #include <charconv>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <span>
 #include <string_view>
 
 #include "core/error.h"
-#include "core/file_io.h"
 #include "core/rng.h"
 #include "evo/individual.h"
+#include "core/file_io.h"
 #include "golden/exact_text.h"
+#include "runfolder/table_file.h"
 
-namespace erl2d::golden {
+namespace erl2d::course {
 namespace {
 
-constexpr std::size_t kMaxRulesBytes = 1u << 20;
-constexpr const char* kHeader = "rule,case,seed,ids,ages,fitness,survivors,next_u64";
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A permutation of 0..n-1 from `rng` (Fisher-Yates with rng.below).
@@ -76,7 +76,7 @@ std::vector<evo::Individual> population(const RuleCase& c) {
   return pop;
 }
 
-std::string fitness_text(double f) { return std::isnan(f) ? "nan" : decimal_text(f); }
+std::string fitness_text(double f) { return std::isnan(f) ? "nan" : golden::decimal_text(f); }
 
 std::string population_words(const RuleCase& c) {
   std::string s;
@@ -105,24 +105,29 @@ Outcome run_case(const evo::Selection& selection, const RuleCase& c) {
   return o;
 }
 
+// A space-separated list of a rules file's cell: InputError "FILE:LINE: column WHAT: ..." for a
+// bad element.
 template <typename T>
 std::vector<T> parse_list(std::string_view s, const std::string& path, int line, const char* what) {
   std::vector<T> out;
   std::size_t i = 0;
   while (i < s.size()) {
-    if (s[i] == ' ') { ++i; continue; }
+    if (s[i] == ' ') {
+      ++i;
+      continue;
+    }
     std::size_t j = s.find(' ', i);
     if (j == std::string_view::npos) j = s.size();
     const std::string_view w = s.substr(i, j - i);
     T v{};
     if constexpr (std::is_same_v<T, double>) {
-      const auto f = parse_f64(w);
-      if (!f) throw InputError(located(path, line, fmt::format("{}: '{}' is not a number", what, w)));
+      const auto f = golden::parse_f64(w);
+      if (!f) throw InputError(located(path, line, fmt::format("column {}: '{}' is not a number", what, w)));
       v = *f;
     } else {
       const auto r = std::from_chars(w.data(), w.data() + w.size(), v);
       if (r.ec != std::errc() || r.ptr != w.data() + w.size())
-        throw InputError(located(path, line, fmt::format("{}: '{}' is not a whole number", what, w)));
+        throw InputError(located(path, line, fmt::format("column {}: '{}' is not a whole number", what, w)));
     }
     out.push_back(v);
     i = j;
@@ -130,41 +135,39 @@ std::vector<T> parse_list(std::string_view s, const std::string& path, int line,
   return out;
 }
 
-const Rule* find_rule(const std::string& key) {
-  for (const Rule& r : course_rules())
-    if (r.key == key) return &r;
-  return nullptr;
+std::string list_text(const auto& values, auto&& text) {
+  std::string s;
+  for (const auto& v : values) {
+    if (!s.empty()) s += ' ';
+    s += text(v);
+  }
+  return s;
 }
 
 }  // namespace
 
-const std::vector<Rule>& course_rules() {
-  static const std::vector<Rule> rules = {
-      {"count", 8, "m = (n + 1) / 2 survivors (half, rounded up), for n = 1 to 11",
-       "Return (pop.size() + 1) / 2 indices: one tournament per survivor, integer division rounding up."},
-      {"size", 8, "3 contestants per tournament: exactly 3 calls of rng.below(remaining.size()) each, nothing else drawn",
-       "Draw kTournamentSize = 3 contestants per tournament, each with rng.below(remaining.size()) (not pop.size()), "
-       "and draw nothing else from rng (no extra call before, between or after the tournaments)."},
-      {"fitness", 8, "the contestant with the higher fitness wins",
-       "Compare fitness first (higher wins); age only breaks a tie of equal fitness."},
-      {"replacement", 6, "contestants are drawn with replacement (the same one may be drawn twice)",
-       "Draw each contestant as remaining[rng.below(remaining.size())] from the full list; do not remove a contestant "
-       "before the tournament ends, and do not redraw one that was drawn already."},
-      {"removal", 6, "the winner is removed from remaining and the others keep their order",
-       "These populations (n = 10-14) hold many tournaments after removals. Remove the winner with "
-       "remaining.erase(...): swapping it with the last element first (swap-and-pop) changes which individual the "
-       "next draws pick. (A failing size, replacement or fitness rule shows here too: fix those first.)"},
-      {"tie-age", 6, "on equal fitness the lower age (the younger) wins",
-       "On equal fitness the contestant with the lower age wins, not the older one."},
-      {"tie-index", 6, "on equal fitness and age the lower index wins",
-       "On equal fitness and age the lower index in pop wins, whichever was drawn first."},
-      {"nan", 6, "NaN fitness is lower than every number, and two NaNs are equal",
-       "A comparison with NaN is always false: test std::isnan() before comparing (a NaN loses to any number; two "
-       "NaNs tie, and the tie rules decide)."},
-      {"sorted", 6, "the survivors are returned in ascending order of index",
-       "Sort the survivors' indices (std::sort) before returning them; return indices into pop, not ids."},
-  };
-  return rules;
+std::string handout_path(const std::string& rules_path) {
+  return (std::filesystem::path(rules_path).parent_path() / "handout.csv").string();
+}
+
+std::vector<Rule> read_handout(const std::string& path) {
+  const runfolder::ParsedTable<Rule> t = runfolder::parse_table<Rule>(
+      read_file(path, runfolder::kMaxTableBytes, "handout file (the rules in words, kept beside the rules file)"), path,
+      false, /*comments=*/true);
+  std::vector<std::string> keys;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const Rule& r = t.rows[i];
+    if (std::find(std::begin(kRuleKeys), std::end(kRuleKeys), r.key) == std::end(kRuleKeys))
+      throw InputError(located(path, t.lines[i], fmt::format("rule '{}' is none the grader knows ({})", r.key,
+                                                             list_text(kRuleKeys, [](const char* k) { return std::string(k); }))));
+    if (std::find(keys.begin(), keys.end(), r.key) != keys.end())
+      throw InputError(located(path, t.lines[i], fmt::format("rule '{}' is listed twice", r.key)));
+    keys.push_back(r.key);
+  }
+  for (const char* k : kRuleKeys)
+    if (std::find(keys.begin(), keys.end(), k) == keys.end())
+      throw InputError(fmt::format("{}: rule '{}' is missing (a handout lists every rule the grader tests)", path, k));
+  return t.rows;
 }
 
 std::vector<RuleCase> course_rule_cases() {
@@ -233,79 +236,52 @@ std::vector<RuleCase> course_rule_cases() {
 }
 
 std::string course_rules_text(const evo::Selection& selection, const std::string& note) {
-  std::string out = fmt::format("# {}\n{}\n", note, kHeader);
-  for (RuleCase c : course_rule_cases()) {
+  std::vector<RuleCaseRow> rows;
+  for (const RuleCase& c : course_rule_cases()) {
     const Outcome o = run_case(selection, c);
     if (!o.error.empty()) throw RuntimeError(fmt::format("selection {} failed on case {}: {}", selection.name(), c.name, o.error));
-    std::string ids, ages, fitness;
-    for (std::size_t i = 0; i < c.ids.size(); ++i) {
-      if (i > 0) {
-        ids += ' ';
-        ages += ' ';
-        fitness += ' ';
-      }
-      ids += std::to_string(c.ids[i]);
-      ages += std::to_string(c.ages[i]);
-      fitness += fitness_text(c.fitness[i]);
-    }
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", c.rule, c.name, c.seed, ids, ages, fitness, join(o.raw), o.next_u64);
+    rows.push_back({c.rule, c.name, c.seed, list_text(c.ids, [](std::uint64_t v) { return std::to_string(v); }),
+                    list_text(c.ages, [](int v) { return std::to_string(v); }), list_text(c.fitness, fitness_text),
+                    join(o.raw), o.next_u64});
   }
-  return out;
+  return fmt::format("# {}\n", note) + runfolder::table_text(rows);
 }
 
 std::vector<RuleCase> read_course_rules(const std::string& path) {
-  const std::string text = read_file(path, kMaxRulesBytes, "rules file");
+  const runfolder::ParsedTable<RuleCaseRow> t = runfolder::parse_table<RuleCaseRow>(
+      read_file(path, runfolder::kMaxTableBytes, "rules file"), path, false, /*comments=*/true);
   std::vector<RuleCase> cases;
-  bool header = false;
-  int line = 0;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view l(text.data() + at, end - at);
-    at = end + 1;
-    ++line;
-    if (l.empty() || l[0] == '#') continue;
-    if (!header) {
-      if (l != kHeader) throw InputError(located(path, line, fmt::format("expected the header '{}'", kHeader)));
-      header = true;
-      continue;
-    }
-    std::vector<std::string_view> f;
-    std::size_t s = 0;
-    for (std::size_t e; (e = l.find(',', s)) != std::string_view::npos; s = e + 1) f.push_back(l.substr(s, e - s));
-    f.push_back(l.substr(s));
-    if (f.size() != 8) throw InputError(located(path, line, fmt::format("{} fields; a row has 8 ({})", f.size(), kHeader)));
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const RuleCaseRow& r = t.rows[i];
+    const int line = t.lines[i];
     RuleCase c;
     c.line = line;
-    c.rule = std::string(f[0]);
-    if (!find_rule(c.rule)) throw InputError(located(path, line, fmt::format("unknown rule '{}'", c.rule)));
-    c.name = std::string(f[1]);
-    const auto seed = parse_list<std::uint64_t>(f[2], path, line, "seed");
-    const auto next = parse_list<std::uint64_t>(f[7], path, line, "next_u64");
-    if (seed.size() != 1 || next.size() != 1) throw InputError(located(path, line, "seed and next_u64 are one number each"));
-    c.seed = seed[0];
-    c.next_u64 = next[0];
-    c.ids = parse_list<std::uint64_t>(f[3], path, line, "ids");
-    c.ages = parse_list<int>(f[4], path, line, "ages");
-    c.fitness = parse_list<double>(f[5], path, line, "fitness");
-    if (f[6] != "(none)") c.survivors = parse_list<std::size_t>(f[6], path, line, "survivors");
+    c.rule = r.rule;
+    if (std::find(std::begin(kRuleKeys), std::end(kRuleKeys), c.rule) == std::end(kRuleKeys))
+      throw InputError(located(path, line, fmt::format("unknown rule '{}'", c.rule)));
+    c.name = r.name;
+    c.seed = r.seed;
+    c.next_u64 = r.next_u64;
+    c.ids = parse_list<std::uint64_t>(r.ids, path, line, "ids");
+    c.ages = parse_list<int>(r.ages, path, line, "ages");
+    c.fitness = parse_list<double>(r.fitness, path, line, "fitness");
+    if (r.survivors != "(none)") c.survivors = parse_list<std::size_t>(r.survivors, path, line, "survivors");
     if (c.ids.empty() || c.ages.size() != c.ids.size() || c.fitness.size() != c.ids.size())
       throw InputError(located(path, line, "ids, ages and fitness must be lists of one equal, nonzero length"));
     cases.push_back(std::move(c));
   }
-  if (!header) throw InputError(located(path, 0, fmt::format("no header '{}': not a rules file", kHeader)));
   if (cases.empty()) throw InputError(located(path, 0, "no populations"));
   return cases;
 }
 
 RulesResult grade_course_rules(const evo::Selection& selection, const std::string& rules_path) {
-  const std::vector<RuleCase> cases = read_course_rules(rules_path);
+  const std::vector<RuleCase> cases = read_course_rules(rules_path);  // first: a bad row is named before anything else
+  const std::vector<Rule> handout = read_handout(handout_path(rules_path));
   RulesResult res;
-  for (const Rule& r : course_rules()) res.rules.push_back({&r, r.points, ""});
+  for (const Rule& r : handout) res.rules.push_back({r, r.points, ""});
   auto score_of = [&](const std::string& key) -> RuleScore& {
     for (RuleScore& s : res.rules)
-      if (s.rule->key == key) return s;
+      if (s.rule.key == key) return s;
     throw std::logic_error("course rules: unknown rule " + key);
   };
   auto fail = [&](const std::string& key, const RuleCase& c, const std::string& what) {
@@ -350,13 +326,13 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
   std::string lines;
   for (const RuleScore& s : res.rules) {
     res.earned += s.earned;
-    res.points += s.rule->points;
-    lines += fmt::format("  {:>2}/{:<2} {}: {}\n", s.earned, s.rule->points, s.rule->key, s.rule->words);
-    if (!s.failure.empty()) lines += fmt::format("      {}\n      advice: {}\n", s.failure, s.rule->advice);
+    res.points += s.rule.points;
+    lines += fmt::format("  {:>2}/{:<2} {}: {}\n", s.earned, s.rule.points, s.rule.key, s.rule.words);
+    if (!s.failure.empty()) lines += fmt::format("      {}\n      advice: {}\n", s.failure, s.rule.advice);
   }
   res.message = fmt::format("rules ({} populations of {}): {}/{}\n{}", cases.size(), rules_path, res.earned, res.points,
                             lines);
   return res;
 }
 
-}  // namespace erl2d::golden
+}  // namespace erl2d::course

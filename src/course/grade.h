@@ -8,7 +8,7 @@
 
 #include "evo/selection.h"
 
-namespace erl2d::golden {
+namespace erl2d::course {
 
 constexpr int kCourseTrialPoints = 40;  // the rules carry the other 60 (course_rules.cpp)
 
@@ -26,4 +26,4 @@ struct CourseScore {
 CourseScore grade_course(const evo::Selection& selection, const std::string& rules_path, const std::string& trial_dir,
                          const std::string& golden_path, int generations);
 
-}  // namespace erl2d::golden
+}  // namespace erl2d::course

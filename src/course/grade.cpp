@@ -1,14 +1,14 @@
-#include "golden/course_grade.h"
+#include "course/grade.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
 #include "core/error.h"
-#include "golden/course_golden.h"
-#include "golden/course_rules.h"
+#include "course/golden.h"
+#include "course/rules.h"
 
-namespace erl2d::golden {
+namespace erl2d::course {
 
 CourseScore grade_course(const evo::Selection& selection, const std::string& rules_path, const std::string& trial_dir,
                          const std::string& golden_path, int generations) {
@@ -21,7 +21,7 @@ CourseScore grade_course(const evo::Selection& selection, const std::string& rul
     s.earned += r.earned;
     s.points += r.points;
     for (const auto& rule : r.rules)
-      if (rule.earned < rule.rule->points) s.lost.push_back(rule.rule->key);
+      if (rule.earned < rule.rule.points) s.lost.push_back(rule.rule.key);
   }
   if (!trial_dir.empty()) {
     const GradeResult g = grade_against_course_golden(trial_dir, golden_path, generations);
@@ -53,4 +53,4 @@ CourseScore grade_course(const evo::Selection& selection, const std::string& rul
   return s;
 }
 
-}  // namespace erl2d::golden
+}  // namespace erl2d::course

@@ -1,4 +1,4 @@
-#include "golden/course_golden.h"
+#include "course/golden.h"
 
 #include <fmt/format.h>
 
@@ -13,7 +13,12 @@
 #include "runfolder/manifest.h"
 #include "runfolder/trial_files.h"
 
-namespace erl2d::golden {
+namespace erl2d::course {
+
+// The course golden is the golden module's trial golden in a layout of its own: its sections,
+// cells, parser and comparison throughout.
+using namespace erl2d::golden;
+
 namespace {
 
 constexpr std::size_t kMaxGoldenBytes = 64u << 20;
@@ -215,4 +220,4 @@ GradeResult grade_against_course_golden(const std::string& dir, const std::strin
   return g;
 }
 
-}  // namespace erl2d::golden
+}  // namespace erl2d::course

@@ -13,7 +13,7 @@
 // last_return the double (shortest decimal and hex).
 #include <string>
 
-namespace erl2d::golden {
+namespace erl2d::course {
 
 // The golden text of trial folder `dir` (its generations.csv and manifest.json); `note` becomes
 // the first comment line. InputError naming the file when either is missing or malformed.
@@ -30,4 +30,4 @@ struct GradeResult {
 // all the golden has). InputError when a file is missing or malformed.
 GradeResult grade_against_course_golden(const std::string& dir, const std::string& golden_path, int generations);
 
-}  // namespace erl2d::golden
+}  // namespace erl2d::course
