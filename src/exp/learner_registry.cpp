@@ -4,38 +4,27 @@
 #include <fmt/ranges.h>
 
 #include "core/error.h"
-#include "exp/controller_streams.h"
-#include "rl/ppo_learner.h"
+#include "exp/learner_spec.h"
 
 namespace erl2d::exp {
+
+// The learners' factories, declared from their registration lines (learners/plugins.def).
+#define ERL2D_LEARNER(name, factory) std::unique_ptr<rl::Learner> factory(const LearnerSpec&);
+#include "exp/learners/plugins.def"
+#undef ERL2D_LEARNER
+
 namespace {
-
-// What a registered algorithm is made from.
-struct LearnerSpec {
-  const Config& config;                         // every section (an algorithm reads its own)
-  int obs_dim = 0;                              // observation width of the body
-  int act_dim = 0;                              // action width (motors)
-  std::uint64_t seed = 0;                       // trial (or train) seed: keys a fresh learner's streams
-  std::uint64_t individual = 0;                 // individual id: keys them too
-  const std::optional<rl::LearnerState>& state; // continue from this; none = fresh
-  int controller = 0;                           // which of the individual's controllers: keys a fresh one's streams
-};
-
-std::unique_ptr<rl::Learner> make_ppo(const LearnerSpec& s) {
-  const int steps = s.config.env.episode_steps;
-  if (s.state) return std::make_unique<rl::PpoLearner>(*s.state, steps, s.config.ppo);
-  return std::make_unique<rl::PpoLearner>(s.obs_dim, s.act_dim, steps, s.config.ppo,
-                                          controller_seeds(s.seed, s.individual, s.controller));
-}
 
 struct Entry {
   const char* name;                                         // experiment.learner's value
   std::unique_ptr<rl::Learner> (*make)(const LearnerSpec&); // the factory
 };
 
-// One line per algorithm.
+// In learners/plugins.def order.
 constexpr Entry kLearners[] = {
-    {"ppo", make_ppo},
+#define ERL2D_LEARNER(name, factory) {name, factory},
+#include "exp/learners/plugins.def"
+#undef ERL2D_LEARNER
 };
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // Controllers by name: config key experiment.learner picks the algorithm every evaluation,
-// replay and `erl2d train` uses ("ppo", the thesis' PPO, is the only one today). Each
-// algorithm implements rl::Learner in its own files and has one line in learner_registry.cpp.
+// replay and `erl2d train` uses ("ppo", the thesis' PPO, is the only one today). A learner is a
+// plug-in: its factory in a file of exp/learners/ and one line in exp/learners/plugins.def
+// (exp/learner_spec.h says what the factory gets); the algorithm implements rl::Learner.
 #include <cstdint>
 #include <memory>
 #include <optional>
