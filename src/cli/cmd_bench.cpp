@@ -15,7 +15,7 @@
 #include "cli/body_loading.h"
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/evaluators.h"
+#include "cli/evaluation_backend.h"
 #include "cli/torch_anchor.h"
 #include "core/json.h"
 #include "env/walker_env.h"
@@ -75,13 +75,13 @@ std::vector<std::uint64_t> result_hashes(const std::vector<exp::EvaluationResult
 // bench mpi: one batch of fresh one-episode evaluations, timed on rank 0's threads and then on
 // worker ranks 1..k for every k; the results must be the same bits every time.
 int run_bench_mpi(const BenchArgs& a) {
-  Evaluators evaluators(MpiOptions{.enabled = true}, a.threads);
-  if (evaluators.worker()) return evaluators.serve();
+  EvaluationBackend backend(MpiOptions{.enabled = true}, a.threads);
+  if (backend.worker()) return backend.serve();
   auto body = load_body(a.morph, a.config);
   exp::Config c = body->config;
   c.env.episode_steps = a.steps;
-  const int workers = evaluators.workers();
-  const int all_threads = evaluators.threads();
+  const int workers = backend.workers();
+  const int all_threads = backend.threads();
   std::vector<exp::EvaluationTask> tasks(static_cast<std::size_t>(a.tasks > 0 ? a.tasks : 4 * all_threads));
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     tasks[i].trial_seed = 1;
@@ -111,8 +111,8 @@ int run_bench_mpi(const BenchArgs& a) {
   bool identical = true;
   double one = 0;
   for (int k = 1; k <= workers; ++k) {
-    evaluators.use_workers(k);
-    const double rate = timed(evaluators.dispatcher(), hashes);
+    backend.use_workers(k);
+    const double rate = timed(backend.dispatcher(), hashes);
     identical = identical && hashes == baseline_hashes;
     if (k == 1) one = rate;
     r.num(fmt::format("workers_{}_tasks_per_s", k).c_str(), rate, "tasks/s", 2);
@@ -122,7 +122,7 @@ int run_bench_mpi(const BenchArgs& a) {
   r.str("results_identical", identical ? "yes" : "NO");
   if (a.json) fmt::print("{}\n", json_text(r.json));
   else fmt::print("erl2d bench mpi ({} worker rank(s) x {} thread(s), {}; one batch per rank count)\n{}", workers,
-                  a.threads, evaluators.describe(), r.text);
+                  a.threads, backend.describe(), r.text);
   if (!identical) throw RuntimeError("bench mpi: the results differ between rank counts (a determinism bug)");
   return 0;
 }

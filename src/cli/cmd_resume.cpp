@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/evaluators.h"
+#include "cli/evaluation_backend.h"
 #include "cli/run_display.h"
 #include "cli/run_options.h"
 #include "exp/run.h"
@@ -25,18 +25,18 @@ struct ResumeArgs {
 };
 
 int run_resume(const ResumeArgs& a) {
-  Evaluators evaluators(a.mpi, a.threads);  // first: every rank of an MPI job gets here
-  if (evaluators.worker()) return evaluators.serve();
-  const exp::RunSchedule schedule = exp::prepare_resume(a.request, evaluators.threads());
+  EvaluationBackend backend(a.mpi, a.threads);  // first: every rank of an MPI job gets here
+  if (backend.worker()) return backend.serve();
+  const exp::RunSchedule schedule = exp::prepare_resume(a.request, backend.threads());
   const std::string resume =
-      resume_command(a.request.dir, a.threads, a.threads_option->count() > 0, evaluators.ranks());
-  evaluators.set_resume_command(resume);
+      resume_command(a.request.dir, a.threads, a.threads_option->count() > 0, backend.ranks());
+  backend.set_resume_command(resume);
   if (schedule.parallel > 1)
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", schedule.parallel,
-               evaluators.threads());
+               backend.threads());
   RunDisplay display(schedule.parallel == 1, schedule.trials.size() > 1);
   const exp::RunOutcome o =
-      exp::execute_run(schedule, evaluators.dispatcher(), exp::stop_rule_with_signals(a.stop), display);
+      exp::execute_run(schedule, backend.dispatcher(), exp::stop_rule_with_signals(a.stop), display);
   if (o.complete < o.total) throw_stopped(o.complete, o.total, resume);
   return 0;
 }

@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/evaluators.h"
+#include "cli/evaluation_backend.h"
 #include "cli/run_display.h"
 #include "cli/run_options.h"
 #include "exp/run.h"
@@ -23,22 +23,22 @@ struct RunArgs {
 };
 
 int run_run(const RunArgs& a) {
-  Evaluators evaluators(a.mpi, a.threads);  // first: every rank of an MPI job gets here
-  if (evaluators.worker()) return evaluators.serve();
-  const exp::RunSchedule schedule = exp::prepare_run(a.request, evaluators.threads());
+  EvaluationBackend backend(a.mpi, a.threads);  // first: every rank of an MPI job gets here
+  if (backend.worker()) return backend.serve();
+  const exp::RunSchedule schedule = exp::prepare_run(a.request, backend.threads());
   const exp::ExperimentParams& ex = schedule.config.experiment;
   fmt::print("erl2d run {}: {} x {} generations x {} individuals{} x {} episodes of {} steps, {}, into {}\n",
              a.request.config, config_name(ex.method), ex.generations, ex.population,
              ex.controllers_per_body > 1 ? fmt::format(" x {} controllers", ex.controllers_per_body) : "",
-             ex.episodes_per_generation, schedule.config.env.episode_steps, evaluators.describe(), schedule.out);
-  const std::string resume = resume_command(schedule.out, a.threads, a.threads_option->count() > 0, evaluators.ranks());
-  evaluators.set_resume_command(resume);
+             ex.episodes_per_generation, schedule.config.env.episode_steps, backend.describe(), schedule.out);
+  const std::string resume = resume_command(schedule.out, a.threads, a.threads_option->count() > 0, backend.ranks());
+  backend.set_resume_command(resume);
   if (schedule.parallel > 1)
     fmt::print("{} trials at a time share the {} worker threads (--parallel-trials)\n", schedule.parallel,
-               evaluators.threads());
+               backend.threads());
   RunDisplay display(schedule.parallel == 1, schedule.trials.size() > 1);  // one trial: its own ETA is the run's
   const exp::RunOutcome o =
-      exp::execute_run(schedule, evaluators.dispatcher(), exp::stop_rule_with_signals(a.stop), display);
+      exp::execute_run(schedule, backend.dispatcher(), exp::stop_rule_with_signals(a.stop), display);
   if (o.complete < o.total) throw_stopped(o.complete, o.total, resume);
   return 0;
 }

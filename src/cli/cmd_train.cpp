@@ -12,7 +12,7 @@
 #include "core/hash.h"
 #include "core/json.h"
 #include "env/walker_env.h"
-#include "exp/evaluator.h"
+#include "exp/episode_runner.h"
 
 namespace erl2d::cli {
 namespace {
@@ -35,7 +35,7 @@ std::string csv_row(const exp::EpisodeRecord& r) {
 int run_train(const TrainArgs& a) {
   auto body = load_body(a.morph, a.config, a.seed);
   // Individual 0 of "trial" a.seed: the streams a trial's individual 0 would use.
-  exp::Evaluator ev(body->model, body->config, a.seed, 0, std::nullopt);
+  exp::EpisodeRunner ev(body->model, body->config, a.seed, 0, std::nullopt);
   const env::WalkerEnv& env = ev.env();
   std::string csv = "episode,return,final_x,learner_hash,policy_loss,value_loss,approx_kl,clip_fraction,entropy\n";
   if (!a.out.empty()) {

@@ -1,7 +1,7 @@
 #include "exp/replay.h"
 
 #include "core/error.h"
-#include "exp/evaluator.h"
+#include "exp/episode_runner.h"
 
 namespace erl2d::exp {
 
@@ -20,7 +20,7 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
   }
   // The last one as evaluate() runs an episode, from the learner state it had reached (the
   // state is the whole learner: snapshots and resumes rely on that).
-  Evaluator ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, state,
+  EpisodeRunner ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, state,
                task.controller);
   out.model = ev.model();
   const int steps = config.env.episode_steps;

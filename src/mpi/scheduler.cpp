@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "exp/config.h"
-#include "exp/evaluation_codec.h"
+#include "exp/task_codec.h"
 
 namespace erl2d::mpi {
 

@@ -15,7 +15,7 @@
 #include "core/error.h"
 #include "exp/config.h"
 #include "exp/evaluation.h"
-#include "exp/evaluation_codec.h"
+#include "exp/task_codec.h"
 #include "mpi/session.h"
 #include "mpi/transport.h"
 #include "sim/world.h"

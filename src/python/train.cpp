@@ -10,7 +10,7 @@
 #include "core/hash.h"
 #include "core/json.h"
 #include "env/walker_env.h"
-#include "exp/evaluator.h"
+#include "exp/episode_runner.h"
 
 namespace py = pybind11;
 
@@ -21,11 +21,11 @@ namespace erl2d::python {
 std::string train_json(const std::string& morph, int episodes, std::uint64_t seed, const std::string& config) {
   if (episodes < 1 || episodes > 1000000) throw InputError("--episodes: must be in 1..1000000");
   std::unique_ptr<cli::LoadedBody> body;
-  std::unique_ptr<exp::Evaluator> ev;
+  std::unique_ptr<exp::EpisodeRunner> ev;
   {
     py::gil_scoped_release release;
     body = cli::load_body(morph, config, seed);  // the seed keys a rough terrain, as erl2d train's
-    ev = std::make_unique<exp::Evaluator>(body->model, body->config, seed, 0, std::nullopt);
+    ev = std::make_unique<exp::EpisodeRunner>(body->model, body->config, seed, 0, std::nullopt);
   }
   Json rows = Json::array();
   for (int e = 0; e < episodes; ++e) {

@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "exp/config.h"
-#include "exp/evaluation_codec.h"
+#include "exp/task_codec.h"
 #include "mpi/scheduler.h"
 
 using namespace erl2d;

@@ -3,9 +3,9 @@
 // ranks of the MPI job this process belongs to (mpi/dispatcher.h). Results are the same bits
 // either way.
 //
-//   Evaluators evaluators(a.mpi, a.threads);
-//   if (evaluators.worker()) return evaluators.serve();   // ranks 1..N-1
-//   ... exp::run_trial(..., evaluators.dispatcher(), ...) // this machine, or rank 0
+//   EvaluationBackend backend(a.mpi, a.threads);
+//   if (backend.worker()) return backend.serve();   // ranks 1..N-1
+//   ... exp::run_trial(..., backend.dispatcher(), ...) // this machine, or rank 0
 #include <CLI/CLI.hpp>
 
 #include <memory>
@@ -21,17 +21,17 @@ struct MpiOptions {
 };
 void add_mpi_options(CLI::App& sub, MpiOptions& mpi);
 
-class Evaluators {
+class EvaluationBackend {
  public:
   // Without --mpi: `threads` threads. With --mpi: joins the MPI job; on rank 0 waits for every
   // worker to report. InputError when this erl2d was built without MPI, or the process is not
   // one of at least 2 ranks.
-  Evaluators(const MpiOptions& mpi, int threads);
+  EvaluationBackend(const MpiOptions& mpi, int threads);
   // A lost rank (dispatcher's lost()): prints what was lost and the command that resumes, then
   // ends every rank with exit code 1 (MPI_Abort: MPI_Finalize would wait for the lost rank).
-  ~Evaluators();
-  Evaluators(const Evaluators&) = delete;
-  Evaluators& operator=(const Evaluators&) = delete;
+  ~EvaluationBackend();
+  EvaluationBackend(const EvaluationBackend&) = delete;
+  EvaluationBackend& operator=(const EvaluationBackend&) = delete;
 
   bool worker() const;  // an MPI rank other than 0
   int serve();          // a worker: evaluate what rank 0 sends until it is done; the exit code

@@ -1,4 +1,4 @@
-#include "cli/evaluators.h"
+#include "cli/evaluation_backend.h"
 
 #include <fmt/format.h>
 
@@ -26,15 +26,15 @@ void add_mpi_options(CLI::App& sub, MpiOptions& mpi) {
 }
 
 #ifdef ERL2D_HAVE_MPI
-struct Evaluators::Mpi {
+struct EvaluationBackend::Mpi {
   mpi::Session session;
   std::unique_ptr<mpi::MpiDispatcher> dispatcher;  // rank 0 only
 };
 #else
-struct Evaluators::Mpi {};
+struct EvaluationBackend::Mpi {};
 #endif
 
-Evaluators::Evaluators(const MpiOptions& mpi, int threads) : threads_(threads), timeout_s_(mpi.timeout_s) {
+EvaluationBackend::EvaluationBackend(const MpiOptions& mpi, int threads) : threads_(threads), timeout_s_(mpi.timeout_s) {
   if (!mpi.enabled) {
     local_ = std::make_unique<exp::ThreadDispatcher>(threads);
     return;
@@ -50,7 +50,7 @@ Evaluators::Evaluators(const MpiOptions& mpi, int threads) : threads_(threads), 
 #endif
 }
 
-Evaluators::~Evaluators() {
+EvaluationBackend::~EvaluationBackend() {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_ && mpi_->dispatcher) {
     const std::string lost = mpi_->dispatcher->lost();
@@ -66,7 +66,7 @@ Evaluators::~Evaluators() {
 #endif
 }
 
-bool Evaluators::worker() const {
+bool EvaluationBackend::worker() const {
 #ifdef ERL2D_HAVE_MPI
   return mpi_ && mpi_->session.rank() != 0;
 #else
@@ -74,7 +74,7 @@ bool Evaluators::worker() const {
 #endif
 }
 
-int Evaluators::serve() {
+int EvaluationBackend::serve() {
 #ifdef ERL2D_HAVE_MPI
   try {
     mpi::serve_evaluations(mpi_->session, threads_, timeout_s_);
@@ -87,42 +87,42 @@ int Evaluators::serve() {
   return 0;
 }
 
-exp::EvaluationDispatcher& Evaluators::dispatcher() {
+exp::EvaluationDispatcher& EvaluationBackend::dispatcher() {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_) return *mpi_->dispatcher;
 #endif
   return *local_;
 }
 
-int Evaluators::threads() const {
+int EvaluationBackend::threads() const {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_) return mpi_->dispatcher->threads();
 #endif
   return threads_;
 }
 
-int Evaluators::ranks() const {
+int EvaluationBackend::ranks() const {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_) return mpi_->session.size();
 #endif
   return 0;
 }
 
-int Evaluators::workers() const {
+int EvaluationBackend::workers() const {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_) return mpi_->dispatcher->workers();
 #endif
   return 0;
 }
 
-void Evaluators::use_workers(int k) {
+void EvaluationBackend::use_workers(int k) {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_) mpi_->dispatcher->use_workers(k);
 #endif
   (void)k;
 }
 
-std::string Evaluators::describe() const {
+std::string EvaluationBackend::describe() const {
 #ifdef ERL2D_HAVE_MPI
   if (mpi_)
     return fmt::format("{} MPI worker rank(s) with {} thread(s) in all ({})", mpi_->dispatcher->workers(),

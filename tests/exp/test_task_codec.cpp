@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "exp/config.h"
 #include "exp/evaluation.h"
-#include "exp/evaluation_codec.h"
+#include "exp/task_codec.h"
 #include "morph/mjcf_reader.h"
 #include "morph/without_locations.h"
 #include "rl/learner_state.h"

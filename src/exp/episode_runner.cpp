@@ -1,11 +1,11 @@
-#include "exp/evaluator.h"
+#include "exp/episode_runner.h"
 
 #include "exp/controller_streams.h"
 #include "exp/learner_registry.h"
 
 namespace erl2d::exp {
 
-Evaluator::Evaluator(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
+EpisodeRunner::EpisodeRunner(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
                      const std::optional<rl::LearnerState>& learner, int controller)
     : model_(std::move(model)),
       env_(model_, config.env),
@@ -14,7 +14,7 @@ Evaluator::Evaluator(sim::Model model, const Config& config, std::uint64_t seed,
       individual_(individual),
       controller_(controller) {}
 
-EpisodeRecord Evaluator::run_episode(const StepObserver& observe) {
+EpisodeRecord EpisodeRunner::run_episode(const StepObserver& observe) {
   Stream reset = controller_reset_stream(seed_, individual_, controller_, learner_->episodes());
   return observe ? train_episode(*learner_, env_, reset, observe) : train_episode(*learner_, env_, reset);
 }

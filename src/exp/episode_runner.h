@@ -1,8 +1,8 @@
 #pragma once
-// One individual's evaluation assembled: its compiled body, the walker environment on it and
-// its learner (experiment.learner's algorithm, exp/learner_registry.h; fresh or continued),
-// with the stream keys that determinism rests on. Every
-// place that runs PPO episodes on a body (a trial's evaluations, erl2d replay, erl2d train)
+// One individual's episodes, run with learning: its compiled body, the walker environment on
+// it and its learner (experiment.learner's algorithm, exp/learner_registry.h; fresh or
+// continued), with the stream keys that determinism rests on. Every place that runs PPO
+// episodes on a body (a trial's evaluations, erl2d replay, erl2d train)
 // builds it here, so the keys are written once:
 //   - a fresh learner's streams: learner_seeds(seed, {individual}) for controller 0, and
 //     exp/controller_streams.h's for controllers 1..K-1 (experiment.controllers_per_body);
@@ -23,14 +23,14 @@
 
 namespace erl2d::exp {
 
-class Evaluator {
+class EpisodeRunner {
  public:
   // `model` compiled with config.sim; `learner` none = a fresh one for (seed, individual,
   // controller); `controller` keys the streams (0: the one-controller trial's).
-  Evaluator(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
+  EpisodeRunner(sim::Model model, const Config& config, std::uint64_t seed, std::uint64_t individual,
             const std::optional<rl::LearnerState>& learner, int controller = 0);
-  Evaluator(const Evaluator&) = delete;  // env_ refers to model_
-  Evaluator& operator=(const Evaluator&) = delete;
+  EpisodeRunner(const EpisodeRunner&) = delete;  // env_ refers to model_
+  EpisodeRunner& operator=(const EpisodeRunner&) = delete;
 
   // One episode (reset, env.episode_steps steps with learning, the update); `observe` as StepObserver.
   EpisodeRecord run_episode(const StepObserver& observe = {});

@@ -1,4 +1,4 @@
-#include "exp/evaluation_codec.h"
+#include "exp/task_codec.h"
 
 #include <fmt/format.h>
 
