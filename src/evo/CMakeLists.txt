@@ -10,6 +10,7 @@ add_library(erl2d_evo STATIC
   geom_overlaps.cpp
   part_shapes.cpp
   mutation_params.cpp
+  plugin_section.cpp
   segment_geometry.cpp
   add_segment.cpp
   remove_segment.cpp

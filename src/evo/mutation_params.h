@@ -7,6 +7,8 @@
 // keep their text and config hash. The thesis operator add-remove-segment and the plug-ins read
 // none of them.
 #include <concepts>
+#include <map>
+#include <string>
 #include <type_traits>
 
 #include "core/config_field.h"
@@ -47,6 +49,9 @@ struct MutationParams {
   double reshape_weight = 1;          // reshape
   double grow_weight = 1;             // grow-limb
   int draws = 8;                      // picks reshape and grow-limb try before giving up, in [1, 64]
+  // [mutation.NAME] of experiment.mutation when it is a plug-in with a section (plugin_section.h):
+  // the keys the config set. Not one of the fields below: exp's config reader and writer handle it.
+  std::map<std::string, double> plugin;
   bool operator==(const MutationParams&) const = default;
 };
 

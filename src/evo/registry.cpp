@@ -19,9 +19,13 @@ namespace erl2d::evo {
 // The plug-ins' factories, declared from their registration lines (plugins/plugins.def).
 #define ERL2D_SELECTION(name, factory) std::unique_ptr<Selection> factory();
 #define ERL2D_MUTATION(name, factory) std::unique_ptr<Mutation> factory();
+#define ERL2D_MUTATION_WITH_SECTION(name, factory, keys) \
+  std::unique_ptr<Mutation> factory(const PluginSection&); \
+  std::span<const PluginKey> keys();
 #include "evo/plugins/plugins.def"
 #undef ERL2D_SELECTION
 #undef ERL2D_MUTATION
+#undef ERL2D_MUTATION_WITH_SECTION
 
 namespace {
 
@@ -34,12 +38,15 @@ struct MutationEntry {
   const char* name;                       // value of experiment.mutation
   std::unique_ptr<Mutation> (*make)();    // factory, defined in the operator's own file (or null)
   std::unique_ptr<Mutation> (*make_with)(const MutationParams&) = nullptr;  // a factory reading [mutation] (or null)
+  std::unique_ptr<Mutation> (*make_plugin)(const PluginSection&) = nullptr;  // a plug-in reading [mutation.NAME]
+  std::span<const PluginKey> (*keys)() = nullptr;                             // that section's keys
 };
 
 // One line per operator, in the order names are listed: the built-ins, then the plug-ins in
 // plugins/plugins.def order. Never rename one: configs name them.
 #define ERL2D_SELECTION(name, factory) {name, factory},
 #define ERL2D_MUTATION(name, factory)
+#define ERL2D_MUTATION_WITH_SECTION(name, factory, keys)
 constexpr SelectionEntry kSelections[] = {
     {"afpo", make_afpo_selection},
     {"keep-best-half", make_keep_best_half_selection},
@@ -47,9 +54,11 @@ constexpr SelectionEntry kSelections[] = {
 };
 #undef ERL2D_SELECTION
 #undef ERL2D_MUTATION
+#undef ERL2D_MUTATION_WITH_SECTION
 
 #define ERL2D_SELECTION(name, factory)
 #define ERL2D_MUTATION(name, factory) {name, factory, nullptr},
+#define ERL2D_MUTATION_WITH_SECTION(name, factory, keys) {name, nullptr, nullptr, factory, keys},
 constexpr MutationEntry kMutations[] = {
     {"add-remove-segment", make_add_remove_segment, nullptr},
     {"reshape", nullptr, make_reshape},
@@ -59,6 +68,7 @@ constexpr MutationEntry kMutations[] = {
 };
 #undef ERL2D_SELECTION
 #undef ERL2D_MUTATION
+#undef ERL2D_MUTATION_WITH_SECTION
 
 template <class Entry, std::size_t N>
 std::vector<std::string> names(const Entry (&table)[N]) {
@@ -114,8 +124,11 @@ std::unique_ptr<Selection> make_selection(const std::string& name) {
 }
 
 std::unique_ptr<Mutation> make_mutation(const std::string& name, const MutationParams& params) {
-  for (const MutationEntry& e : kMutations)
-    if (name == e.name) return e.make_with ? e.make_with(params) : e.make();
+  for (const MutationEntry& e : kMutations) {
+    if (name != e.name) continue;
+    if (e.make_plugin) return e.make_plugin(PluginSection(e.keys(), params.plugin));
+    return e.make_with ? e.make_with(params) : e.make();
+  }
   require_config(false, "experiment.mutation", fmt::format("unknown mutation '{}'; known mutations: {}", name,
                                                            fmt::join(names(kMutations), ", ")));
   return nullptr;  // not reached: require_config(false, ...) throws
@@ -129,5 +142,11 @@ std::string selection_override_label(const std::string& name) {
 
 std::vector<std::string> selection_names() { return names(kSelections); }
 std::vector<std::string> mutation_names() { return names(kMutations); }
+
+std::span<const PluginKey> mutation_section_keys(const std::string& name) {
+  for (const MutationEntry& e : kMutations)
+    if (name == e.name && e.keys) return e.keys();
+  return {};
+}
 
 }  // namespace erl2d::evo

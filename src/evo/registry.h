@@ -4,11 +4,13 @@
 // (docs/course/extending.md).
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "evo/mutation.h"
 #include "evo/mutation_params.h"
+#include "evo/plugin_section.h"
 #include "evo/selection.h"
 
 namespace erl2d::evo {
@@ -18,7 +20,8 @@ namespace erl2d::evo {
 std::unique_ptr<Selection> make_selection(const std::string& name);
 // The mutation registered as name; unknown -> InputError naming experiment.mutation. The shape
 // operators (reshape, grow-limb, body-edit) take their settings from `params` (config section
-// [mutation]); add-remove-segment and the plug-ins ignore it.
+// [mutation]); add-remove-segment ignores it; a plug-in with a section of its own gets
+// params.plugin, its [mutation.NAME] keys.
 std::unique_ptr<Mutation> make_mutation(const std::string& name, const MutationParams& params = {});
 
 // A scoped stand-in for a registered selection: while it lives, make_selection(name) returns
@@ -42,6 +45,10 @@ class SelectionOverride {
 
 // The label of the live override of selection `name`; empty when it has none.
 std::string selection_override_label(const std::string& name);
+
+// The keys of mutation `name`'s own config section [mutation.NAME] (plugin_section.h); empty
+// when it has none (the built-ins, and plug-ins registered without one).
+std::span<const PluginKey> mutation_section_keys(const std::string& name);
 
 // The registered names, in registration order.
 std::vector<std::string> selection_names();

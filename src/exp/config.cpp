@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <span>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -61,12 +64,29 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
         throw InputError(fmt::format("{}: not a TOML value: {}", origin, e.description()));
       }
     }
-    toml::node* existing = root.get(section);
-    if (!existing) existing = &root.insert_or_assign(section, toml::table{}).first->second;
-    toml::table* table = existing->as_table();
-    if (!table) throw InputError(fmt::format("{}: '{}' is not a section", origin, section));
-    table->insert_or_assign(key, std::move(*parsed.get("v")));
+    // SECTION.TABLE.KEY: a key of a section's sub-table ([mutation.NAME], a plug-in's section).
+    auto table_in = [&](toml::table& parent, const std::string& name, const std::string& what) {
+      toml::node* existing = parent.get(name);
+      if (!existing) existing = &parent.insert_or_assign(name, toml::table{}).first->second;
+      toml::table* table = existing->as_table();
+      if (!table) throw InputError(fmt::format("{}: '{}' is not a section", origin, what));
+      return table;
+    };
+    toml::table* table = table_in(root, section, section);
+    std::string leaf = key;
+    if (const std::size_t sub_dot = key.find('.'); sub_dot != std::string::npos) {
+      table = table_in(*table, key.substr(0, sub_dot), section + "." + key.substr(0, sub_dot));
+      leaf = key.substr(sub_dot + 1);
+    }
+    table->insert_or_assign(leaf, std::move(*parsed.get("v")));
   }
+}
+
+// A float or double as TOML: fmt's shortest text that reads back to the same bits. Only -0 needs
+// more: "-0" is the TOML integer 0, which reads back as +0.
+template <class T>
+std::string num(T v) {
+  return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
 }
 
 // Reads the keys of one TOML table into struct fields and refuses keys nobody read.
@@ -172,6 +192,43 @@ class Section {
     }
     throw InputError(at(*n, fmt::format("config key {}.{} must be {}", name_, key, names)));
   }
+  // [mutation.NAME]: the section of experiment.mutation's plug-in, its keys checked against the
+  // plug-in's list (evo/plugin_section.h). Any other sub-table is refused.
+  void read_plugin_section(const std::string& mutation, std::map<std::string, double>& out) {
+    if (!table_) return;
+    for (const auto& [k, v] : *table_) {
+      const toml::table* sub = v.as_table();
+      if (!sub) continue;
+      const std::string name(k.str());
+      read_.insert(name);
+      const std::span<const evo::PluginKey> keys = evo::mutation_section_keys(name);
+      if (name != mutation)
+        throw InputError(at(v, fmt::format("config section [{}.{}] is for mutation '{}', but experiment.mutation is "
+                                           "'{}'; remove the section or choose that mutation",
+                                           name_, name, name, mutation)));
+      if (keys.empty())
+        throw InputError(at(v, fmt::format("config section [{}.{}]: mutation '{}' has no config section of its own",
+                                           name_, name, name)));
+      for (const auto& [key, value] : *sub) {
+        const auto declared = std::find_if(keys.begin(), keys.end(),
+                                           [&](const evo::PluginKey& p) { return key.str() == p.name; });
+        const std::string full = fmt::format("{}.{}.{}", name_, name, key.str());
+        if (declared == keys.end()) {
+          std::string known;
+          for (const evo::PluginKey& p : keys) known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name);
+          throw InputError(at(value, fmt::format("unknown config key {} (mutation '{}' reads: {})", full, name, known)));
+        }
+        const std::optional<double> d = value.value<double>();
+        if (!d) throw InputError(at(value, fmt::format("config key {} must be a number", full)));
+        if (!(*d >= declared->min && *d <= declared->max))
+          throw InputError(at(value, fmt::format("config key {} must be in [{}, {}] ({}); default {}", full,
+                                                 num(declared->min), num(declared->max), declared->meaning,
+                                                 num(declared->fallback))));
+        out[std::string(key.str())] = *d;
+      }
+    }
+  }
+
   // Every key of the table must have been read.
   void finish() const {
     if (!table_) return;
@@ -244,6 +301,8 @@ Config parse_config(std::string_view text, const std::string& source, const std:
   visit_sections(c, [&](const char* name, auto& params) {
     Section section(root, name, source);
     visit_fields(params, [&](const FieldInfo& f, auto& value) { section.read(f.key, value); });
+    if constexpr (std::is_same_v<std::decay_t<decltype(params)>, evo::MutationParams>)
+      section.read_plugin_section(c.experiment.mutation, params.plugin);
     section.finish();
   });
   with_source(source, [&] {
@@ -251,7 +310,7 @@ Config parse_config(std::string_view text, const std::string& source, const std:
     // Operator names are checked here too, so the message names the file and no trial folder
     // is made for a config that cannot run.
     evo::make_selection(c.experiment.selection);
-    evo::make_mutation(c.experiment.mutation);
+    evo::make_mutation(c.experiment.mutation, c.mutation);
     check_learner_name(c.experiment.learner);
     sim::validate(c.sim);
     env::validate(c.env);
@@ -291,13 +350,6 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-// A float or double as TOML: fmt's shortest text that reads back to the same bits. Only -0 needs
-// more: "-0" is the TOML integer 0, which reads back as +0.
-template <class T>
-std::string num(T v) {
-  return v == 0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{}", v);
-}
-
 // One section as the resolved config writes it: "[name]" and a line per key; empty when it states no key.
 template <class P>
 std::string section_toml(const char* name, const P& params) {
@@ -316,12 +368,26 @@ std::string section_toml(const char* name, const P& params) {
   return keys.empty() ? std::string() : fmt::format("[{}]\n", name) + keys;
 }
 
+// [mutation.NAME] of a plug-in mutation: the keys set to other than their defaults, in the
+// plug-in's order ("" when none is, so a config that sets none keeps its text and hash).
+std::string plugin_section_toml(const std::string& mutation, const std::map<std::string, double>& values) {
+  std::string keys;
+  for (const evo::PluginKey& k : evo::mutation_section_keys(mutation))
+    if (const auto it = values.find(k.name); it != values.end() && num(it->second) != num(k.fallback))
+      keys += fmt::format("{} = {}\n", k.name, num(it->second));
+  return keys.empty() ? std::string() : fmt::format("[mutation.{}]\n", mutation) + keys;
+}
+
 // Every section, a blank line between them; `results_only` leaves out [snapshots] (the hash's text).
 std::string config_toml(const Config& c, bool results_only) {
   std::string out;
   visit_sections(c, [&](const char* name, const auto& params) {
     if (results_only && std::string_view(name) == "snapshots") return;
-    const std::string text = section_toml(name, params);
+    std::string text = section_toml(name, params);
+    if constexpr (std::is_same_v<std::decay_t<decltype(params)>, evo::MutationParams>) {
+      const std::string plugin = plugin_section_toml(c.experiment.mutation, params.plugin);
+      if (!plugin.empty()) text += (text.empty() ? "" : "\n") + plugin;
+    }
     if (text.empty()) return;
     if (!out.empty()) out += '\n';
     out += text;

@@ -68,3 +68,25 @@ TEST_CASE("motor-strength keeps gears within [10, 1000] N m", "[evo][plugins]") 
     CHECK((g == 11 * 1.25));
   }
 }
+
+TEST_CASE("motor-strength takes its factors from its own config section", "[evo][plugins]") {
+  evo::MutationParams params;
+  params.plugin = {{"stronger", 2.0}, {"weaker", 0.5}};
+  const auto m = evo::make_mutation("motor-strength", params);
+  const morph::Morphology& parent = evo_test::antwalker();
+  bool seen_stronger = false, seen_weaker = false;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    Stream rng = Stream(7, Purpose::kMutation, {0}).split(k);
+    const evo::MutationResult r = m->mutate(parent, rng, {});
+    for (std::size_t i = 0; i < parent.motors.size(); ++i) {
+      const double ratio = r.child.motors[i].gear / parent.motors[i].gear;
+      if (ratio == 2.0) seen_stronger = true;
+      if (ratio == 0.5) seen_weaker = true;
+      CHECK((ratio == 1.0 || ratio == 2.0 || ratio == 0.5));
+    }
+  }
+  CHECK(seen_stronger);
+  CHECK(seen_weaker);
+  CHECK(evo::mutation_section_keys("motor-strength").size() == 2);
+  CHECK(evo::mutation_section_keys("reshape").empty());
+}

@@ -77,3 +77,38 @@ TEST_CASE("every [mutation] key is checked", "[exp][config][mutation]") {
   CHECK_THAT(config_error("[experiment]\nmutation = \"reshap\"\n"),
              Contains("known mutations: add-remove-segment, reshape, grow-limb, body-edit, motor-strength"));
 }
+
+TEST_CASE("a plug-in mutation reads its own section [mutation.NAME]; unset, nothing is written", "[exp][config][mutation]") {
+  const std::string base = "[experiment]\nmutation = \"motor-strength\"\n";
+  const exp::Config plain = exp::parse_config(base, "c.toml");
+  CHECK(exp::to_toml(plain).find("[mutation") == std::string::npos);
+  // A default stated changes neither text nor hash.
+  const exp::Config stated = exp::parse_config(base + "[mutation.motor-strength]\nstronger = 1.25\n", "c.toml");
+  CHECK(exp::to_toml(stated) == exp::to_toml(plain));
+  CHECK(exp::config_hash(stated) == exp::config_hash(plain));
+  // A value that differs is written, read back, and reaches the operator.
+  const exp::Config c = exp::parse_config(base + "[mutation.motor-strength]\nstronger = 1.5\n", "c.toml");
+  CHECK(c.mutation.plugin.at("stronger") == 1.5);
+  const std::string text = exp::to_toml(c);
+  CHECK_THAT(text, Contains("[mutation.motor-strength]\nstronger = 1.5\n"));
+  CHECK(exp::parse_config(text, "back.toml").mutation == c.mutation);
+  CHECK(exp::config_hash(c) != exp::config_hash(plain));
+  // --set reaches it too.
+  const exp::Config set = exp::parse_config(base, "c.toml", {"mutation.motor-strength.stronger=1.5"});
+  CHECK(exp::to_toml(set) == text);
+}
+
+TEST_CASE("a plug-in section is checked key by key, naming the key, the line and the range", "[exp][config][mutation]") {
+  const std::string base = "[experiment]\nmutation = \"motor-strength\"\n";
+  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nstrong = 1.5\n"),
+             Contains("c.toml:4: unknown config key mutation.motor-strength.strong (mutation 'motor-strength' reads: "
+                      "stronger, weaker)"));
+  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nweaker = 2\n"),
+             Contains("c.toml:4: config key mutation.motor-strength.weaker must be in [0.25, 1]"));
+  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nweaker = \"half\"\n"),
+             Contains("config key mutation.motor-strength.weaker must be a number"));
+  CHECK_THAT(config_error("[mutation.motor-strength]\nstronger = 1.5\n"),
+             Contains("is for mutation 'motor-strength', but experiment.mutation is 'add-remove-segment'"));
+  CHECK_THAT(config_error("[experiment]\nmutation = \"reshape\"\n[mutation.reshape]\nx = 1\n"),
+             Contains("mutation 'reshape' has no config section of its own"));
+}
