@@ -15,8 +15,9 @@
 // but the last, which the rollout's end cuts (bootstrapped, a truncation).
 //
 // Its whole state is a LearnerState (snapshots store it; `state()` and a constructor from it
-// round-trip every bit). An algorithm is added in its own files with one line in exp's learner
-// registry (exp/learner_registry.cpp), which config key experiment.learner names.
+// round-trip every bit). An algorithm is added in its own files, with its factory in exp's
+// learner plug-ins (exp/learners/, one line in exp/learners/plugins.def), which config key
+// experiment.learner names.
 #include <cstdint>
 #include <span>
 #include <string>
