@@ -34,11 +34,25 @@ erl2d_deterministic(erl2d_tests)
 # test object, since their flags file lists each source.
 # An executable, like erl2d_tests, so the header is compiled with the same position-independence
 # flags (-fPIE), which a precompiled header must share with its users.
+# With Catch2, the outside and standard headers most test files include (directly or through
+# erl2d's headers): fmt and Eigen come with their targets' definitions (FMT_SHARED;
+# EIGEN_DONT_PARALLELIZE from erl2d_deterministic), so the header is valid for every test file
+# (-Winvalid-pch: an unusable one is an error in the Release build, not a silent slowdown).
 add_executable(erl2d_tests_pch pch_anchor.cpp)
-target_link_libraries(erl2d_tests_pch PRIVATE Catch2::Catch2)
-target_precompile_headers(erl2d_tests_pch PRIVATE <catch2/catch.hpp>)
+target_link_libraries(erl2d_tests_pch PRIVATE Catch2::Catch2 fmt::fmt Eigen3::Eigen)
+target_precompile_headers(erl2d_tests_pch PRIVATE <catch2/catch.hpp> <fmt/format.h> <Eigen/Core> <algorithm> <cmath>
+                          <filesystem> <fstream> <map> <regex> <sstream> <string> <vector>)
 erl2d_deterministic(erl2d_tests_pch)
 target_precompile_headers(erl2d_tests REUSE_FROM erl2d_tests_pch)
+# Under the sanitizers (tools/run-tests' second pass) the test files themselves compile at -O0:
+# they hold Catch2's expansions and little of the work, which runs in erl2d's libraries and the
+# erl2d executable (at -O1 there, as the sanitizer build's flags say), so the pass spends far less
+# time compiling them (about 40% of its compile time at -O1) for the same checks. The header
+# must be compiled the same way (__OPTIMIZE__ is part of its validity).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  target_compile_options(erl2d_tests_pch PRIVATE -O0)
+  target_compile_options(erl2d_tests PRIVATE -O0)
+endif()
 # main.cpp defines CATCH_CONFIG_MAIN before its include, which a precompiled header would precede.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer

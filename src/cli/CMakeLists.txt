@@ -16,6 +16,11 @@ if(ERL2D_MPI)  # run/resume --mpi (cli/evaluation_backend.cpp)
   target_compile_definitions(erl2d_cli_objects PRIVATE ERL2D_HAVE_MPI=1)
 endif()
 erl2d_deterministic(erl2d_cli_objects)
+# CLI11 is header-only and large (each subcommand's file spent most of its 12-20 s of compile
+# under the sanitizers parsing it): parse it once, with fmt and the standard headers the files
+# share, in both of CI's builds. Outside headers only, so the module layering is unaffected.
+target_precompile_headers(erl2d_cli_objects PRIVATE <CLI/CLI.hpp> <fmt/format.h> <algorithm> <filesystem> <string>
+                          <vector>)
 add_library(erl2d_cli_main OBJECT main.cpp)
 target_link_libraries(erl2d_cli_main PUBLIC erl2d_cli_objects)
 erl2d_deterministic(erl2d_cli_main)

@@ -41,7 +41,7 @@ std::map<std::string, int> edits_in(const fs::path& run) {
 }  // namespace
 
 TEST_CASE("the body-edit smoke trial uses every edit and part shape, the same for any threads and stops",
-          "[cli][golden][body-edit]") {
+          "[cli][golden][body-edit][whole-run]") {
   const fs::path d = fresh_dir("body_edit_run");
   const std::string config = "configs/smoke-body-edit.toml --trials 0-1";
   const auto one = run_cli("run " + config + " --threads 1 --out " + (d / "one").string());

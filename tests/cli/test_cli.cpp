@@ -41,7 +41,8 @@ TEST_CASE("simulate under qemu -cpu Nehalem prints the same hash", "[cli][determ
   CHECK(json_field(emulated.output, "hash") == json_field(native.output, "hash"));
 }
 
-TEST_CASE("train prints the same learner hashes twice, under the mask and under qemu", "[cli][determinism][train]") {
+TEST_CASE("train prints the same learner hashes twice, under the mask and under qemu",
+          "[cli][determinism][train][whole-run]") {
   const std::string train = "train morphologies/antwalker.xml --episodes 3 --seed 1 --json";
   const auto a = run_cli(train), b = run_cli(train), masked = run_cli(train, kMask);
   INFO(a.output);

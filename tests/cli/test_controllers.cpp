@@ -54,7 +54,7 @@ TEST_CASE("controllers_per_body = 1 given explicitly is a run without the key, b
 }
 
 TEST_CASE("a two-controller run: threads, stops and resumes never change a byte, and replay, report, inspect read it",
-          "[cli][controllers][determinism]") {
+          "[cli][controllers][determinism][whole-run]") {
   const fs::path one = fresh_dir("controllers_t1"), two = fresh_dir("controllers_t2"), three = fresh_dir("controllers_t3"),
                  stopped = fresh_dir("controllers_stopped");
   const std::string run = "run configs/smoke-controllers.toml --trials 0-1 --out ";

@@ -76,7 +76,8 @@ TEST_CASE("the Gymnasium robots pass check, simulate and render", "[cli][robots]
   fs::remove_all(d);
 }
 
-TEST_CASE("the Gymnasium robots' smoke ERL and RL-only runs are the same on 1 and 2 threads", "[cli][robots][determinism]") {
+TEST_CASE("the Gymnasium robots' smoke ERL and RL-only runs are the same on 1 and 2 threads",
+          "[cli][robots][determinism][whole-run]") {
   for (const Robot& r : kRobots) {
     for (const std::string method : {"", "-rl-only"}) {
       const std::string config = "configs/smoke-" + std::string(r.name) + method + ".toml";

@@ -16,7 +16,8 @@ using erl2d::test::fresh_dir;
 using erl2d::test::run_cli;
 namespace fs = std::filesystem;
 
-TEST_CASE("smoke trials give byte-identical generations.csv on 1 and 2 threads", "[cli][run][determinism]") {
+TEST_CASE("smoke trials give byte-identical generations.csv on 1 and 2 threads",
+          "[cli][run][determinism][whole-run]") {
   const fs::path one = fresh_dir("run_t1"), two = fresh_dir("run_t2");
   const auto a = run_cli("run configs/smoke.toml --trials 0-1 --threads 1 --out " + one.string());
   INFO(a.output);
@@ -258,7 +259,7 @@ TEST_CASE("timing.csv records each generation's wall-clock seconds, resumed gene
   fs::remove_all(out);
 }
 
-TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][run][progress]") {
+TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][run][progress][whole-run]") {
   const fs::path out = fresh_dir("run_eta");
   const auto r = run_cli("run configs/smoke.toml --trials 0-2 --out " + out.string());
   INFO(r.output);

@@ -19,7 +19,7 @@ using erl2d::test::slurp;
 namespace fs = std::filesystem;
 
 TEST_CASE("SIGTERM stops a three-trial run with exit 75 and resume RUN_DIR completes all three byte-identical",
-          "[cli][stops][signal][determinism]") {
+          "[cli][stops][signal][determinism][whole-run]") {
   const fs::path straight = fresh_dir("stops_straight"), stopped = fresh_dir("stops_sigterm");
   const auto s = run_cli("run configs/smoke.toml --trials 0-2 --out " + straight.string());
   INFO(s.output);

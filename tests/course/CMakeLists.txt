@@ -15,7 +15,9 @@ erl2d_deterministic(erl2d_course_stub)
 add_test(NAME course_grade_stub_fails_solution_passes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grade_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:erl2d_course_stub> $<TARGET_FILE:erl2d> ${CMAKE_CURRENT_BINARY_DIR}/grade)
-set_tests_properties(course_grade_stub_fails_solution_passes PROPERTIES LABELS course)
+# whole-run: two course trials (the sanitizer pass leaves it to the Release one; the grader's
+# parts are under the sanitizers in tests/course/test_handout.cpp and tests/cli/test_course.cpp).
+set_tests_properties(course_grade_stub_fails_solution_passes PROPERTIES LABELS "course;whole-run")
 
 # Rule-level grading (docs/course/rules/tournament.csv): the solution scores full marks on the
 # rules, and each deliberately wrong tournament (wrong_tournaments.cpp, picked by

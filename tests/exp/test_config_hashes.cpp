@@ -53,7 +53,7 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
   CHECK(seen == static_cast<int>(pinned.size()));
 }
 
-TEST_CASE("every trial golden's config hash is its config's hash today", "[exp][config][golden]") {
+TEST_CASE("every trial golden's config hash is its config's hash today", "[exp][config][golden][published]") {
   const std::regex command(R"(^# command: erl2d run (configs/[A-Za-z0-9_.-]+\.toml) )");
   const std::regex trials_row(R"(^[0-9]+,[A-Za-z0-9_.-]+,[0-9a-f]{16},([0-9a-f]{16})$)");
   int checked = 0;

@@ -26,30 +26,42 @@ std::string report_body(const fs::path& md) {
   return s.erase(a, b - a);
 }
 
+// The run folders the set is made from, run once for the whole test case: Catch runs the case
+// once per SECTION, and the trials would otherwise run again for each (4 times the work, about
+// 30 s under the sanitizers). The sections change only the set, made anew each time.
+const fs::path& smoke_runs() {
+  static const fs::path dir = [] {
+    const fs::path d = fresh_dir("golden_set_runs");
+    const auto erl = run_cli("run configs/smoke.toml --trials 0-1 --threads 2 --out " + (d / "erl").string());
+    const auto rl = run_cli("run configs/smoke-rl-only.toml --trials 0 --threads 1 --out " + (d / "rl").string());
+    REQUIRE(erl.code == 0);
+    REQUIRE(rl.code == 0);
+    return d;
+  }();
+  return dir;
+}
+
 }  // namespace
 
 TEST_CASE("a golden set verifies each trial against its own golden and names the absent ones", "[golden][trials]") {
+  const fs::path& runs = smoke_runs();
   const fs::path dir = fresh_dir("golden_set");
-  const auto erl = run_cli("run configs/smoke.toml --trials 0-1 --threads 2 --out " + (dir / "erl").string());
-  const auto rl = run_cli("run configs/smoke-rl-only.toml --trials 0 --threads 1 --out " + (dir / "rl").string());
-  REQUIRE(erl.code == 0);
-  REQUIRE(rl.code == 0);
   // The set: trial goldens one per trial and method, in subfolders, as golden/thesis/ is laid out.
   const fs::path set = dir / "set";
   fs::create_directories(set / "erl");
   fs::create_directories(set / "rl-only");
   for (const char* k : {"00", "01"}) {
-    const auto w = run_cli("verify " + (dir / "erl" / ("trial_" + std::string(k))).string() + " --write-golden " +
+    const auto w = run_cli("verify " + (runs / "erl" / ("trial_" + std::string(k))).string() + " --write-golden " +
                            (set / "erl" / ("trial_" + std::string(k) + ".csv")).string() + " --command smoke");
     REQUIRE(w.code == 0);
   }
-  REQUIRE(run_cli("verify " + (dir / "rl" / "trial_00").string() + " --write-golden " +
+  REQUIRE(run_cli("verify " + (runs / "rl" / "trial_00").string() + " --write-golden " +
                   (set / "rl-only" / "trial_00.csv").string())
               .code == 0);
   spit(set / "README.md", "not a golden\n");  // other files in the set are ignored
 
   SECTION("each run trial is identical; the set's other trials are listed as absent") {
-    const auto v = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    const auto v = run_cli("verify " + (runs / "erl").string() + " --golden " + set.string());
     INFO(v.output);
     CHECK(v.code == 0);
     CHECK(v.output.find("erl trial 0 (") != std::string::npos);
@@ -59,13 +71,13 @@ TEST_CASE("a golden set verifies each trial against its own golden and names the
     CHECK(v.output.find("identical: 2 of 2 run trials") != std::string::npos);
   }
   SECTION("an RL-only run verifies through the same set") {
-    const auto v = run_cli("verify " + (dir / "rl").string() + " --golden " + set.string());
+    const auto v = run_cli("verify " + (runs / "rl").string() + " --golden " + set.string());
     INFO(v.output);
     CHECK(v.code == 0);
   }
   SECTION("a trial without a golden, or a divergent one, fails the verification") {
     fs::remove(set / "erl" / "trial_01.csv");
-    const auto missing = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    const auto missing = run_cli("verify " + (runs / "erl").string() + " --golden " + set.string());
     INFO(missing.output);
     CHECK(missing.code == 1);
     CHECK(missing.output.find("erl trial 1 (") != std::string::npos);
@@ -78,14 +90,14 @@ TEST_CASE("a golden set verifies each trial against its own golden and names the
     text.replace(at, row.size(), "0,erl,");
     // Its rows are led by trial 0; only the [trials] row is renamed, so trial 0 of erl is now in two files.
     spit(set / "erl" / "trial_01.csv", text);
-    const auto twice = run_cli("verify " + (dir / "erl").string() + " --golden " + set.string());
+    const auto twice = run_cli("verify " + (runs / "erl").string() + " --golden " + set.string());
     INFO(twice.output);
     CHECK(twice.code == 2);
     CHECK(twice.output.find("erl trial 0 is also in") != std::string::npos);
   }
   SECTION("report reads the set and prints what the run folders give") {
     const auto from_runs =
-        run_cli("report " + (dir / "erl").string() + " " + (dir / "rl").string() + " -o " + (dir / "rep_runs").string());
+        run_cli("report " + (runs / "erl").string() + " " + (runs / "rl").string() + " -o " + (dir / "rep_runs").string());
     const auto from_set = run_cli("report " + set.string() + " -o " + (dir / "rep_set").string());
     INFO(from_runs.output);
     INFO(from_set.output);

@@ -86,7 +86,7 @@ TEST_CASE("run --mpi on 3 ranks and on 2 ranks x 2 threads gives the thread run'
 }
 
 TEST_CASE("run --mpi with two controllers per body gives the thread run's bits and its golden",
-          "[mpi][cli][determinism][controllers]") {
+          "[mpi][cli][determinism][controllers][whole-run]") {
   if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");
   const fs::path threads = fresh_dir("mpi_controllers_threads"), ranks = fresh_dir("mpi_controllers_ranks");
   REQUIRE(run_cli("run configs/smoke-controllers.toml --trials 0-1 --threads 2 --out " + threads.string()).code == 0);

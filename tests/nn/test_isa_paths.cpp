@@ -74,7 +74,8 @@ TEST_CASE("erl2d --version names the vector path; ERL2D_ISA forces it or is refu
     }
 }
 
-TEST_CASE("the layer goldens and both smoke trials verify under every forced vector path", "[nn][simd][golden]") {
+TEST_CASE("the layer goldens and both smoke trials verify under every forced vector path",
+          "[nn][simd][golden][whole-run]") {
   for (const nn::Isa isa : paths()) {
     INFO("ERL2D_ISA=" << nn::isa_name(isa));
     const auto layers = run_cli("golden golden", force(isa));

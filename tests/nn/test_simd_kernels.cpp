@@ -282,7 +282,7 @@ TEST_CASE("a policy's forward, backward and gradients are the same bits on every
 }
 
 #ifdef ERL2D_CLI  // the full test binary (tests/CMakeLists.txt), which knows where erl2d is
-TEST_CASE("no FMA instruction anywhere in erl2d, and the wide kernels are in it", "[nn][simd]") {
+TEST_CASE("no FMA instruction anywhere in erl2d, and the wide kernels are in it", "[nn][simd][whole-run]") {
   // objdump's mnemonics for every fused multiply-add family (FMA3 vfmadd/vfmsub/vfnmadd/vfnmsub
   // and their addsub forms, FMA4's vfmaddps...): one would round once where the kernels round twice.
   const std::string dump = "objdump -d --no-show-raw-insn '" ERL2D_CLI "'";

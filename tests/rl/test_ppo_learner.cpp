@@ -103,7 +103,7 @@ TEST_CASE("a rollout ending on a terminal step neither bootstraps nor lets its l
 // The fast learning check: 40 short episodes (500 steps) with the velocity term only, so
 // improvement is visible within seconds. Measured margins of mean return, last 10 over first
 // 10 episodes: seed 1 +68.6, seed 2 +49.8, seed 3 +49.8, seed 4 +75.6 (mean +61.0).
-TEST_CASE("PPO learns to move forward on a short task", "[rl][ppo][learning]") {
+TEST_CASE("PPO learns to move forward on a short task", "[rl][ppo][learning][whole-run]") {
   const ShortTask task(500, 0.0f);
   double margin = 0;
   for (std::uint64_t seed : {1, 2, 3, 4}) {
