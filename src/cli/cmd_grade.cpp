@@ -26,6 +26,7 @@ namespace {
 struct GradeArgs {
   std::string dir;
   std::string golden;
+  std::string handout;  // --handout: the rules in words (default: beside the rules file)
   std::string rules;
   std::string write_golden;
   std::string write_rules;
@@ -50,7 +51,7 @@ int run_grade(const GradeArgs& a) {
     throw InputError("erl2d grade: give TRIAL --golden FILE, --rules FILE, or both (or --write-golden / --write-rules)");
   if (!a.dir.empty() && a.golden.empty()) throw InputError("erl2d grade: give --golden FILE with the trial folder");
   const auto selection = evo::make_selection("tournament");
-  const course::CourseScore s = course::grade_course(*selection, a.rules, a.dir, a.golden, a.generations);
+  const course::CourseScore s = course::grade_course(*selection, a.rules, a.dir, a.golden, a.generations, a.handout);
   fmt::print("{}", s.report);
   return s.full_marks() ? 0 : 1;
 }
@@ -62,6 +63,9 @@ Run setup_grade(CLI::App& sub) {
   sub.add_option("trial", a->dir, "Trial folder (trial_KK, holding generations.csv and manifest.json)");
   sub.add_option("--golden", a->golden, "Course golden to compare with (golden/course/tournament.csv)");
   sub.add_option("--rules", a->rules, "Rules file: run this build's tournament on its populations (docs/course/rules/tournament.csv)");
+  sub.add_option("--handout", a->handout,
+                 "The rules in words and their points (default: handout.csv beside the rules file, as "
+                 "docs/course/rules/handout.csv is)");
   add_decimal_option(sub, "--generations", a->generations, "Compare only generations 0..N-1 (default: all)", 0, 100000);
   sub.add_option("--write-golden", a->write_golden, "Write the trial as a golden file instead of comparing");
   sub.add_option("--write-rules", a->write_rules, "Write the rules file from this build's tournament selection");

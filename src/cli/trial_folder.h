@@ -10,7 +10,8 @@
 
 namespace erl2d::cli {
 
-// DIR when it holds generations.csv, else DIR/trial_KK for `trial`; InputError when neither does.
+// DIR when it is a trial folder (runfolder::is_trial_folder), else DIR/trial_KK for `trial`;
+// InputError when neither is.
 std::string resolve_trial_folder(const std::string& dir, int trial);
 
 // The trial's resolved config (TRIAL/config.toml).

@@ -11,12 +11,12 @@
 namespace erl2d::course {
 
 CourseScore grade_course(const evo::Selection& selection, const std::string& rules_path, const std::string& trial_dir,
-                         const std::string& golden_path, int generations) {
+                         const std::string& golden_path, int generations, const std::string& handout_path) {
   if (rules_path.empty() && trial_dir.empty()) throw InputError("course grading: give a rules file, a trial folder, or both");
   if (!trial_dir.empty() && golden_path.empty()) throw InputError("course grading: give the golden with the trial folder");
   CourseScore s;
   if (!rules_path.empty()) {
-    const RulesResult r = grade_course_rules(selection, rules_path);
+    const RulesResult r = grade_course_rules(selection, rules_path, handout_path);
     s.report += r.message;
     s.earned += r.earned;
     s.points += r.points;

@@ -274,9 +274,10 @@ std::vector<RuleCase> read_course_rules(const std::string& path) {
   return cases;
 }
 
-RulesResult grade_course_rules(const evo::Selection& selection, const std::string& rules_path) {
+RulesResult grade_course_rules(const evo::Selection& selection, const std::string& rules_path,
+                               const std::string& handout_file) {
   const std::vector<RuleCase> cases = read_course_rules(rules_path);  // first: a bad row is named before anything else
-  const std::vector<Rule> handout = read_handout(handout_path(rules_path));
+  const std::vector<Rule> handout = read_handout(handout_file.empty() ? handout_path(rules_path) : handout_file);
   RulesResult res;
   for (const Rule& r : handout) res.rules.push_back({r, r.points, ""});
   auto score_of = [&](const std::string& key) -> RuleScore& {

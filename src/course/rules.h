@@ -114,7 +114,9 @@ struct RulesResult {
   std::string message;  // one line per rule, failures explained
 };
 
-// Grades `selection` on the rules file's populations, with the handout beside it (handout_path).
-RulesResult grade_course_rules(const evo::Selection& selection, const std::string& rules_path);
+// Grades `selection` on the rules file's populations, with the rules' words from `handout`
+// (empty: the handout beside the rules file, handout_path()).
+RulesResult grade_course_rules(const evo::Selection& selection, const std::string& rules_path,
+                               const std::string& handout = "");
 
 }  // namespace erl2d::course

@@ -16,6 +16,7 @@
 #include "exp/seed_list.h"
 #include "io/snapshot_file.h"
 #include "morph/mjcf_reader.h"
+#include "runfolder/manifest.h"
 #include "runfolder/run_plan.h"
 #include "runfolder/trial_files.h"
 
@@ -179,8 +180,15 @@ std::vector<std::string> snapshot_folders(const std::string& dir) {
   return dirs;
 }
 
+// A trial folder's index: its manifest's, else its name's (trial_KK), else 0.
 int trial_index(const std::string& dir) {
-  return runfolder::trial_index_of(fs::path(dir).filename().string()).value_or(0);
+  try {
+    return runfolder::read_manifest((fs::path(dir) / runfolder::kManifestFile).string()).trial;
+  } catch (const InputError&) {
+    fs::path p = fs::path(dir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // "runs/x/trial_03/"
+    return runfolder::trial_index_of(p.filename().string()).value_or(0);
+  }
 }
 
 }  // namespace

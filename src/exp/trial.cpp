@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <span>
 
 #include "core/build_info.h"
@@ -197,6 +198,9 @@ class GenerationLoop {
     PauseFlag pause{false};
     std::atomic<int> individuals_done{individuals_before};
     const auto results = dispatcher_.evaluate_all(tasks, config_, [&](std::size_t t, int episode, bool failed) {
+      // The counts and their report in one step, so reports arrive in the order of the counts
+      // (workers finish episodes at once): episodes_done strictly increases (exp/run_events.h).
+      const std::lock_guard<std::mutex> lock(progress_mutex_);
       const bool last = failed || episode + 1 == tasks[t].episodes;
       const bool individual_last = last && ++controllers_done[member[t] / k_count] == controllers_;
       const int inds = individual_last ? ++individuals_done : individuals_done.load();
@@ -333,9 +337,15 @@ class GenerationLoop {
   void record_time(int g, bool resumed, std::chrono::steady_clock::time_point start) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string file = path(runfolder::kTimingFile);
-    if (!timing_read_) {
+    if (!timing_read_) {  // the earlier rows (a resume's); a file that does not read is kept aside, not lost
       std::error_code ec;
-      if (fs::exists(file, ec)) timing_ = runfolder::read_table<runfolder::TimingRow>(file).rows;
+      if (fs::exists(file, ec) && fs::file_size(file, ec) > 0) {
+        try {
+          timing_ = runfolder::read_table<runfolder::TimingRow>(file).rows;
+        } catch (const InputError&) {  // wall-clock only: never a reason to stop a trial
+          fs::rename(file, file + ".unreadable", ec);
+        }
+      }
       timing_read_ = true;
     }
     const std::time_t now = std::time(nullptr);
@@ -372,6 +382,7 @@ class GenerationLoop {
   const std::size_t per_generation_;                    // episodes in one generation (all K controllers)
   std::atomic<std::size_t> episodes_done_;              // episodes of the trial done, in all invocations
   std::atomic<std::size_t> episodes_this_call_{0};      // episodes done by this invocation
+  std::mutex progress_mutex_;                           // one episode's counts and report at a time
   TrialSummary summary_;
   std::vector<runfolder::TimingRow> timing_;  // timing.csv as written so far
   bool timing_read_ = false;                  // timing_ holds the file's earlier rows (a resume's)

@@ -151,7 +151,7 @@ GoldenFile read_run(const std::string& run_dir, const std::string& command) {
       throw InputError(fmt::format("{}: no such folder (expected a run folder or a trial folder)", run_dir));
     for (const std::string& t : runfolder::trial_folders_in(run_dir)) trials.push_back(t);
     if (trials.empty())
-      throw InputError(fmt::format("{}: neither a trial folder (no generations.csv) nor a run folder (no trial_KK "
+      throw InputError(fmt::format("{}: neither a trial folder (no manifest.json) nor a run folder (no trial_KK "
                                    "folders)", run_dir));
   }
   g.set_meta("build", "");

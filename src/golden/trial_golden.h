@@ -13,7 +13,7 @@ namespace erl2d::golden {
 // The sections and columns of a trial golden (no rows).
 GoldenFile trial_golden_shape();
 
-// Reads RUN_DIR: a trial folder (it holds generations.csv) or a run folder (its trial_KK
+// Reads RUN_DIR: a trial folder (runfolder::is_trial_folder) or a run folder (its trial_KK
 // subfolders, in trial order). InputError "FILE:LINE: ..." for a missing file, a wrong header,
 // a row of the wrong width or a bad number; `command` is recorded as the golden's command.
 GoldenFile read_run(const std::string& run_dir, const std::string& command = "");

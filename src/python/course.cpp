@@ -205,12 +205,14 @@ void add_course(py::module_& m) {
   m.def(
       "_grade_course",
       [](py::object fn, std::string label, const std::string& rules, const std::string& trial_dir,
-         const std::string& golden_path, int generations) {
+         const std::string& golden_path, int generations, const std::string& handout) {
         const PythonSelection selection("tournament", make_callable(std::move(fn), std::move(label)), false);
-        const course::CourseScore s = course::grade_course(selection, rules, trial_dir, golden_path, generations);
+        const course::CourseScore s =
+            course::grade_course(selection, rules, trial_dir, golden_path, generations, handout);
         return py::make_tuple(s.report, s.earned, s.points, s.lost);
       },
-      py::arg("fn"), py::arg("label"), py::arg("rules"), py::arg("trial_dir"), py::arg("golden"), py::arg("generations"));
+      py::arg("fn"), py::arg("label"), py::arg("rules"), py::arg("trial_dir"), py::arg("golden"), py::arg("generations"),
+      py::arg("handout") = "");
 }
 
 }  // namespace erl2d::python

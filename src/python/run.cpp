@@ -25,12 +25,10 @@ namespace {
 std::string py_literal(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
     if (c == '\\' || c == '\'') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
+    if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);  // control characters escaped, as repr does
+    else out += c;
   }
   return out + "'";
 }

@@ -11,6 +11,7 @@
 #include "support/run_cli.h"
 #include "support/files.h"
 
+using erl2d::test::spit;
 using erl2d::test::slurp;
 using erl2d::test::fresh_dir;
 using erl2d::test::run_cli;
@@ -256,7 +257,15 @@ TEST_CASE("timing.csv records each generation's wall-clock seconds, resumed gene
       "1,[0-9]+([.][0-9]{1,3})?,1,[-0-9T:Z]{20}\n"
       "2,[0-9]+([.][0-9]{1,3})?,0,[-0-9T:Z]{20}\n");
   CHECK(std::regex_match(timing, rows));
+  // A timing.csv that does not read (edited by hand) never stops a trial: it is kept aside.
+  const fs::path again = fresh_dir("timing_bad");
+  REQUIRE(run_cli("run configs/smoke.toml --stop-after 1 --out " + again.string()).code == 75);
+  spit(again / "trial_00" / "timing.csv", "generation,seconds\nnot a row\n");
+  REQUIRE(run_cli("resume " + again.string()).code == 0);
+  CHECK(slurp(again / "trial_00" / "timing.csv.unreadable") == "generation,seconds\nnot a row\n");
+  CHECK(std::regex_search(slurp(again / "trial_00" / "timing.csv"), std::regex("^generation,seconds,resumed,finished_utc\n1,")));
   fs::remove_all(out);
+  fs::remove_all(again);
 }
 
 TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][run][progress][whole-run]") {

@@ -20,8 +20,6 @@ namespace {
 
 const std::string kRules = ERL2D_SOURCE_DIR "/docs/course/rules/tournament.csv";
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
 // The published handout with `from` replaced by `to` (once).
 std::string edited_handout(const std::string& from, const std::string& to) {
   std::string text = test::slurp(course::handout_path(kRules));
@@ -48,7 +46,7 @@ TEST_CASE("the published handout lists every rule the grader tests, 60 points in
 TEST_CASE("the rules report takes the handout's words and advice from the file beside the rules", "[course][handout]") {
   const fs::path dir = test::fresh_dir("course_handout");
   fs::copy_file(kRules, dir / "tournament.csv");
-  write(dir / "handout.csv", edited_handout("the survivors are returned in ascending order of index",
+  test::spit(dir / "handout.csv", edited_handout("the survivors are returned in ascending order of index",
                                             "survivors come back sorted by index (edited)"));
   const auto selection = evo::make_selection("keep-best-half");  // not the course's: it loses points
   const course::RulesResult r = course::grade_course_rules(*selection, (dir / "tournament.csv").string());
@@ -59,21 +57,25 @@ TEST_CASE("the rules report takes the handout's words and advice from the file b
   fs::remove(dir / "handout.csv");
   CHECK_THROWS_WITH(course::grade_course_rules(*selection, (dir / "tournament.csv").string()),
                     Contains((dir / "handout.csv").string() + ": no such handout file"));
+  // A rules file apart from its handout: the handout named (erl2d grade --handout, erl2d.grade(handout=)).
+  const course::RulesResult named =
+      course::grade_course_rules(*selection, (dir / "tournament.csv").string(), course::handout_path(kRules));
+  CHECK_THAT(named.message, Contains("sorted: the survivors are returned in ascending order of index"));
   fs::remove_all(dir);
 }
 
 TEST_CASE("a bad handout is refused naming the file, the line and the rule", "[course][handout]") {
   const fs::path dir = test::fresh_dir("course_bad_handout");
   const std::string file = (dir / "handout.csv").string();
-  write(file, edited_handout("\ntie-age,", "\ntie-old,"));
+  test::spit(file, edited_handout("\ntie-age,", "\ntie-old,"));
   CHECK_THROWS_WITH(course::read_handout(file), Contains(file + ":8:") && Contains("rule 'tie-old' is none the grader knows"));
-  write(file, edited_handout("\ntie-age,", "\ncount,"));
+  test::spit(file, edited_handout("\ntie-age,", "\ncount,"));
   CHECK_THROWS_WITH(course::read_handout(file), Contains(file + ":8:") && Contains("rule 'count' is listed twice"));
   std::string missing = test::slurp(course::handout_path(kRules));
   missing.erase(missing.find("\nnan,") + 1, missing.find('\n', missing.find("\nnan,") + 1) - missing.find("\nnan,"));
-  write(file, missing);
+  test::spit(file, missing);
   CHECK_THROWS_WITH(course::read_handout(file), Contains("rule 'nan' is missing"));
-  write(file, edited_handout(",6,", ",six,"));
+  test::spit(file, edited_handout(",6,", ",six,"));
   CHECK_THROWS_AS(course::read_handout(file), InputError);
   fs::remove_all(dir);
 }

@@ -12,11 +12,11 @@
 using erl2d::test::fresh_dir;
 using erl2d::test::run_cli;
 using erl2d::test::slurp;
+using erl2d::test::spit;
 namespace fs = std::filesystem;
 
 namespace {
 
-void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 // report.md without its "Read from ..." line, which names the folders.
 std::string report_body(const fs::path& md) {

@@ -12,6 +12,7 @@
 #include "support/files.h"
 
 using erl2d::test::slurp;
+using erl2d::test::spit;
 using erl2d::test::run_cli;
 namespace fs = std::filesystem;
 
@@ -30,7 +31,6 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 // Runs `config` trials 0-1 into a fresh folder (once per test binary run and config).
 fs::path smoke_run(const std::string& config, const std::string& name) {

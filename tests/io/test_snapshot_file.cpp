@@ -11,24 +11,16 @@
 #include "io/io_test_support.h"
 #include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
+#include "support/files.h"
 #include "support/skip.h"
 
 using namespace erl2d;
 using Catch::Contains;
+using erl2d::test::slurp;
+using erl2d::test::spit;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
 
 // A second snapshot, one generation on from make_snapshot().
 io::TrialSnapshot later(io::TrialSnapshot s) {

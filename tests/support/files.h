@@ -1,6 +1,6 @@
 #pragma once
-// Files for the tests that run erl2d: read one whole, make an empty scratch folder, count a
-// text's occurrences in what they wrote.
+// Files for the tests that run erl2d: read one whole, write one whole, make an empty scratch
+// folder, count a text's occurrences in what they wrote.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +14,11 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Writes `bytes` as the whole file (created or replaced).
+inline void spit(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
 }
 
 // TMPDIR/erl2d_test_NAME, emptied and created.

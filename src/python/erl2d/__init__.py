@@ -241,8 +241,8 @@ def run(config, trials="0-1", threads=2, out=None, force=False, set=(), stop_aft
         _count("stop_after_seconds", stop_after_seconds), _count("parallel_trials", parallel_trials), progress)))
 
 
-def resume(run_dir, threads=2, stop_after=None, stop_after_episodes=None, stop_after_seconds=None,
-           parallel_trials=None, selection_override=None, progress=None):
+def resume(run_dir, threads=2, stop_after_seconds=None, selection_override=None, stop_after=None,
+           stop_after_episodes=None, parallel_trials=None, progress=None):
     """What `erl2d resume RUN_DIR --threads THREADS` does, through the library in this process (as
     erl2d.run; a run made with a selection_override needs the same one to resume it the same).
     Returns RUN_DIR."""
@@ -277,7 +277,7 @@ def _course_file(*parts):
 
 
 def grade(survivors, rules=None, golden=None, config=None, trial=True, generations=None, threads=2,
-          out=_os.path.join("out", "grade"), log=None, verbose=True):
+          out=_os.path.join("out", "grade"), log=None, verbose=True, handout=None):
     """The course's grading (docs/course/python.md) of a Python tournament selection
     survivors(pop, rng): erl2d grade's rules and trial parts, computed by the same C++ grader.
 
@@ -327,7 +327,8 @@ def grade(survivors, rules=None, golden=None, config=None, trial=True, generatio
             _os.close(saved[1])
         trial_dir = _os.path.join(out, "trial_00")
     report, earned, points, lost = _erl2d._grade_course(survivors, _label(survivors), rules, trial_dir,
-                                                        _path(golden) if trial else "", int(generations or 0))
+                                                        _path(golden) if trial else "", int(generations or 0),
+                                                        _path(handout))
     if verbose:
         print(report, end="", flush=True)
     return CourseScore(report, earned, points, lost)
