@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# ctest: the published reports of docs/results/robots/ and docs/results/future-work/ are exactly
-# what `erl2d report` makes from the published runs of golden/robots/ and golden/future-work/
+# ctest: the published reports of docs/results/robots/, docs/results/future-work/ and
+# docs/results/upright/ are exactly what `erl2d report` makes from the published runs of
+# golden/robots/, golden/future-work/ and golden/thesis-upright/
 # (reading the goldens only: a few seconds). A report that no longer matches its runs fails here.
 # Usage: published_reports_match.sh SOURCE_DIR ERL2D WORK_DIR
 set -uo pipefail
@@ -24,4 +25,5 @@ check() {  # check REPORT_DIR GOLDEN...
 check docs/results/robots/hopper golden/robots/hopper.csv golden/robots/hopper-rl-only.csv
 check docs/results/robots/walker2d golden/robots/walker2d.csv golden/robots/walker2d-rl-only.csv
 check docs/results/future-work/course-body-edit golden/future-work/course-body-edit.csv
+check docs/results/upright golden/thesis-upright
 exit $failed
