@@ -15,15 +15,15 @@ void add_stop_options(CLI::App& sub, exp::StopAfter& stop) {
   add_decimal_option(sub, "--stop-after", stop.generations,
                      "Stop each trial after this many generations of this invocation, snapshot written; exit 75 "
                      "unless every trial is then complete (0 = run on)",
-                     0, 1000000);
+                     0, exp::StopAfter::kMaxGenerations);
   add_decimal_option(sub, "--stop-after-episodes", stop.episodes,
                      "Stop each trial once this many of its episodes of this invocation are done, inside a generation "
                      "if need be, snapshot written; exit 75 unless every trial is then complete (0 = run on)",
-                     0, 1000000000);
+                     0, exp::StopAfter::kMaxEpisodes);
   add_decimal_option(sub, "--stop-after-seconds", stop.seconds,
                      "Stop every trial at the first episode boundary after this many seconds of this invocation, "
                      "snapshots written, exit 75 (time-limited jobs: leave time for the longest episode; 0 = run on)",
-                     0, 100000000);
+                     0, exp::StopAfter::kMaxSeconds);
 }
 
 std::string resume_command(const std::string& dir, int threads, bool threads_given, int mpi_ranks) {

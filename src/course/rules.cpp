@@ -57,13 +57,18 @@ RuleCase distinct_case(const std::string& rule, int k, std::uint64_t seed, std::
   return make_case(rule, k, seed, std::move(ages), std::move(fitness));
 }
 
-std::string join(const std::vector<std::size_t>& v) {
+// The values as a rules file's cell: separated by spaces.
+std::string list_text(const auto& values, auto&& text) {
   std::string s;
-  for (std::size_t x : v) {
+  for (const auto& v : values) {
     if (!s.empty()) s += ' ';
-    s += std::to_string(x);
+    s += text(v);
   }
-  return s.empty() ? "(none)" : s;
+  return s;
+}
+
+std::string join(const std::vector<std::size_t>& v) {
+  return v.empty() ? "(none)" : list_text(v, [](std::size_t x) { return std::to_string(x); });
 }
 
 std::vector<evo::Individual> population(const RuleCase& c) {
@@ -133,15 +138,6 @@ std::vector<T> parse_list(std::string_view s, const std::string& path, int line,
     i = j;
   }
   return out;
-}
-
-std::string list_text(const auto& values, auto&& text) {
-  std::string s;
-  for (const auto& v : values) {
-    if (!s.empty()) s += ' ';
-    s += text(v);
-  }
-  return s;
 }
 
 }  // namespace

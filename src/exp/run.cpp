@@ -185,9 +185,7 @@ int trial_index(const std::string& dir) {
   try {
     return runfolder::read_manifest((fs::path(dir) / runfolder::kManifestFile).string()).trial;
   } catch (const InputError&) {
-    fs::path p = fs::path(dir).lexically_normal();
-    if (p.filename().empty()) p = p.parent_path();  // "runs/x/trial_03/"
-    return runfolder::trial_index_of(p.filename().string()).value_or(0);
+    return runfolder::trial_index_of_folder(dir).value_or(0);
   }
 }
 

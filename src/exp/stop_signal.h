@@ -31,6 +31,8 @@ struct StopAfter {
   int generations = 0;  // --stop-after G / stop_after=G
   int episodes = 0;     // --stop-after-episodes E / stop_after_episodes=E
   int seconds = 0;      // --stop-after-seconds S / stop_after_seconds=S (time-limited jobs)
+  // The largest of each that a front end accepts.
+  static constexpr int kMaxGenerations = 1000000, kMaxEpisodes = 1000000000, kMaxSeconds = 100000000;
 };
 
 // The StopRule for `after` with the signal handlers installed; the deadline counts from this call.

@@ -229,17 +229,14 @@ int main_command(const std::vector<std::string>& args) {
 // The trial folders DIR stands for, as (trial, folder): itself when it is one (runfolder's
 // is_trial_folder), else its trial_KK folders that are; InputError when there is none.
 std::vector<std::pair<int, std::string>> trial_folders(const std::string& dir) {
-  namespace fs = std::filesystem;
   std::vector<std::pair<int, std::string>> out;
   if (runfolder::is_trial_folder(dir)) {
-    fs::path p = fs::path(dir).lexically_normal();
-    if (p.filename().empty()) p = p.parent_path();  // "runs/x/trial_01/"
-    out.emplace_back(runfolder::trial_index_of(p.filename().string()).value_or(0), dir);
+    out.emplace_back(runfolder::trial_index_of_folder(dir).value_or(0), dir);
     return out;
   }
   for (const std::string& t : runfolder::trial_folders_in(dir))
     if (runfolder::is_trial_folder(t))
-      out.emplace_back(runfolder::trial_index_of(fs::path(t).filename().string()).value_or(0), t);
+      out.emplace_back(runfolder::trial_index_of_folder(t).value_or(0), t);
   if (out.empty())
     throw InputError(fmt::format("{}: not a trial folder (no {}), nor a run folder with trial_KK/ folders", dir,
                                  runfolder::kManifestFile));

@@ -128,8 +128,9 @@ exp::StopAfter stop_after(std::optional<int> generations, std::optional<int> epi
     if (v && (*v < 0 || *v > most)) throw InputError(fmt::format("{}: must be in [0, {}] (0 = run on)", name, most));
     return v.value_or(0);
   };
-  return {check(generations, "stop_after", 1000000), check(episodes, "stop_after_episodes", 1000000000),
-          check(seconds, "stop_after_seconds", 100000000)};
+  return {check(generations, "stop_after", exp::StopAfter::kMaxGenerations),
+          check(episodes, "stop_after_episodes", exp::StopAfter::kMaxEpisodes),
+          check(seconds, "stop_after_seconds", exp::StopAfter::kMaxSeconds)};
 }
 
 void check_threads(int threads, std::optional<int> parallel_trials) {

@@ -25,6 +25,12 @@ std::optional<int> trial_index_of(std::string_view name) {
   return k;
 }
 
+std::optional<int> trial_index_of_folder(const std::string& dir) {
+  fs::path p = fs::path(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // a trailing slash
+  return trial_index_of(p.filename().string());
+}
+
 std::string morphology_file(std::uint64_t id) { return fmt::format("{}/ind_{:04}.xml", kMorphologiesFolder, id); }
 
 std::string best_body_file(int g) { return fmt::format("{}/gen_{:03}.xml", kBestFolder, g); }

@@ -46,6 +46,10 @@ std::string trial_folder_name(int k);
 // any other name (trial_7, trial_007: exactly what trial_folder_name writes).
 std::optional<int> trial_index_of(std::string_view folder_name);
 
+// The trial index of the folder at `dir` by its name ("runs/x/trial_03" or "runs/x/trial_03/"
+// -> 3), nullopt when its name is not one trial_folder_name writes.
+std::optional<int> trial_index_of_folder(const std::string& dir);
+
 // "morphologies/ind_0012.xml": individual `id`'s body, relative to the trial folder.
 std::string morphology_file(std::uint64_t id);
 
