@@ -109,6 +109,20 @@ if(ERL2D_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# erl2d's own sources compile in batches of up to 8 files per target (CMake's unity build): a
+# batch parses the outside and erl2d headers its files share once (CLI11 alone cost each of the
+# command line's 22 files about 5 s), which more than halves the build, and CI builds twice. The
+# bits are the same: the determinism flags make every operation IEEE's whatever the compiler
+# inlines (tools/cross-check compares builds). Names in a file's anonymous namespace must be unique
+# within its module, which a batch shows at once. Kernel files with their own ISA flags never join a
+# batch (cmake/Determinism.cmake); tests/ batch per folder. ERL2D_UNITY_BUILD=OFF: one object per
+# file (the quicker rebuild after editing one file).
+# ERL2D_UNITY_BATCH=0 builds each target as one batch, the strictest check of those names.
+option(ERL2D_UNITY_BUILD "Compile erl2d's sources in batches (CMake's unity build)" ON)
+set(CMAKE_UNITY_BUILD ${ERL2D_UNITY_BUILD})
+set(ERL2D_UNITY_BATCH 8 CACHE STRING "files per batch (0: a target's files all in one, the strictest check of names)")
+set(CMAKE_UNITY_BUILD_BATCH_SIZE ${ERL2D_UNITY_BATCH})
+
 add_subdirectory(src/core)
 add_subdirectory(src/draw)
 add_subdirectory(src/raster)

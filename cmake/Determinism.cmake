@@ -77,6 +77,8 @@ function(erl2d_isa_kernel target source isa)
                         "ISA flags are allowed nowhere else (cmake/Determinism.cmake)")
   endif()
   set_property(SOURCE "${_abs}" APPEND PROPERTY COMPILE_OPTIONS ${ERL2D_ISA_FLAGS_${isa}})
+  # Never batched with other files (a unity build): its flags are its own.
+  set_property(SOURCE "${_abs}" PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
   set_property(GLOBAL APPEND PROPERTY ERL2D_ISA_KERNEL_SOURCES "${_abs}")
 endfunction()
 

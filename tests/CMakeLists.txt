@@ -55,6 +55,37 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 # main.cpp defines CATCH_CONFIG_MAIN before its include, which a precompiled header would precede.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# The test files of one folder compile together, in batches of at most ERL2D_TEST_BATCH (CMake's
+# unity build): each batch parses erl2d's headers once, which halves the suite's compile time, a
+# third of CI's. A folder's files share its module's names and using-directives; files of different
+# folders never share a batch, so one module's names never meet another's. Adding a file regroups
+# only its own folder. Helpers two files need live in tests/support/ or the folder's *_support.h,
+# once (two files' anonymous-namespace helpers of one name do not compile in one batch). main.cpp
+# and fuzz/fuzz_inputs.cpp (shared with the fuzz targets) compile alone. ERL2D_TEST_BATCH=1 or
+# ERL2D_UNITY_BUILD=OFF: one object per file.
+set(ERL2D_TEST_BATCH 8 CACHE STRING "test files of one folder compiled together (1: each alone)")
+if(ERL2D_UNITY_BUILD AND ERL2D_TEST_BATCH GREATER 1)
+  set_target_properties(erl2d_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(_src IN LISTS ERL2D_TEST_SOURCES)  # sorted (GLOB's order): per folder, count its files
+    get_filename_component(_folder "${_src}" DIRECTORY)
+    get_filename_component(_folder "${_folder}" NAME)
+    if(NOT DEFINED _count_${_folder})
+      set(_count_${_folder} 0)
+      set(_seen_${_folder} 0)
+    endif()
+    math(EXPR _count_${_folder} "${_count_${_folder}} + 1")
+  endforeach()
+  foreach(_src IN LISTS ERL2D_TEST_SOURCES)  # then deal them into even batches
+    get_filename_component(_folder "${_src}" DIRECTORY)
+    get_filename_component(_folder "${_folder}" NAME)
+    math(EXPR _batches "(${_count_${_folder}} + ${ERL2D_TEST_BATCH} - 1) / ${ERL2D_TEST_BATCH}")
+    math(EXPR _batch "${_seen_${_folder}} * ${_batches} / ${_count_${_folder}}")
+    set_source_files_properties("${_src}" PROPERTIES UNITY_GROUP "${_folder}_${_batch}")
+    math(EXPR _seen_${_folder} "${_seen_${_folder}} + 1")
+  endforeach()
+else()
+  set_target_properties(erl2d_tests PROPERTIES UNITY_BUILD OFF)
+endif()
 # ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
 # build leaves out "~[slow]~[qemu]"); empty = all.
 set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")

@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/stopped.h"
 #include "core/build_info.h"
+#include "core/build_stamp.h"
 #include "core/error.h"
 #include "nn/isa.h"
 
@@ -74,8 +75,8 @@ int run_command_line(int argc, const char* const* argv) {
   // The vector path of nn's kernels, chosen once here (CPUID, or ERL2D_ISA; nn/isa.h). Speed
   // only: every path gives the same bits. A bad ERL2D_ISA is bad input (InputError).
   const char* isa = nn::isa_name(nn::active_isa());
-  app.set_version_flag("--version", fmt::format("erl2d {} ({}, {}; isa {})", build::kVersion, build::kCompiler,
-                                                build::kFlags, isa));
+  app.set_version_flag("--version", fmt::format("erl2d {} (commit {}; {}, {}; isa {})", build::kVersion,
+                                                build::source_stamp(), build::kCompiler, build::kFlags, isa));
   app.require_subcommand(0, 1);
   app.option_defaults()->always_capture_default();  // every option's help shows its default
   app.footer("\nExamples:\n  erl2d run configs/smoke.toml --trials 0-1\n  erl2d report runs/smoke -o runs/report\n"

@@ -7,15 +7,19 @@ string(JOIN " " ERL2D_FINGERPRINT_FLAGS ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_
 if(ERL2D_BOX2D_HAS_FMA)
   string(APPEND ERL2D_FINGERPRINT_FLAGS " box2d-fma")
 endif()
-# The commit at configure time (reconfigure to refresh it); "unknown" outside a git checkout.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE ERL2D_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
-if(NOT _git_rc EQUAL 0 OR ERL2D_GIT_COMMIT STREQUAL "")
-  set(ERL2D_GIT_COMMIT "unknown")
-endif()
 configure_file(build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
+# The commit at build time (core/build_stamp.h): a target that runs at every build and rewrites
+# the generated file only when the commit or the tree's cleanliness changed.
+set(ERL2D_BUILD_STAMP_CPP ${CMAKE_BINARY_DIR}/generated/core/build_stamp.cpp)
+add_custom_target(erl2d_build_stamp BYPRODUCTS ${ERL2D_BUILD_STAMP_CPP}
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${ERL2D_BUILD_STAMP_CPP}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/BuildStamp.cmake
+                  COMMENT "" VERBATIM)
+set_source_files_properties(${ERL2D_BUILD_STAMP_CPP} PROPERTIES GENERATED ON SKIP_UNITY_BUILD_INCLUSION ON)
 
-add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp)
+add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp
+                              ${ERL2D_BUILD_STAMP_CPP})
+add_dependencies(erl2d_core erl2d_build_stamp)
 # Its own headers (core/...) come from cmake/Layering.cmake, like every module's; build_info.h here.
 target_include_directories(erl2d_core PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(erl2d_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE PkgConfig::SLEEF)
@@ -27,4 +31,6 @@ add_library(erl2d_libm_interpose OBJECT libm_interpose.cpp)
 target_include_directories(erl2d_libm_interpose PRIVATE ${CMAKE_BINARY_DIR}/include/core)  # core's headers only
 target_link_libraries(erl2d_libm_interpose PUBLIC PkgConfig::SLEEF)
 target_compile_options(erl2d_libm_interpose PRIVATE -fno-builtin)
+# Its object is installed under its own name (cmake/Install.cmake, erl2d.pc), never as a batch.
+set_source_files_properties(libm_interpose.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 erl2d_deterministic(erl2d_libm_interpose)

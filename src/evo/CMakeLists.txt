@@ -23,5 +23,9 @@ add_library(erl2d_evo STATIC
   registry.cpp
   generation.cpp
   ${ERL2D_EVO_PLUGINS})
+# Each plug-in stays an object of its own, out of the unity batches: the course's executables and
+# the student kit link their own make_tournament_selection in place of plugins/tournament_selection.cpp,
+# which works only while nothing else the linker needs shares that object.
+set_source_files_properties(${ERL2D_EVO_PLUGINS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(erl2d_evo PUBLIC erl2d_morph erl2d_core)
 erl2d_deterministic(erl2d_evo)

@@ -7,11 +7,6 @@ namespace erl2d::evo {
 
 namespace {
 
-// A failed evaluation ranks below every real fitness; two failures tie.
-double ranked_fitness(const Individual& x) {
-  return std::isnan(x.fitness) ? -std::numeric_limits<double>::infinity() : x.fitness;
-}
-
 // The thesis says an agent is removed if another has "both a higher fitness and a lower age",
 // both strict. Read literally that can never remove anyone in generation 0, where every age is
 // 0, so the population would stay the initial one forever, while the thesis says changes begin

@@ -9,10 +9,6 @@ namespace erl2d::evo {
 
 namespace {
 
-double ranked_fitness(const Individual& x) {
-  return std::isnan(x.fitness) ? -std::numeric_limits<double>::infinity() : x.fitness;
-}
-
 class KeepBestHalf final : public Selection {
  public:
   std::string_view name() const override { return "keep-best-half"; }

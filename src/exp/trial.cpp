@@ -12,6 +12,7 @@
 #include <span>
 
 #include "core/build_info.h"
+#include "core/build_stamp.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
@@ -42,7 +43,7 @@ runfolder::Manifest trial_manifest(const Config& c, int trial, std::uint64_t see
                                    bool complete) {
   runfolder::Manifest m;
   m.erl2d_version = build::kVersion;
-  m.git_commit = build::kGitCommit;
+  m.git_commit = build::source_stamp();
   m.compiler = build::kCompiler;
   m.build_type = build::kBuildType;
   m.flags = build::kFlags;

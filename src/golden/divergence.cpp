@@ -7,7 +7,7 @@
 namespace erl2d::golden {
 namespace {
 
-std::string row_text(const Section& s, std::size_t r) {
+std::string described_row(const Section& s, std::size_t r) {
   std::string t;
   for (std::size_t c = 0; c < s.columns.size(); ++c)
     t += (c ? ", " : "") + s.columns[c].name + " " + cell_text(s.rows[r][c], s.columns[c].kind);
@@ -50,12 +50,12 @@ std::optional<Divergence> first_divergence(const Section& golden, const Section&
   if (golden.rows.size() > n) {
     d.golden_line = n < golden.lines.size() ? golden.lines[n] : 0;
     d.where = keys_of(golden, n);
-    d.golden = row_text(golden, n);
+    d.golden = described_row(golden, n);
     d.actual = fmt::format("missing (ends after {} rows of {})", n, golden.rows.size());
   } else {
     d.where = keys_of(actual, n);
     d.golden = fmt::format("missing (the golden ends after {} rows)", n);
-    d.actual = row_text(actual, n);
+    d.actual = described_row(actual, n);
   }
   return d;
 }

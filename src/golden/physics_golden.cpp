@@ -13,7 +13,7 @@
 namespace erl2d::golden {
 namespace {
 
-constexpr int kSteps = 3000;       // one thesis episode
+constexpr int kEpisodeSteps = 3000;       // one thesis episode
 constexpr int kEvery = 100;        // sampling period of the trajectory, steps
 constexpr int kJoints = 4;         // hinge angles recorded (the first four in file order)
 
@@ -42,10 +42,10 @@ GoldenFile make_golden(const std::string& root, sim::Terrain terrain) {
                                                  sim::describe_terrain(config.sim));
   g.set_meta("what", fmt::format("{} under scripted actions{}, {} steps: torso x (m), height z (m), angle (rad), "
                                  "hinge angles q0-q{} (rad) and the return so far at step 1 and every {}th step",
-                                 kBaselineBody, on, kSteps, kJoints - 1, kEvery));
+                                 kBaselineBody, on, kEpisodeSteps, kJoints - 1, kEvery));
   g.set_meta("command", fmt::format("erl2d simulate {} --steps {} --actions random --seed 7 --json (and --actions sine "
                                     "--seed 1){}, sampled by erl2d golden golden --write",
-                                    kBaselineBody, kSteps, flat ? "" : " --config CONFIG"));
+                                    kBaselineBody, kEpisodeSteps, flat ? "" : " --config CONFIG"));
   g.set_meta("config_hash", hex64(exp::config_hash(config)) +
                                 (flat ? " (the default config)"
                                       : fmt::format(" (the default config with [sim] terrain = \"{}\")", config_name(terrain))));
@@ -70,7 +70,7 @@ GoldenFile make_golden(const std::string& root, sim::Terrain terrain) {
       traj.add(std::move(row));
     };
     const exp::ScriptedResult r =
-        exp::run_scripted(env, exp::parse_scripted_actions(s.actions), s.seed, kSteps, observe);
+        exp::run_scripted(env, exp::parse_scripted_actions(s.actions), s.seed, kEpisodeSteps, observe);
     fin.add({text_cell(s.actions), int_cell(static_cast<std::int64_t>(s.seed)), int_cell(r.steps),
              f32_cell(r.final_x), f64_cell(r.total_return), hash_cell(r.hash)});
   }

@@ -15,10 +15,10 @@ namespace {
 
 constexpr int kObs = 6;          // observation width
 constexpr int kAct = 2;          // action width
-constexpr int kSteps = 256;      // samples per update (4 minibatches of 64)
+constexpr int kUpdateSamples = 256;      // samples per update (4 minibatches of 64)
 constexpr int kUpdates = 2;      // updates in a row (the second uses Adam's moments and the normalisers)
 constexpr int kActionsShown = 3; // sampled actions recorded per update
-constexpr std::uint64_t kSeed = 11;
+constexpr std::uint64_t kUpdateSeed = 11;
 
 // Parameters recorded: (tensor name, tensor, first index, count).
 void add_parameters(Section& s, int update, const nn::PolicyParams& p) {
@@ -43,7 +43,7 @@ GoldenFile make_ppo_update_golden() {
   g.set_meta("what", fmt::format("PpoLearner, default [ppo], obs {} act {}, learner seeds ({}, {{0}}); per update a batch "
                                  "of {} steps: obs_t[k] = normal(), reward_t = uniform(-1, 1) from stream ({}, kTest, "
                                  "{{update}}); final obs from the same stream",
-                                 kObs, kAct, kSeed, kSteps, kSeed));
+                                 kObs, kAct, kUpdateSeed, kUpdateSamples, kUpdateSeed));
   g.set_meta("command", "erl2d golden golden --write (tools/update-golden)");
   g.set_meta("config_hash", hex64(exp::config_hash(config)) + " (the default config)");
   stamp_build(g);
@@ -55,13 +55,13 @@ GoldenFile make_ppo_update_golden() {
                               {"a1", Kind::kF32}}, {}, {}};
   Section params{"parameters", {{"update", Kind::kInt, true}, {"tensor", Kind::kText, true},
                                 {"index", Kind::kInt, true}, {"value", Kind::kF32}}, {}, {}};
-  rl::PpoLearner learner(kObs, kAct, kSteps, config.ppo, exp::learner_seeds(kSeed, {0}));
+  rl::PpoLearner learner(kObs, kAct, kUpdateSamples, config.ppo, exp::learner_seeds(kUpdateSeed, {0}));
   add_parameters(params, 0, learner.policy().params());
   std::vector<float> obs(kObs);
   for (int u = 1; u <= kUpdates; ++u) {
-    Stream batch(kSeed, Purpose::kTest, {static_cast<std::uint64_t>(u)});
+    Stream batch(kUpdateSeed, Purpose::kTest, {static_cast<std::uint64_t>(u)});
     learner.begin_episode();
-    for (int t = 0; t < kSteps; ++t) {
+    for (int t = 0; t < kUpdateSamples; ++t) {
       for (float& x : obs) x = static_cast<float>(batch.normal());
       const auto a = learner.act(obs);
       if (t < kActionsShown) actions.add({int_cell(u), int_cell(t), f32_cell(a[0]), f32_cell(a[1])});

@@ -12,7 +12,7 @@ namespace erl2d::golden {
 namespace {
 
 constexpr int kEpisodes = 3;
-constexpr std::uint64_t kSeed = 1;
+constexpr std::uint64_t kTrainSeed = 1;
 
 }  // namespace
 
@@ -22,7 +22,7 @@ GoldenFile make_train_golden(const std::string& root) {
   g.name = "train";
   g.set_meta("what", "PPO on the baseline, one update per episode, streams as erl2d train: learner seeds (seed, {0}), "
                      "reset stream (seed, kEnvReset, {0, episode})");
-  g.set_meta("command", fmt::format("erl2d train {} --episodes {} --seed {} --json", kBaselineBody, kEpisodes, kSeed));
+  g.set_meta("command", fmt::format("erl2d train {} --episodes {} --seed {} --json", kBaselineBody, kEpisodes, kTrainSeed));
   g.set_meta("config_hash", hex64(exp::config_hash(body->config)) + " (the default config)");
   stamp_build(g);
   Section eps{"episodes", {{"episode", Kind::kInt, true}, {"episode_return", Kind::kF64}, {"final_x", Kind::kF32},
@@ -33,9 +33,9 @@ GoldenFile make_train_golden(const std::string& root) {
   Section fin{"final", {{"episodes", Kind::kInt, true}, {"final_learner_hash", Kind::kHash}}, {}, {}};
   env::WalkerEnv env(body->model, body->config.env);
   rl::PpoLearner learner(env.obs_dim(), env.act_dim(), body->config.env.episode_steps, body->config.ppo,
-                         exp::learner_seeds(kSeed, {0}));
+                         exp::learner_seeds(kTrainSeed, {0}));
   for (int e = 0; e < kEpisodes; ++e) {
-    Stream reset(kSeed, Purpose::kEnvReset, {0, static_cast<std::uint64_t>(e)});
+    Stream reset(kTrainSeed, Purpose::kEnvReset, {0, static_cast<std::uint64_t>(e)});
     const exp::EpisodeRecord r = exp::train_episode(learner, env, reset);
     eps.add({int_cell(static_cast<std::int64_t>(r.episode)), f64_cell(r.episode_return), f32_cell(r.final_x),
              hash_cell(r.learner_hash), f64_cell(r.update.policy_loss), f64_cell(r.update.value_loss),

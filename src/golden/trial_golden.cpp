@@ -92,6 +92,9 @@ void read_trial(const fs::path& dir, GoldenFile& g) {
     throw InputError(located(manifest_path, 0, "no config_hash of 16 lower-case hex digits"));
   g.section("trials").add({int_cell(m.trial), text_cell(m.method), seed, hash});
   if (g.meta_value("build").empty()) g.set_meta("build", manifest_build(m));
+  // The erl2d commit that computed the trial (provenance only: verification compares sections,
+  // never metadata; goldens from before this line have none).
+  if (g.meta_value("commit").empty() && !m.git_commit.empty()) g.set_meta("commit", m.git_commit);
   add_generation_rows(g.section("generations"), m.trial,
                       read_generations_table((dir / runfolder::kGenerationsFile).string()));
   Section& eps = g.section("episodes");

@@ -21,6 +21,7 @@
 #include "cli/body_loading.h"
 #include "cli/entry.h"
 #include "core/build_info.h"
+#include "core/build_stamp.h"
 #include "core/error.h"
 #include "core/fp_env.h"
 #include "core/hash.h"
@@ -319,7 +320,7 @@ PYBIND11_MODULE(_erl2d, m) {
   });
 
   m.attr("__version__") = build::kVersion;
-  m.attr("build") = py::dict(py::arg("version") = build::kVersion, py::arg("commit") = build::kGitCommit,
+  m.attr("build") = py::dict(py::arg("version") = build::kVersion, py::arg("commit") = build::source_stamp(),
                              py::arg("compiler") = build::kCompiler, py::arg("flags") = build::kFlags,
                              py::arg("build_type") = build::kBuildType);
 

@@ -98,6 +98,7 @@ Summary aggregate(std::vector<TrialTable> trials) {
         throw InputError(fmt::format("trial {} of {} appears twice: {} and {}", t.manifest.trial, group,
                                      ts[i - 1]->folder, t.folder));
       ms.trials.push_back(t.manifest.trial);
+      ms.seeds.push_back(t.manifest.seed);
       if (!t.manifest.complete) ms.incomplete.push_back(t.manifest.trial);
       ms.common_generations = std::min(ms.common_generations, t.generations);
       ms.longest_generations = std::max(ms.longest_generations, t.generations);
@@ -165,7 +166,12 @@ Summary aggregate(std::vector<TrialTable> trials) {
         s.notes.push_back(fmt::format("{} vs {}: not compared: a trial's final best agent is nan", a.method, b.method));
         continue;
       }
-      s.comparisons.push_back({a.method, b.method, two_sample_test(fa, fb), two_sample_test(ra, rb)});
+      MethodComparison c{a.method, b.method, two_sample_test(fa, fb), two_sample_test(ra, rb), {}, {}};
+      if (a.trials == b.trials && a.seeds == b.seeds && a.trials.size() >= 2) {
+        c.paired_fitness = paired_test(fa, fb);
+        c.paired_return = paired_test(ra, rb);
+      }
+      s.comparisons.push_back(std::move(c));
     }
   return s;
 }

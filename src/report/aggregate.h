@@ -1,9 +1,11 @@
 #pragma once
 // From trials to the thesis' numbers: per trial and generation the best agent (highest
 // fitness), then per method and generation the mean and sample std over trials.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "report/paired_test.h"
 #include "report/sample_stats.h"
 #include "report/trial_table.h"
 #include "report/two_sample_test.h"
@@ -35,6 +37,7 @@ struct MethodSummary {
   std::string method;                  // the group's name: its trials' label, or their method when unlabelled
   std::string kind;                    // the method of its trials (erl, rl-only, ...) from the manifests
   std::vector<int> trials;             // trial indices that count, ascending (the summation order)
+  std::vector<std::string> seeds;      // per trial (order of `trials`), its seed as its manifest writes it
   std::vector<int> incomplete;         // those of them whose manifest says complete false
   std::vector<GenerationStats> curve;  // generation 0 .. longest - 1
   std::vector<BestAgent> finals;       // per trial (order of `trials`), its best agent at generation common - 1
@@ -49,6 +52,9 @@ struct MethodComparison {
   std::string a, b;           // method names, a before b in summary order
   TwoSampleTest fitness;      // best agent's final fitness, a vs b
   TwoSampleTest last_return;  // best agent's final last-episode return, a vs b
+  // When the two pair by seed (the same trial indices, each trial's seed the same in both, at
+  // least two trials): trial k of a against trial k of b. Otherwise empty.
+  std::optional<PairedTest> paired_fitness, paired_return;
 };
 
 struct Summary {

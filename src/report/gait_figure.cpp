@@ -17,14 +17,14 @@ using Measure = const MeanStd& (*)(const GaitStats&);
 const MeanStd& height_of(const GaitStats& g) { return g.torso_height; }
 const MeanStd& upright_of(const GaitStats& g) { return g.upright; }
 
-bool drawable(const MeanStd& s) { return s.n > 0 && std::isfinite(s.mean) && std::isfinite(s.std); }
+bool measured(const MeanStd& s) { return s.n > 0 && std::isfinite(s.mean) && std::isfinite(s.std); }
 
 // Runs of consecutive drawable points: a generation without a measured trial (or a NaN) breaks
 // the line, never bridges it.
 std::vector<std::vector<const GaitPoint*>> runs_of(const MethodGait& m, Measure q) {
   std::vector<std::vector<const GaitPoint*>> runs(1);
   for (const GaitPoint& g : m.curve) {
-    if (drawable(q(g.stats))) {
+    if (measured(q(g.stats))) {
       runs.back().push_back(&g);
     } else if (!runs.back().empty()) {
       runs.emplace_back();
@@ -55,7 +55,7 @@ void draw_gait(draw::Canvas& c, const GaitSummary& gait) {
   for (const MethodGait& m : gait.methods)
     for (const GaitPoint& g : m.curve) {
       last_gen = std::max(last_gen, g.generation);
-      if (!drawable(g.stats.torso_height)) continue;
+      if (!measured(g.stats.torso_height)) continue;
       lo = std::min(lo, g.stats.torso_height.mean - g.stats.torso_height.std);
       hi = std::max(hi, g.stats.torso_height.mean + g.stats.torso_height.std);
     }

@@ -63,6 +63,38 @@ std::string comparison_table_markdown(const Summary& summary) {
   if (too_few) out += " A test needs at least two trials of each method: with fewer, its entries are nan.";
   out += " Distributions from Boost.Math; the same numbers as SciPy's ttest_ind(a, b, equal_var=False) and "
          "mannwhitneyu(a, b).\n";
+  out += paired_table_markdown(summary);
+  return out;
+}
+
+std::string paired_table_markdown(const Summary& summary) {
+  std::string rows;
+  bool exact = false, approx = false;
+  for (const MethodComparison& c : summary.comparisons) {
+    if (!c.paired_fitness) continue;
+    for (const auto& [name, t] : {std::pair<const char*, const PairedTest&>{"Fitness (final x, m)", *c.paired_fitness},
+                                  {"Last-episode return", *c.paired_return}}) {
+      rows += fmt::format("| {} vs {} | {} | {} | {:.3f} | {:.3f} ({}) | {} | {:.1f} | {} |\n", c.a, c.b, name, t.n,
+                          t.mean_diff, t.t, t.df, p_value_text(t.t_p), t.w, p_value_text(t.w_p));
+      (t.w_exact ? exact : approx) = true;
+    }
+  }
+  if (rows.empty()) return "";
+  std::string out =
+      "\nPaired by seed: trial k of a and trial k of b ran from the same seed, so each trial of a has a twin in b "
+      "that drew the same random numbers (for the two methods of one experiment, such as the thesis' ERL and RL only, "
+      "the same generation 0), and the two can be compared trial by trial.\n\n"
+      "| Paired comparison | Quantity | Pairs | Mean of a − b | Paired t (df) | p (t) | Wilcoxon W | p (W) |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|\n" +
+      rows;
+  out += "\nTwo-sided tests of the differences a − b, pair by pair. The paired t-test is the t-test of the differences "
+         "against 0. W is the smaller of the sums of the ranks of the positive and of the negative differences (ranks "
+         "of their sizes, ties averaged, zero differences left out). ";
+  out += exact && approx ? "W's p-value is exact where there are at most 50 pairs and no zero difference, and otherwise "
+                           "from the normal approximation with the tie correction."
+         : exact ? "W's p-value is exact (at most 50 pairs, no zero difference)."
+                 : "W's p-value is from the normal approximation with the tie correction.";
+  out += " The same numbers as SciPy's ttest_rel(a, b) and wilcoxon(a, b).\n";
   return out;
 }
 

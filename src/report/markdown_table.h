@@ -16,8 +16,14 @@ std::string curve_table_markdown(const MethodSummary& method);
 
 // Per pair of methods, per quantity: both means, their difference, Welch's t-test and the
 // Mann-Whitney U test (two-sided p-values), Cohen's d and the rank-biserial correlation; then a
-// line saying which form of the U test was used. "" when the summary has no comparison.
+// line saying which form of the U test was used; then the paired table where methods pair by seed.
+// "" when the summary has no comparison.
 std::string comparison_table_markdown(const Summary& summary);
+
+// The comparisons whose methods pair by seed (MethodComparison::paired_*): per quantity the number
+// of pairs, the mean difference, the paired t-test and Wilcoxon's signed-rank test, with what they
+// are. "" when no comparison pairs.
+std::string paired_table_markdown(const Summary& summary);
 
 // | Method | Trial | Best individual | Segments | Fitness | Last-episode return |: each trial's
 // best agent at its method's final generation.

@@ -1,4 +1,5 @@
 #include "report/population.h"
+#include "report/sample_stats.h"
 
 #include <fmt/format.h>
 
@@ -15,7 +16,6 @@
 namespace erl2d::report {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Linear interpolation between order statistics (R's type 7, numpy's default); `v` sorted, non-empty.
 double quantile(const std::vector<double>& v, double p) {

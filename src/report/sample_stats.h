@@ -1,9 +1,13 @@
 #pragma once
 // Mean and sample standard deviation of a few values, summed in the order given (in double),
 // so the same trials in the same order give the same bits.
+#include <limits>
 #include <span>
 
 namespace erl2d::report {
+
+// A statistic with no value (no values to take it of): the reports print it as "n/a".
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct MeanStd {
   double mean = 0;  // arithmetic mean; NaN when there are no values or one is NaN

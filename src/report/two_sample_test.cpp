@@ -9,39 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "report/ranks.h"
 #include "report/sample_stats.h"
 
 namespace erl2d::report {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Boost.Math reports domain errors as NaN instead of throwing: a degenerate sample is an answer
-// ("undefined"), not a failure of the report.
-using Policy = boost::math::policies::policy<boost::math::policies::domain_error<boost::math::policies::ignore_error>,
-                                             boost::math::policies::overflow_error<boost::math::policies::ignore_error>>;
-
-// Average ranks (1-based) of a followed by b; `tie_term` gets sum(t^3 - t) over groups of ties.
-std::vector<double> pooled_ranks(std::span<const double> a, std::span<const double> b, double& tie_term) {
-  const std::size_t n = a.size() + b.size();
-  std::vector<double> v(a.begin(), a.end());
-  v.insert(v.end(), b.begin(), b.end());
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return v[i] < v[j]; });
-  std::vector<double> rank(n);
-  tie_term = 0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j + 1 < n && v[order[j + 1]] == v[order[i]]) ++j;
-    const double r = (static_cast<double>(i) + static_cast<double>(j)) / 2 + 1;  // mean of ranks i+1 .. j+1
-    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = r;
-    const double t = static_cast<double>(j - i + 1);
-    tie_term += t * t * t - t;
-    i = j + 1;
-  }
-  return rank;
-}
 
 // P(U >= u) under the null hypothesis, without ties. The number of orderings of m a's and n
 // b's whose U is k obeys f(m, n, k) = f(m - 1, n, k - n) + f(m, n - 1, k): the largest value
@@ -104,7 +76,7 @@ TwoSampleTest two_sample_test(std::span<const double> a, std::span<const double>
   if (se2 > 0) {
     r.welch_t = r.mean_diff / std::sqrt(se2);
     r.welch_df = se2 * se2 / (qa * qa / (na - 1) + qb * qb / (nb - 1));
-    const boost::math::students_t_distribution<double, Policy> t(r.welch_df);
+    const boost::math::students_t_distribution<double, QuietPolicy> t(r.welch_df);
     r.welch_p = 2 * boost::math::cdf(boost::math::complement(t, std::fabs(r.welch_t)));
   } else {
     r.welch_t = r.welch_df = r.welch_p = kNaN;
@@ -113,8 +85,10 @@ TwoSampleTest two_sample_test(std::span<const double> a, std::span<const double>
   r.cohens_d = pooled > 0 ? r.mean_diff / pooled : kNaN;
 
   // Mann-Whitney: U of a from the rank sum of a over the pooled sample.
+  std::vector<double> both(a.begin(), a.end());
+  both.insert(both.end(), b.begin(), b.end());
   double tie_term = 0;
-  const std::vector<double> rank = pooled_ranks(a, b, tie_term);
+  const std::vector<double> rank = average_ranks(both, tie_term);
   double ra = 0;
   for (std::size_t i = 0; i < a.size(); ++i) ra += rank[i];
   r.u = ra - na * (na + 1) / 2;
@@ -128,7 +102,7 @@ TwoSampleTest two_sample_test(std::span<const double> a, std::span<const double>
     const double sigma = std::sqrt(na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))));
     if (sigma > 0) {
       const double z = (u_big - na * nb / 2 - 0.5) / sigma;  // continuity correction
-      const boost::math::normal_distribution<double, Policy> normal;
+      const boost::math::normal_distribution<double, QuietPolicy> normal;
       r.mwu_p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, z)));
     } else {
       r.mwu_p = kNaN;  // every value equal

@@ -10,7 +10,7 @@ struct Manifest {
   // The build that ran the trial (core/build_info.h); optional when read: older manifests or
   // other tools may lack them.
   std::string erl2d_version;              // erl2d's version
-  std::string git_commit;                 // the checkout's commit at configure time ("unknown" outside git)
+  std::string git_commit;                 // the commit erl2d was built from, "-dirty" when its tree differed ("unknown" outside git)
   std::optional<std::string> compiler;    // "GNU 12.2.0"
   std::string build_type;                 // "Release"
   std::optional<std::string> flags;       // the compiler flags results depend on

@@ -12,10 +12,7 @@
 namespace erl2d::viz {
 namespace {
 
-constexpr float kCaptionLineH = 20;  // px, as the animated SVG
-constexpr float kBarH = 46;
-
-struct Layout {
+struct FrameLayout {
   float top_m = 0;      // world y at the top of the scene, m
   float caption_h = 0;  // px
   float scene_h = 0;    // px
@@ -28,9 +25,9 @@ int even_up(float v) {
   return i + (i & 1);
 }
 
-Layout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
+FrameLayout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                  const EpisodeSvgOptions& o) {
-  Layout l;
+  FrameLayout l;
   for (const auto& f : frames) l.all.grow(body_bounds(model, f));
   l.top_m = std::max(l.all.y1, 0.5f) + 0.25f;
   const float half = static_cast<float>(even_up(o.width)) / 2 / o.pixels_per_metre + 2;  // what the camera can see
@@ -44,13 +41,13 @@ Layout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkS
 
 FrameSize episode_frame_size(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                              const EpisodeSvgOptions& o) {
-  const Layout l = layout_of(model, frames, o);
+  const FrameLayout l = layout_of(model, frames, o);
   return {even_up(o.width), even_up(l.caption_h + l.scene_h + kBarH)};
 }
 
 void draw_episode_frame(draw::Canvas& c, const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                         std::span<const int> steps, std::size_t i, const EpisodeSvgOptions& o) {
-  const Layout l = layout_of(model, frames, o);
+  const FrameLayout l = layout_of(model, frames, o);
   const FrameSize size = episode_frame_size(model, frames, o);
   const double w = size.width, k = o.pixels_per_metre;
   const std::vector<sim::LinkState>& pose = frames[i];

@@ -13,7 +13,7 @@ namespace erl2d::viz {
 namespace {
 
 constexpr double kMargin = 12;      // px, left and right
-constexpr double kCaptionLineH = 20;
+constexpr double kStripCaptionLineH = 20;
 constexpr double kHeaderH = 40;     // a panel's time and x labels, px
 constexpr double kGap = 8;          // between panels, px
 constexpr double kGroundRoom = 36;  // below the lowest ground: ticks and metre labels, px
@@ -21,7 +21,7 @@ constexpr double kPlotGap = 26;     // between the panels and the plot, px
 constexpr double kPlotH = 130;      // the plot's area, px
 constexpr double kPlotBelow = 40;   // its time labels, px
 
-struct Layout {
+struct StripLayout {
   double k = 100;
   double caption_h = 0;
   double panel_w = 0;      // px
@@ -38,9 +38,9 @@ struct Layout {
 // Rough text width for the picture's width (DejaVu Sans averages about 0.55 em).
 double text_width(const std::string& s, double size) { return static_cast<double>(s.size()) * size * 0.56; }
 
-Layout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
+StripLayout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                  std::span<const std::size_t> picks, const StripOptions& o) {
-  Layout l;
+  StripLayout l;
   l.k = o.pixels_per_metre;
   double widest = 0, top = 0.3;
   for (const std::size_t p : picks) {
@@ -61,7 +61,7 @@ Layout layout_of(const sim::Model& model, std::span<const std::vector<sim::LinkS
   l.top_m = top + 0.12;
   l.low_m = low;
   l.scene_h = (l.top_m - l.low_m) * l.k + kGroundRoom;
-  l.caption_h = o.caption.empty() ? 6 : kCaptionLineH * static_cast<double>(o.caption.size()) + 12;
+  l.caption_h = o.caption.empty() ? 6 : kStripCaptionLineH * static_cast<double>(o.caption.size()) + 12;
   const double n = static_cast<double>(picks.size());
   l.width = 2 * kMargin + n * l.panel_w + (n - 1) * kGap;
   for (std::size_t t = 0; t < o.caption.size(); ++t)
@@ -105,13 +105,13 @@ std::vector<std::size_t> strip_frames(std::span<const int> steps, std::span<cons
 
 StripSize episode_strip_size(const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                              std::span<const std::size_t> picks, const StripOptions& o) {
-  const Layout l = layout_of(model, frames, picks, o);
+  const StripLayout l = layout_of(model, frames, picks, o);
   return {l.width, l.height};
 }
 
 void draw_episode_strip(draw::Canvas& c, const sim::Model& model, std::span<const std::vector<sim::LinkState>> frames,
                         std::span<const int> steps, std::span<const std::size_t> picks, const StripOptions& o) {
-  const Layout l = layout_of(model, frames, picks, o);
+  const StripLayout l = layout_of(model, frames, picks, o);
   const double k = l.k;
   const draw::Colour black{}, ink = draw::Colour::hex("#333333"), grey = draw::Colour::hex("#555555"),
                      red = draw::Colour::hex("#cc3333"), green = draw::Colour::hex("#22aa77");
@@ -120,7 +120,7 @@ void draw_episode_strip(draw::Canvas& c, const sim::Model& model, std::span<cons
   auto seconds_of = [&](std::size_t i) { return static_cast<double>(steps[i]) * o.seconds_per_step; };
 
   for (std::size_t t = 0; t < o.caption.size(); ++t)
-    c.text({kMargin, 22 + kCaptionLineH * static_cast<double>(t)}, o.caption[t],
+    c.text({kMargin, 22 + kStripCaptionLineH * static_cast<double>(t)}, o.caption[t],
            {.size = t == 0 ? 16.0 : 14.0, .bold = t == 0, .colour = black});
 
   const double start_height = frames.front()[0].y;  // the torso's height at the start pose

@@ -12,9 +12,7 @@
 namespace erl2d::viz {
 namespace {
 
-constexpr float kCaptionLineH = 20;  // px
 constexpr float kResetLabelHalfWidth = 16;  // px: half the width of a "reset" label at font size 11
-constexpr float kBarH = 46;          // time bar band at the bottom, px
 constexpr float kPi = 3.14159265358979f;
 
 }  // namespace

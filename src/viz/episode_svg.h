@@ -12,6 +12,10 @@
 
 namespace erl2d::viz {
 
+// The animated SVG's bands, which the PNG frames (viz/episode_frame.h) draw alike, px.
+inline constexpr float kCaptionLineH = 20;  // one line of the caption above the scene
+inline constexpr float kBarH = 46;          // the time bar at the bottom
+
 struct EpisodeSvgOptions {
   float pixels_per_metre = 160;      // drawing scale
   float width = 960;                 // picture width, px

@@ -12,11 +12,11 @@ using erl2d::test::run_cli;
 
 namespace {
 const std::string kSimulate = "simulate morphologies/antwalker.xml --steps 3000 --actions random --seed 7 --json";
-const std::string kMask = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4";
+using erl2d::test::kHwcapsMask;
 }  // namespace
 
 TEST_CASE("simulate prints the same hash twice and under the hwcaps mask", "[cli][determinism]") {
-  const auto a = run_cli(kSimulate), b = run_cli(kSimulate), masked = run_cli(kSimulate, kMask);
+  const auto a = run_cli(kSimulate), b = run_cli(kSimulate), masked = run_cli(kSimulate, kHwcapsMask);
   REQUIRE(a.code == 0);
   REQUIRE(b.code == 0);
   REQUIRE(masked.code == 0);
@@ -32,9 +32,9 @@ TEST_CASE("simulate prints the same hash twice and under the hwcaps mask", "[cli
 }
 
 TEST_CASE("simulate under qemu -cpu Nehalem prints the same hash", "[cli][determinism][qemu]") {
-  if (std::system("command -v qemu-x86_64 >/dev/null 2>&1") != 0)
+  if (!erl2d::test::have_qemu())
     ERL2D_SKIP("qemu-x86_64 (Debian package qemu-user) is not installed");
-  const auto native = run_cli(kSimulate), emulated = run_cli(kSimulate, "qemu-x86_64 -cpu Nehalem");
+  const auto native = run_cli(kSimulate), emulated = run_cli(kSimulate, erl2d::test::kNehalem);
   REQUIRE(native.code == 0);
   INFO(emulated.output);
   REQUIRE(emulated.code == 0);
@@ -44,7 +44,7 @@ TEST_CASE("simulate under qemu -cpu Nehalem prints the same hash", "[cli][determ
 TEST_CASE("train prints the same learner hashes twice, under the mask and under qemu",
           "[cli][determinism][train][whole-run]") {
   const std::string train = "train morphologies/antwalker.xml --episodes 3 --seed 1 --json";
-  const auto a = run_cli(train), b = run_cli(train), masked = run_cli(train, kMask);
+  const auto a = run_cli(train), b = run_cli(train), masked = run_cli(train, kHwcapsMask);
   INFO(a.output);
   REQUIRE(a.code == 0);
   const std::string hash = json_field(a.output, "final_learner_hash");
@@ -52,8 +52,8 @@ TEST_CASE("train prints the same learner hashes twice, under the mask and under 
   CHECK(hash.size() == 16);
   CHECK(b.output == a.output);
   CHECK(masked.output == a.output);
-  if (!erl2d::test::kAddressSanitizer && std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0) {
-    const auto emulated = run_cli(train, "qemu-x86_64 -cpu Nehalem");
+  if (!erl2d::test::kAddressSanitizer && erl2d::test::have_qemu()) {
+    const auto emulated = run_cli(train, erl2d::test::kNehalem);
     CHECK(emulated.output == a.output);
   }
 }

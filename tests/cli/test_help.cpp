@@ -4,6 +4,7 @@
 // erl2d command the README shows still parses (ERL2D_CHECK_ARGS=1: parse, run nothing).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <regex>
 #include <sstream>
 
@@ -93,15 +94,44 @@ TEST_CASE("every subcommand's help shows option defaults and ends with examples 
   CHECK_THAT(run_cli("simulate --help").output, Contains("--seed INT=1 "));
 }
 
-TEST_CASE("every erl2d command the README shows parses", "[cli][help][docs]") {
-  const std::string readme = erl2d::test::slurp(ERL2D_SOURCE_DIR "/README.md");
-  const auto commands =
-      erl2d_commands(readme, std::regex(R"(    (?:mpirun -n \d+ )?(?:build/src/cli/)?erl2d (.*))"));
-  CHECK(commands.size() >= 12);
-  for (const std::string& args : commands) {
-    INFO("README: erl2d " << args);
-    const auto parsed = run_cli(args, "ERL2D_CHECK_ARGS=1");
-    INFO(parsed.output);
-    CHECK(parsed.code == 0);
+TEST_CASE("every erl2d command the README and docs/ show parses", "[cli][help][docs]") {
+  std::vector<std::string> pages = {"README.md"};
+  for (const auto& e : std::filesystem::recursive_directory_iterator(ERL2D_SOURCE_DIR "/docs"))
+    if (e.path().extension() == ".md") pages.push_back(std::filesystem::relative(e.path(), ERL2D_SOURCE_DIR).string());
+  std::size_t total = 0;
+  for (const std::string& page : pages) {
+    const std::string text = erl2d::test::slurp(std::string(ERL2D_SOURCE_DIR "/") + page);
+    const auto commands =
+        erl2d_commands(text, std::regex(R"(    (?:mpirun -n \d+ )?(?:build/src/cli/)?erl2d (.*))"));
+    total += commands.size();
+    for (const std::string& args : commands) {
+      INFO(page << ": erl2d " << args);
+      const auto parsed = run_cli(args, "ERL2D_CHECK_ARGS=1");
+      INFO(parsed.output);
+      CHECK(parsed.code == 0);
+    }
   }
+  CHECK(total >= 12);
+}
+
+TEST_CASE("the README's two commands exist and take no arguments", "[cli][help][docs]") {
+  const std::string readme = erl2d::test::slurp(ERL2D_SOURCE_DIR "/README.md");
+  for (const std::string tool : {"tools/run-demo", "tools/run-tests"}) {
+    INFO(tool);
+    CHECK(readme.find("\n    " + tool + "\n") != std::string::npos);  // alone on its line, as shown
+    const std::filesystem::path file = std::filesystem::path(ERL2D_SOURCE_DIR) / tool;
+    REQUIRE(std::filesystem::is_regular_file(file));
+    CHECK((std::filesystem::status(file).permissions() & std::filesystem::perms::owner_exec) != std::filesystem::perms::none);
+  }
+  // Its first page: the command, the result and the picture within the first 40 lines, and short.
+  std::istringstream in(readme);
+  std::string head, line;
+  int lines = 0;
+  while (std::getline(in, line))
+    if (++lines <= 40) head += line + "\n";
+  CHECK(lines < 160);
+  CHECK(head.find("    tools/run-demo\n") != std::string::npos);
+  CHECK(head.find("    tools/run-tests\n") != std::string::npos);
+  CHECK(head.find("![") != std::string::npos);
+  CHECK(head.find("Felag") != std::string::npos);
 }

@@ -12,7 +12,7 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string json_error(const std::string& text) {
   try {
     erl2d::parse_json(text, "f.json");
   } catch (const erl2d::InputError& e) {
@@ -40,12 +40,12 @@ TEST_CASE("parse_json keeps key order and the line of every value", "[core][json
 }
 
 TEST_CASE("parse_json names FILE:LINE for malformed text and repeated keys", "[core][json]") {
-  CHECK(error_of("{\"a\": 1,\n\"a\": 2}") == "f.json:2: key \"a\" appears twice");
-  CHECK(error_of("{\"a\": {\"b\": 1}, \"c\": {\"b\": 2}}").empty());  // the same key in two objects is fine
-  CHECK_THAT(error_of("{\"a\": 1\n\n\"b\": 2}"), StartsWith("f.json:3: malformed JSON: syntax error while parsing object"));
-  CHECK_THAT(error_of("{} x"), StartsWith("f.json:1: malformed JSON: ") && Contains("expected end of input"));
-  CHECK_THAT(error_of("\n\n{\"a\": 1e999}"), StartsWith("f.json:3: malformed JSON: number overflow"));
-  CHECK_THAT(error_of(""), StartsWith("f.json:1: malformed JSON: "));
+  CHECK(json_error("{\"a\": 1,\n\"a\": 2}") == "f.json:2: key \"a\" appears twice");
+  CHECK(json_error("{\"a\": {\"b\": 1}, \"c\": {\"b\": 2}}").empty());  // the same key in two objects is fine
+  CHECK_THAT(json_error("{\"a\": 1\n\n\"b\": 2}"), StartsWith("f.json:3: malformed JSON: syntax error while parsing object"));
+  CHECK_THAT(json_error("{} x"), StartsWith("f.json:1: malformed JSON: ") && Contains("expected end of input"));
+  CHECK_THAT(json_error("\n\n{\"a\": 1e999}"), StartsWith("f.json:3: malformed JSON: number overflow"));
+  CHECK_THAT(json_error(""), StartsWith("f.json:1: malformed JSON: "));
 }
 
 TEST_CASE("json_text lays values out on one line, by key, or with a list of objects by line", "[core][json]") {

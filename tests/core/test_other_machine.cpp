@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include "support/run_cli.h"
 
 namespace {
 
@@ -34,7 +35,7 @@ TEST_CASE("glibc changes bits under the hwcaps mask while erl2d's functions do n
   if (!__builtin_cpu_supports("fma") || !__builtin_cpu_supports("avx2"))
     ERL2D_SKIP("this CPU has no FMA/AVX2: glibc takes its baseline code path natively, so the mask changes nothing here");
   const auto native = run_probe("env -u GLIBC_TUNABLES");
-  const auto masked = run_probe("GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4");
+  const auto masked = run_probe(erl2d::test::kHwcapsMask);
   REQUIRE(native.count("erl2d_det"));
   REQUIRE(masked.count("erl2d_det"));
   INFO("native det " << native.at("erl2d_det") << ", masked det " << masked.at("erl2d_det"));

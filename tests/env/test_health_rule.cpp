@@ -8,11 +8,12 @@
 #include "env/walker_env.h"
 #include "morph/mjcf_reader.h"
 #include "sim/model.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 
 namespace {
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Steps `env` with constant actions `a` until it terminates or `steps` pass; the step count.
@@ -28,7 +29,7 @@ int steps_until_terminated(env::WalkerEnv& env, float a, int steps, env::StepRes
 }  // namespace
 
 TEST_CASE("without a health rule every step is healthy and nothing terminates or is added", "[env][health]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.episode_steps = 300;
   CHECK_FALSE(p.has_health_rule());
@@ -47,7 +48,7 @@ TEST_CASE("without a health rule every step is healthy and nothing terminates or
 }
 
 TEST_CASE("the health rule ends an episode on the first unhealthy step", "[env][health]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.episode_steps = 3000;
   p.terminate_when_unhealthy = true;
@@ -98,7 +99,7 @@ TEST_CASE("the health rule ends an episode on the first unhealthy step", "[env][
 }
 
 TEST_CASE("healthy_reward is added on healthy steps only", "[env][health]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams base;
   env::EnvParams paid = base;
   paid.healthy_reward = 1.0f;
@@ -121,7 +122,7 @@ TEST_CASE("healthy_reward is added on healthy steps only", "[env][health]") {
 }
 
 TEST_CASE("the gait meter measures a standing and a fallen torso", "[env][gait]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.reset_noise = 0;
   env::WalkerEnv env(model, p);
@@ -149,7 +150,7 @@ TEST_CASE("the gait meter measures a standing and a fallen torso", "[env][gait]"
 }
 
 TEST_CASE("a fall is counted once per upright to not-upright transition", "[env][gait]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.healthy_angle_range = ValueRange{-0.02f, 0.02f};  // a strict upright rule, so the body "falls" soon
   env::WalkerEnv env(model, p);

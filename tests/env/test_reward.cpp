@@ -17,6 +17,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/standing_height.h"
 #include "sim/model.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 using Catch::Matchers::Contains;
@@ -50,9 +51,7 @@ float standing_reward(const sim::World& w, const env::EnvParams& p) {
          p.height_weight * (w.root_height() / w.model().stand_height);
 }
 
-morph::Morphology gymnasium(const std::string& file) {
-  return morph::read_morphology(std::string(ERL2D_SOURCE_DIR) + "/morphologies/" + file);
-}
+using erl2d::test::shipped_body;
 
 }  // namespace
 
@@ -104,7 +103,7 @@ TEST_CASE("standing-height: a body standing at its start pose earns height_weigh
   const auto standing = env::make_reward("standing-height");
   for (const char* file : {"hopper.xml", "walker2d.xml", "half_cheetah.xml", "antwalker.xml"}) {
     INFO(file);
-    morph::Morphology m = gymnasium(file);
+    morph::Morphology m = shipped_body(file);
     evo::rest_on_ground(m, 0.0);  // its lowest point on the ground: the torso at h_stand exactly
     const sim::Model model = sim::compile(m, {});
     CHECK(model.stand_height == static_cast<float>(morph::standing_height(m)));
@@ -121,14 +120,14 @@ TEST_CASE("standing-height: a body standing at its start pose earns height_weigh
     CHECK(env::make_reward("forward-velocity")->reward(w, p) == 0.75f * model.stand_height);
   }
   // The file's own pose: Hopper's foot starts 4 cm above the ground, so 1.25 m / 1.21 m.
-  const sim::Model hopper = sim::compile(gymnasium("hopper.xml"), {});
+  const sim::Model hopper = sim::compile(shipped_body("hopper.xml"), {});
   CHECK(hopper.stand_height == Approx(1.21f));
   const sim::World w(hopper);
   CHECK(standing->reward(w, env::EnvParams{}) == 1.25f / hopper.stand_height);
 }
 
 TEST_CASE("standing-height is the thesis reward with p_z in standing heights, bit for bit", "[env][reward][standing]") {
-  const sim::Model hopper = sim::compile(gymnasium("hopper.xml"), {});
+  const sim::Model hopper = sim::compile(shipped_body("hopper.xml"), {});
   for (const sim::Model* model : {&hopper, &antwalker_model()}) {
     env::EnvParams p;
     p.episode_steps = 300;

@@ -6,15 +6,16 @@
 #include "env/walker_env.h"
 #include "morph/mjcf_reader.h"
 #include "sim/model.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 
 namespace {
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 }
 
 TEST_CASE("observation is [joint angles, joint speeds, previous action]", "[env]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.reset_noise = 0;
   env::WalkerEnv env(model, p);
@@ -40,7 +41,7 @@ TEST_CASE("observation is [joint angles, joint speeds, previous action]", "[env]
 }
 
 TEST_CASE("reward is v_x - 1e-6 |u|^2 + p_z and the episode truncates", "[env]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams p;
   p.episode_steps = 50;
   env::WalkerEnv env(model, p);
@@ -60,7 +61,7 @@ TEST_CASE("reward is v_x - 1e-6 |u|^2 + p_z and the episode truncates", "[env]")
 }
 
 TEST_CASE("reset noise comes from the passed stream", "[env]") {
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::WalkerEnv env(model, env::EnvParams{});
   Stream r1(5, Purpose::kEnvReset), r2(5, Purpose::kEnvReset), r3(6, Purpose::kEnvReset);
   std::vector<float> a(8, 0.0f);

@@ -12,6 +12,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
 #include "morph/validate.h"
+#include "support/bodies.h"
 
 using namespace erl2d::evo;
 using erl2d::Purpose;
@@ -30,12 +31,7 @@ int hinges(const Body& b) {
   return n;
 }
 
-const Body* find(const Body& b, const std::string& name) {
-  if (b.name == name) return &b;
-  for (const Body& c : b.children)
-    if (const Body* f = find(c, name)) return f;
-  return nullptr;
-}
+using erl2d::test::find_body;
 
 std::set<std::string> joint_names(const Body& b, std::set<std::string> acc = {}) {
   if (b.joint) acc.insert(b.joint->name);
@@ -71,10 +67,10 @@ TEST_CASE("add attaches one hinged, motorized copy at the distal end", "[evo][mu
   CHECK(erl2d::morph::count_segments(c.root) == erl2d::morph::count_segments(parent.root) + 1);
   CHECK(hinges(c.root) == hinges(parent.root) + 1);
   REQUIRE(c.motors.size() == parent.motors.size() + 1);
-  const Body* ext = find(c.root, "leg_ext1");
+  const Body* ext = find_body(c.root, "leg_ext1");
   REQUIRE(ext);
   REQUIRE(ext->joint);
-  CHECK(find(c.root, "leg")->children.size() == 1);
+  CHECK(find_body(c.root, "leg")->children.size() == 1);
   CHECK(ext->pos == erl2d::morph::Vec2{0.3, -0.3});  // the leg capsule's `to`
   CHECK(ext->joint->name == "leg_ext1_joint");
   CHECK(ext->joint->pos == erl2d::morph::Vec2{0, 0});
@@ -104,7 +100,7 @@ TEST_CASE("add on the antwalker: a shin with room grows a foot", "[evo][mutation
   CHECK(r->description == "add back_lower_shin_ext1 to back_lower_shin");
   check_valid(r->child);
   CHECK(r->child.motors.back().gear == 150);
-  CHECK(find(r->child.root, "back_lower_shin_ext1")->geoms[0].to == erl2d::morph::Vec2{0, -0.241});
+  CHECK(find_body(r->child.root, "back_lower_shin_ext1")->geoms[0].to == erl2d::morph::Vec2{0, -0.241});
 }
 
 TEST_CASE("add on the baseline antwalker: the feet can grow, hips and thighs cannot", "[evo][mutation]") {
@@ -142,7 +138,7 @@ TEST_CASE("a welded segment gives its copy the default hinge and motor", "[evo][
   const auto r = add_segment_to(two_link(arm), "arm", {});
   REQUIRE(r);
   check_valid(r->child);
-  const Body* ext = find(r->child.root, "arm_ext1");
+  const Body* ext = find_body(r->child.root, "arm_ext1");
   REQUIRE(ext);
   CHECK(ext->joint->axis_sign == -1);
   CHECK(ext->joint->limited);
@@ -153,7 +149,7 @@ TEST_CASE("a welded segment gives its copy the default hinge and motor", "[evo][
   // In a radian file the same 35 degrees are written in radians.
   const auto rad = add_segment_to(two_link(arm, "hip_motor", "radian"), "arm", {});
   REQUIRE(rad);
-  CHECK(find(rad->child.root, "arm_ext1")->joint->range_hi == Approx(0.6108652381980153).epsilon(1e-15));
+  CHECK(find_body(rad->child.root, "arm_ext1")->joint->range_hi == Approx(0.6108652381980153).epsilon(1e-15));
 }
 
 TEST_CASE("an add whose new capsule would overlap another body is refused", "[evo][mutation]") {
@@ -197,9 +193,9 @@ TEST_CASE("remove takes the whole subtree and the motors of its hinges", "[evo][
   CHECK(r->description == "remove back_lower_thigh (2 bodies, 2 motors)");
   check_valid(r->child);
   CHECK(erl2d::morph::count_segments(r->child.root) == 11);
-  CHECK_FALSE(find(r->child.root, "back_lower_thigh"));
-  CHECK_FALSE(find(r->child.root, "back_lower_shin"));
-  CHECK(find(r->child.root, "back_lower_hip"));
+  CHECK_FALSE(find_body(r->child.root, "back_lower_thigh"));
+  CHECK_FALSE(find_body(r->child.root, "back_lower_shin"));
+  CHECK(find_body(r->child.root, "back_lower_hip"));
   REQUIRE(r->child.motors.size() == 6);
   const std::set<std::string> joints = joint_names(r->child.root);
   for (const auto& mo : r->child.motors) CHECK(joints.contains(mo.joint));

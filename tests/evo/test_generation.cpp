@@ -17,7 +17,7 @@ using erl2d::Stream;
 namespace {
 
 // Ten baseline individuals, ids 0..9, with the given ages and fitnesses.
-std::vector<Individual> population(const std::vector<int>& ages, const std::vector<double>& fitness) {
+std::vector<Individual> aged_population(const std::vector<int>& ages, const std::vector<double>& fitness) {
   std::vector<Individual> pop;
   for (std::size_t i = 0; i < ages.size(); ++i) {
     Individual x = evo_test::individual(i, ages[i], fitness[i]);
@@ -59,7 +59,7 @@ class Unsorted final : public Selection {
 TEST_CASE("a generation keeps the survivors and refills with their mutants", "[evo][generation]") {
   // Survivors under afpo: 0 and 6 (age 0, fitness 1, a tie), 3 (the fittest), 5 (age 1, fitness 4).
   const std::vector<Individual> pop =
-      population({0, 1, 1, 2, 2, 1, 0, 2, 1, 0}, {1, 0, 2, 9, 3, 4, 1, -1, 3, 0.5});
+      aged_population({0, 1, 1, 2, 2, 1, 0, 2, 1, 0}, {1, 0, 2, 9, 3, 4, 1, -1, 3, 0.5});
   const Run r = run(pop, 10);
   CHECK(r.step.survivors == std::vector<std::size_t>{0, 3, 5, 6});
   REQUIRE(r.step.offspring.size() == 10 - r.step.survivors.size());
@@ -93,7 +93,7 @@ TEST_CASE("a generation keeps the survivors and refills with their mutants", "[e
 }
 
 TEST_CASE("generation zero: the fittest survives and nine mutants of it fill the rest", "[evo][generation]") {
-  const std::vector<Individual> pop = population(std::vector<int>(10, 0), {3, 1, 4, 1, 5, 9, 2, 6, 5, 3});
+  const std::vector<Individual> pop = aged_population(std::vector<int>(10, 0), {3, 1, 4, 1, 5, 9, 2, 6, 5, 3});
   const Run r = run(pop, 10);
   CHECK(r.step.survivors == std::vector<std::size_t>{5});
   REQUIRE(r.step.offspring.size() == 9);
@@ -105,7 +105,7 @@ TEST_CASE("generation zero: the fittest survives and nine mutants of it fill the
 }
 
 TEST_CASE("a generation is deterministic in its streams", "[evo][generation]") {
-  const std::vector<Individual> pop = population(std::vector<int>(10, 0), {3, 1, 4, 1, 5, 9, 2, 6, 5, 3});
+  const std::vector<Individual> pop = aged_population(std::vector<int>(10, 0), {3, 1, 4, 1, 5, 9, 2, 6, 5, 3});
   const Run a = run(pop, 10), b = run(pop, 10);
   REQUIRE(a.step.offspring.size() == b.step.offspring.size());
   for (std::size_t k = 0; k < a.step.offspring.size(); ++k) {
@@ -116,7 +116,7 @@ TEST_CASE("a generation is deterministic in its streams", "[evo][generation]") {
 }
 
 TEST_CASE("no offspring when the survivors fill the population", "[evo][generation]") {
-  const std::vector<Individual> pop = population({0, 1, 2}, {1, 2, 3});  // a front of three
+  const std::vector<Individual> pop = aged_population({0, 1, 2}, {1, 2, 3});  // a front of three
   const Run r = run(pop, 3);
   CHECK(r.step.survivors.size() == 3);
   CHECK(r.step.offspring.empty());
@@ -125,7 +125,7 @@ TEST_CASE("no offspring when the survivors fill the population", "[evo][generati
 }
 
 TEST_CASE("a selection that breaks its contract stops the generation", "[evo][generation]") {
-  const std::vector<Individual> pop = population({0, 0}, {1, 2});
+  const std::vector<Individual> pop = aged_population({0, 0}, {1, 2});
   const auto mutation = make_mutation("add-remove-segment");
   Stream rng(1, Purpose::kSelection);
   const Stream base(1, Purpose::kMutation);

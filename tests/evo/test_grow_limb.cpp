@@ -20,6 +20,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
 #include "morph/validate.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 using evo::LimbSite;
@@ -29,12 +30,7 @@ using evo_test::antwalker;
 
 namespace {
 
-const morph::Body* find(const morph::Body& b, const std::string& name) {
-  if (b.name == name) return &b;
-  for (const morph::Body& c : b.children)
-    if (const morph::Body* f = find(c, name)) return f;
-  return nullptr;
-}
+using erl2d::test::find_body;
 
 LimbSite leg_at(int angle, std::size_t host = 0) {
   LimbSite s;
@@ -81,7 +77,7 @@ TEST_CASE("grow-limb regrows a lost leg where it was", "[evo][mutation][grow]") 
   CHECK(r->child.motors[three.motors.size()].joint == "torso_limb1_joint");
   CHECK(r->child.motors.back().joint == "torso_limb1_lower_joint");
   CHECK(r->child.motors.back().gear == 150);
-  const morph::Body* limb = find(r->child.root, "torso_limb1");
+  const morph::Body* limb = find_body(r->child.root, "torso_limb1");
   REQUIRE(limb);
   REQUIRE(limb->joint);
   CHECK(limb->joint->range_lo == -35);
@@ -160,7 +156,7 @@ TEST_CASE("grow-limb grows boxes and spheres that read back byte for byte", "[ev
   ball.second.reset();
   const auto r = evo::grow_limb_at(antwalker(), ball, {}, {});
   REQUIRE(r);
-  const morph::Geom& g = find(r->child.root, "torso_limb1")->geoms[0];
+  const morph::Geom& g = find_body(r->child.root, "torso_limb1")->geoms[0];
   CHECK(g.type == morph::GeomType::kSphere);
   CHECK(g.radius == 0.14);
   CHECK(r->description == "grow torso_limb1 on torso at 90 deg (sphere)");

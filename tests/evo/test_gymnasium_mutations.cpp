@@ -11,6 +11,7 @@
 #include "evo/registry.h"
 #include "morph/mjcf_reader.h"
 #include "morph/validate.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 using morph::Body;
@@ -18,20 +19,13 @@ using morph::Morphology;
 
 namespace {
 
-Morphology gymnasium(const std::string& file) {
-  return morph::read_morphology(std::string(ERL2D_SOURCE_DIR) + "/morphologies/" + file);
-}
+using erl2d::test::shipped_body;
 
-const Body* find(const Body& b, const std::string& name) {
-  if (b.name == name) return &b;
-  for (const Body& c : b.children)
-    if (const Body* f = find(c, name)) return f;
-  return nullptr;
-}
+using erl2d::test::find_body;
 
 // The body named `name` (which must exist).
 const Body& body(const Body& root, const std::string& name) {
-  const Body* b = find(root, name);
+  const Body* b = find_body(root, name);
   REQUIRE(b != nullptr);
   return *b;
 }
@@ -40,7 +34,7 @@ const Body& body(const Body& root, const std::string& name) {
 
 TEST_CASE("an add on a Gymnasium body extends a foot at its distal end", "[evo][mutation][robots]") {
   SECTION("hopper: forward from the toe") {
-    const Morphology m = gymnasium("hopper.xml");
+    const Morphology m = shipped_body("hopper.xml");
     const auto r = evo::add_segment_to(m, "foot", {});
     REQUIRE(r);
     const Body& foot = body(r->child.root, "foot");
@@ -57,7 +51,7 @@ TEST_CASE("an add on a Gymnasium body extends a foot at its distal end", "[evo][
     CHECK_FALSE(evo::add_segment_to(m, "leg", {}));
   }
   SECTION("walker2d: either foot, though the other leg lies on top of it") {
-    const Morphology m = gymnasium("walker2d.xml");
+    const Morphology m = shipped_body("walker2d.xml");
     const auto right = evo::add_segment_to(m, "foot", {});
     REQUIRE(right);
     const auto both = evo::add_segment_to(right->child, "foot_left", {});
@@ -68,7 +62,7 @@ TEST_CASE("an add on a Gymnasium body extends a foot at its distal end", "[evo][
     CHECK_FALSE(evo::add_segment_to(m, "leg_left", {}));
   }
   SECTION("half_cheetah: both feet, downward from their lower ends") {
-    const Morphology m = gymnasium("half_cheetah.xml");
+    const Morphology m = shipped_body("half_cheetah.xml");
     for (const char* foot : {"bfoot", "ffoot"}) {
       INFO(foot);
       const auto r = evo::add_segment_to(m, foot, {});
@@ -89,7 +83,7 @@ TEST_CASE("add-remove-segment both adds and removes on each Gymnasium body", "[e
     INFO(file);
     int adds = 0, removes = 0, unchanged = 0;
     for (std::uint64_t seq = 0; seq < 100; ++seq) {
-      Morphology m = gymnasium(file);
+      Morphology m = shipped_body(file);
       for (std::uint64_t step = 0; step < 5; ++step) {
         Stream rng(seq, Purpose::kMutation, {step});
         const evo::MutationResult r = mutation->mutate(m, rng, {});

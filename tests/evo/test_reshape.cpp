@@ -15,6 +15,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
 #include "morph/validate.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 using evo::MutationParams;
@@ -24,12 +25,7 @@ using evo_test::antwalker;
 
 namespace {
 
-const morph::Body* find(const morph::Body& b, const std::string& name) {
-  if (b.name == name) return &b;
-  for (const morph::Body& c : b.children)
-    if (const morph::Body* f = find(c, name)) return f;
-  return nullptr;
-}
+using erl2d::test::find_body;
 
 std::size_t index_of(const morph::Morphology& m, const std::string& name) {
   const auto sites = evo::body_sites(m);
@@ -69,8 +65,8 @@ TEST_CASE("reshape length moves the children with the distal end", "[evo][mutati
   const auto r = reshape_body(parent, index_of(parent, "front_upper_thigh"), ReshapeKind::kLength, 1.2, {});
   REQUIRE(r);
   CHECK_NOTHROW(morph::validate(r->child, {}));
-  const morph::Body* thigh = find(r->child.root, "front_upper_thigh");
-  const morph::Body* shin = find(r->child.root, "front_upper_shin");
+  const morph::Body* thigh = find_body(r->child.root, "front_upper_thigh");
+  const morph::Body* shin = find_body(r->child.root, "front_upper_shin");
   REQUIRE(thigh);
   REQUIRE(shin);
   const morph::Geom& g = thigh->geoms.front();
@@ -83,7 +79,7 @@ TEST_CASE("reshape length moves the children with the distal end", "[evo][mutati
   p.length_min = 0.3;
   const auto s = reshape_body(parent, index_of(parent, "front_upper_shin"), ReshapeKind::kLength, 0.1, p);
   REQUIRE(s);
-  CHECK(capsule_length(find(s->child.root, "front_upper_shin")->geoms.front()) == Approx(0.3));
+  CHECK(capsule_length(find_body(s->child.root, "front_upper_shin")->geoms.front()) == Approx(0.3));
 }
 
 TEST_CASE("reshape thickness, range and gear stay within their bounds", "[evo][mutation][reshape]") {
@@ -92,13 +88,13 @@ TEST_CASE("reshape thickness, range and gear stay within their bounds", "[evo][m
   p.radius_max = 0.1;
   const auto t = reshape_body(parent, index_of(parent, "back_lower_shin"), ReshapeKind::kThickness, 2.0, p);
   REQUIRE(t);
-  CHECK(find(t->child.root, "back_lower_shin")->geoms.front().radius == 0.1);
+  CHECK(find_body(t->child.root, "back_lower_shin")->geoms.front().radius == 0.1);
   // At the bound already, the same direction cannot be made.
   CHECK_FALSE(reshape_body(t->child, index_of(parent, "back_lower_shin"), ReshapeKind::kThickness, 1.5, p));
 
   const auto w = reshape_body(parent, index_of(parent, "front_lower_shin"), ReshapeKind::kRange, 10.0, p);
   REQUIRE(w);
-  const morph::Joint& j = *find(w->child.root, "front_lower_shin")->joint;
+  const morph::Joint& j = *find_body(w->child.root, "front_lower_shin")->joint;
   CHECK(j.range_lo == -90);
   CHECK(j.range_hi == 90);
   CHECK(w->description == "reshape front_lower_shin hinge range -35..35 -> -90..90 deg");
@@ -131,7 +127,7 @@ TEST_CASE("reshape swaps a capsule for the box around it", "[evo][mutation][resh
   const auto r = reshape_body(parent, index_of(parent, "front_upper_shin"), ReshapeKind::kBox, 1.0, {});
   REQUIRE(r);
   CHECK(r->description == "reshape front_upper_shin capsule -> box");
-  const morph::Geom& g = find(r->child.root, "front_upper_shin")->geoms.front();
+  const morph::Geom& g = find_body(r->child.root, "front_upper_shin")->geoms.front();
   CHECK(g.type == morph::GeomType::kBox);
   CHECK(g.name == "front_upper_shin_geom");
   CHECK(g.pos.z == Approx(-0.2864));
@@ -147,7 +143,7 @@ TEST_CASE("reshape swaps a capsule for the box around it", "[evo][mutation][resh
   CHECK_FALSE(reshape_body(r->child, shin, ReshapeKind::kBox, 1.0, {}));
   const auto longer = reshape_body(r->child, shin, ReshapeKind::kLength, 0.9, {});
   REQUIRE(longer);
-  const morph::Geom& b = find(longer->child.root, "front_upper_shin")->geoms.front();
+  const morph::Geom& b = find_body(longer->child.root, "front_upper_shin")->geoms.front();
   CHECK(b.half_x == Approx(0.9 * (0.2864 + 0.08)));
   // The proximal face stays where it was.
   CHECK(b.pos.z + b.half_x == Approx(g.pos.z + g.half_x));

@@ -8,7 +8,7 @@
 using namespace erl2d;
 
 namespace {
-std::string error_of(const std::string& text) {
+std::string config_error(const std::string& text) {
   try {
     exp::parse_config(text, "cfg.toml");
   } catch (const InputError& e) {
@@ -42,13 +42,13 @@ TEST_CASE("the shipped default config equals the built-in defaults", "[exp][conf
 }
 
 TEST_CASE("config errors name the file, line and key", "[exp][config]") {
-  CHECK_THAT(error_of("[sim]\nfoo = 1\n"), Catch::Contains("cfg.toml:2: unknown config key sim.foo"));
-  CHECK_THAT(error_of("[sim]\ndt = \"x\"\n"), Catch::Contains("cfg.toml:2: config key sim.dt must be a number"));
-  CHECK_THAT(error_of("[env]\nepisode_steps = 1.5\n"), Catch::Contains("env.episode_steps must be an integer"));
-  CHECK_THAT(error_of("[env]\nepisode_steps = 0\n"), Catch::Contains("cfg.toml: config key env.episode_steps"));
-  CHECK_THAT(error_of("[sim]\ndt = = 3\n"), Catch::Contains("cfg.toml:2:"));
-  CHECK_THAT(error_of("[simulation]\n"), Catch::Contains("cfg.toml:1: unknown config section"));
-  CHECK_THAT(error_of("sim = 3\n"), Catch::Contains("'sim' must be a table"));
+  CHECK_THAT(config_error("[sim]\nfoo = 1\n"), Catch::Contains("cfg.toml:2: unknown config key sim.foo"));
+  CHECK_THAT(config_error("[sim]\ndt = \"x\"\n"), Catch::Contains("cfg.toml:2: config key sim.dt must be a number"));
+  CHECK_THAT(config_error("[env]\nepisode_steps = 1.5\n"), Catch::Contains("env.episode_steps must be an integer"));
+  CHECK_THAT(config_error("[env]\nepisode_steps = 0\n"), Catch::Contains("cfg.toml: config key env.episode_steps"));
+  CHECK_THAT(config_error("[sim]\ndt = = 3\n"), Catch::Contains("cfg.toml:2:"));
+  CHECK_THAT(config_error("[simulation]\n"), Catch::Contains("cfg.toml:1: unknown config section"));
+  CHECK_THAT(config_error("sim = 3\n"), Catch::Contains("'sim' must be a table"));
 }
 
 TEST_CASE("health rule keys: ranges read with inf, round-trip, and bad ranges name the key", "[exp][config][health]") {
@@ -63,15 +63,15 @@ TEST_CASE("health rule keys: ranges read with inf, round-trip, and bad ranges na
   CHECK(exp::to_toml(exp::parse_config(exp::to_toml(c), "again.toml")) == exp::to_toml(c));
   // At their defaults the keys are left out of the resolved config (every published hash stays).
   CHECK(exp::to_toml(exp::Config{}).find("healthy") == std::string::npos);
-  CHECK_THAT(error_of("[env]\nhealthy_z_range = 0.5\n"),
+  CHECK_THAT(config_error("[env]\nhealthy_z_range = 0.5\n"),
              Catch::Contains("cfg.toml:2: config key env.healthy_z_range must be a range [lo, hi] of two numbers"));
-  CHECK_THAT(error_of("[env]\nhealthy_z_range = [1, 0.5]\n"), Catch::Contains("env.healthy_z_range must be a range [lo, hi] with lo <= hi"));
-  CHECK_THAT(error_of("[env]\nhealthy_z_range = [nan, 1]\n"), Catch::Contains("no nan"));
-  CHECK_THAT(error_of("[env]\nhealthy_state_range = [-1e39, 1e39]\n"),
+  CHECK_THAT(config_error("[env]\nhealthy_z_range = [1, 0.5]\n"), Catch::Contains("env.healthy_z_range must be a range [lo, hi] with lo <= hi"));
+  CHECK_THAT(config_error("[env]\nhealthy_z_range = [nan, 1]\n"), Catch::Contains("no nan"));
+  CHECK_THAT(config_error("[env]\nhealthy_state_range = [-1e39, 1e39]\n"),
              Catch::Contains("env.healthy_state_range: -1e+39 is beyond a float's range"));
-  CHECK_THAT(error_of("[env]\nhealthy_angle_range = [inf, inf]\n"),
+  CHECK_THAT(config_error("[env]\nhealthy_angle_range = [inf, inf]\n"),
              Catch::Contains("env.healthy_angle_range must be a range [lo, hi] that contains a number, not [inf, inf]"));
-  CHECK_THAT(error_of("[env]\nterminate_when_unhealthy = true\n"),
+  CHECK_THAT(config_error("[env]\nterminate_when_unhealthy = true\n"),
              Catch::Contains("env.terminate_when_unhealthy") && Catch::Contains("no healthy range is bounded"));
-  CHECK_THAT(error_of("[env]\nhealthy_reward = inf\n"), Catch::Contains("env.healthy_reward") && Catch::Contains("finite"));
+  CHECK_THAT(config_error("[env]\nhealthy_reward = inf\n"), Catch::Contains("env.healthy_reward") && Catch::Contains("finite"));
 }

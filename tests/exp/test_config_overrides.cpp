@@ -11,7 +11,7 @@ using Catch::Contains;
 
 namespace {
 
-std::string error_of(const std::vector<std::string>& overrides) {
+std::string override_error(const std::vector<std::string>& overrides) {
   try {
     exp::parse_config("[experiment]\npopulation = 4\n", "c.toml", overrides);
   } catch (const InputError& e) {
@@ -43,12 +43,12 @@ TEST_CASE("an override is the same config as a file that says it", "[exp][config
 }
 
 TEST_CASE("bad overrides are refused naming the override", "[exp][config][set]") {
-  CHECK(error_of({"experiment.population=abc"}) ==
+  CHECK(override_error({"experiment.population=abc"}) ==
         "--set experiment.population=abc: config key experiment.population must be an integer");
-  CHECK(error_of({"experiment.nope=1"}) == "--set experiment.nope=1: unknown config key experiment.nope");
-  CHECK_THAT(error_of({"nosection.key=1"}), Contains("--set nosection.key=1: unknown config section or key 'nosection'"));
-  CHECK_THAT(error_of({"population=3"}), Contains("--set population=3: an override reads --set SECTION.KEY=VALUE"));
-  CHECK_THAT(error_of({"experiment.population"}), Contains("an override reads --set SECTION.KEY=VALUE"));
-  CHECK_THAT(error_of({"experiment.population=0"}), Contains("experiment.population: must be in [1, 10000]"));
-  CHECK_THAT(error_of({"experiment.method=\"evolve\""}), Contains("--set experiment.method=\"evolve\": config key experiment.method must be"));
+  CHECK(override_error({"experiment.nope=1"}) == "--set experiment.nope=1: unknown config key experiment.nope");
+  CHECK_THAT(override_error({"nosection.key=1"}), Contains("--set nosection.key=1: unknown config section or key 'nosection'"));
+  CHECK_THAT(override_error({"population=3"}), Contains("--set population=3: an override reads --set SECTION.KEY=VALUE"));
+  CHECK_THAT(override_error({"experiment.population"}), Contains("an override reads --set SECTION.KEY=VALUE"));
+  CHECK_THAT(override_error({"experiment.population=0"}), Contains("experiment.population: must be in [1, 10000]"));
+  CHECK_THAT(override_error({"experiment.method=\"evolve\""}), Contains("--set experiment.method=\"evolve\": config key experiment.method must be"));
 }

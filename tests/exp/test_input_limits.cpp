@@ -12,6 +12,7 @@
 #include "exp/config.h"
 #include "exp/seed_list.h"
 #include "io/snapshot_file.h"
+#include "support/input_error.h"
 
 using namespace erl2d;
 using Catch::Contains;
@@ -19,15 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using erl2d::test::input_error;
 
 // A sparse file of `bytes` zeros: its size is what the readers check, so no disk is used.
 std::string sparse_file(const std::string& name, std::uintmax_t bytes) {

@@ -13,7 +13,7 @@ using Catch::Contains;
 
 namespace {
 
-std::string config_error(const std::string& text) {
+std::string mutation_config_error(const std::string& text) {
   try {
     exp::parse_config(text, "c.toml");
   } catch (const InputError& e) {
@@ -51,30 +51,30 @@ TEST_CASE("[mutation] keys that differ are written, between [morph] and [snapsho
 }
 
 TEST_CASE("every [mutation] key is checked", "[exp][config][mutation]") {
-  CHECK_THAT(config_error("[mutation]\nscale_min = 2\n"), Contains("c.toml: config key mutation.scale_min: must be in [0.1, 1]"));
-  CHECK_THAT(config_error("[mutation]\nscale_max = 0.9\n"), Contains("config key mutation.scale_max"));
-  CHECK_THAT(config_error("[mutation]\nlength_min = 0.5\nlength_max = 0.4\n"),
+  CHECK_THAT(mutation_config_error("[mutation]\nscale_min = 2\n"), Contains("c.toml: config key mutation.scale_min: must be in [0.1, 1]"));
+  CHECK_THAT(mutation_config_error("[mutation]\nscale_max = 0.9\n"), Contains("config key mutation.scale_max"));
+  CHECK_THAT(mutation_config_error("[mutation]\nlength_min = 0.5\nlength_max = 0.4\n"),
              Contains("config key mutation.length_max: must be >= mutation.length_min"));
-  CHECK_THAT(config_error("[mutation]\nradius_min = 0.001\n"), Contains("config key mutation.radius_min"));
-  CHECK_THAT(config_error("[mutation]\nrange_max = 200\n"), Contains("config key mutation.range_max"));
-  CHECK_THAT(config_error("[mutation]\ngear_min = -1\n"), Contains("config key mutation.gear_min"));
-  CHECK_THAT(config_error("[mutation]\nreshape_gear_weight = -1\n"), Contains("config key mutation.reshape_gear_weight"));
-  CHECK_THAT(config_error("[mutation]\nreshape_length_weight = 0\nreshape_thickness_weight = 0\n"
+  CHECK_THAT(mutation_config_error("[mutation]\nradius_min = 0.001\n"), Contains("config key mutation.radius_min"));
+  CHECK_THAT(mutation_config_error("[mutation]\nrange_max = 200\n"), Contains("config key mutation.range_max"));
+  CHECK_THAT(mutation_config_error("[mutation]\ngear_min = -1\n"), Contains("config key mutation.gear_min"));
+  CHECK_THAT(mutation_config_error("[mutation]\nreshape_gear_weight = -1\n"), Contains("config key mutation.reshape_gear_weight"));
+  CHECK_THAT(mutation_config_error("[mutation]\nreshape_length_weight = 0\nreshape_thickness_weight = 0\n"
                           "reshape_range_weight = 0\nreshape_gear_weight = 0\n"),
              Contains("may not all be 0"));
-  CHECK_THAT(config_error("[mutation]\nlimb_length = 2\n"), Contains("config key mutation.limb_length"));
-  CHECK_THAT(config_error("[mutation]\nlimb_radius = 0.5\n"), Contains("config key mutation.limb_radius"));
-  CHECK_THAT(config_error("[mutation]\nlimb_torso_probability = 1.5\n"), Contains("config key mutation.limb_torso_probability"));
-  CHECK_THAT(config_error("[mutation]\nlimb_two_segment_probability = -0.1\n"),
+  CHECK_THAT(mutation_config_error("[mutation]\nlimb_length = 2\n"), Contains("config key mutation.limb_length"));
+  CHECK_THAT(mutation_config_error("[mutation]\nlimb_radius = 0.5\n"), Contains("config key mutation.limb_radius"));
+  CHECK_THAT(mutation_config_error("[mutation]\nlimb_torso_probability = 1.5\n"), Contains("config key mutation.limb_torso_probability"));
+  CHECK_THAT(mutation_config_error("[mutation]\nlimb_two_segment_probability = -0.1\n"),
              Contains("config key mutation.limb_two_segment_probability"));
-  CHECK_THAT(config_error("[mutation]\npart_capsule_weight = 0\n"), Contains("config key mutation.part_capsule_weight"));
-  CHECK_THAT(config_error("[mutation]\npart_sphere_weight = nan\n"), Contains("config key mutation.part_sphere_weight"));
-  CHECK_THAT(config_error("[mutation]\nadd_weight = 0\nremove_weight = 0\nreshape_weight = 0\ngrow_weight = 0\n"),
+  CHECK_THAT(mutation_config_error("[mutation]\npart_capsule_weight = 0\n"), Contains("config key mutation.part_capsule_weight"));
+  CHECK_THAT(mutation_config_error("[mutation]\npart_sphere_weight = nan\n"), Contains("config key mutation.part_sphere_weight"));
+  CHECK_THAT(mutation_config_error("[mutation]\nadd_weight = 0\nremove_weight = 0\nreshape_weight = 0\ngrow_weight = 0\n"),
              Contains("config key mutation.add_weight"));
-  CHECK_THAT(config_error("[mutation]\ndraws = 0\n"), Contains("config key mutation.draws: must be in [1, 64]"));
-  CHECK_THAT(config_error("[mutation]\ndraws = 1.5\n"), Contains("c.toml:2: config key mutation.draws must be an integer"));
-  CHECK_THAT(config_error("[mutation]\nsize = 1\n"), Contains("c.toml:2: unknown config key mutation.size"));
-  CHECK_THAT(config_error("[experiment]\nmutation = \"reshap\"\n"),
+  CHECK_THAT(mutation_config_error("[mutation]\ndraws = 0\n"), Contains("config key mutation.draws: must be in [1, 64]"));
+  CHECK_THAT(mutation_config_error("[mutation]\ndraws = 1.5\n"), Contains("c.toml:2: config key mutation.draws must be an integer"));
+  CHECK_THAT(mutation_config_error("[mutation]\nsize = 1\n"), Contains("c.toml:2: unknown config key mutation.size"));
+  CHECK_THAT(mutation_config_error("[experiment]\nmutation = \"reshap\"\n"),
              Contains("known mutations: add-remove-segment, reshape, grow-limb, body-edit, motor-strength"));
 }
 
@@ -100,15 +100,15 @@ TEST_CASE("a plug-in mutation reads its own section [mutation.NAME]; unset, noth
 
 TEST_CASE("a plug-in section is checked key by key, naming the key, the line and the range", "[exp][config][mutation]") {
   const std::string base = "[experiment]\nmutation = \"motor-strength\"\n";
-  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nstrong = 1.5\n"),
+  CHECK_THAT(mutation_config_error(base + "[mutation.motor-strength]\nstrong = 1.5\n"),
              Contains("c.toml:4: unknown config key mutation.motor-strength.strong (mutation 'motor-strength' reads: "
                       "stronger, weaker)"));
-  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nweaker = 2\n"),
+  CHECK_THAT(mutation_config_error(base + "[mutation.motor-strength]\nweaker = 2\n"),
              Contains("c.toml:4: config key mutation.motor-strength.weaker must be in [0.25, 1]"));
-  CHECK_THAT(config_error(base + "[mutation.motor-strength]\nweaker = \"half\"\n"),
+  CHECK_THAT(mutation_config_error(base + "[mutation.motor-strength]\nweaker = \"half\"\n"),
              Contains("config key mutation.motor-strength.weaker must be a number"));
-  CHECK_THAT(config_error("[mutation.motor-strength]\nstronger = 1.5\n"),
+  CHECK_THAT(mutation_config_error("[mutation.motor-strength]\nstronger = 1.5\n"),
              Contains("is for mutation 'motor-strength', but experiment.mutation is 'add-remove-segment'"));
-  CHECK_THAT(config_error("[experiment]\nmutation = \"reshape\"\n[mutation.reshape]\nx = 1\n"),
+  CHECK_THAT(mutation_config_error("[experiment]\nmutation = \"reshape\"\n[mutation.reshape]\nx = 1\n"),
              Contains("mutation 'reshape' has no config section of its own"));
 }

@@ -15,6 +15,7 @@
 #include "sim/model.h"
 #include "support/run_cli.h"
 #include "support/files.h"
+#include "support/bodies.h"
 
 using erl2d::test::slurp;
 using namespace erl2d;
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 const std::string kExploding = ERL2D_SOURCE_DIR "/tests/data/numerical/exploding_antwalker.xml";
 
 struct Setup {
@@ -62,7 +63,7 @@ TEST_CASE("physics that overflows ends the episode as failed, naming the step", 
 }
 
 TEST_CASE("exploding gradients stop the update before they reach the weights", "[exp][numerical]") {
-  const Setup s(kAnt);
+  const Setup s(kAntWalker);
   rl::LearnerState state = fresh(s).state();
   state.policy.critic.layers.back().weight.setConstant(1e38f);  // values overflow: advantages are NaN
   rl::PpoLearner learner(state, s.params.episode_steps, rl::PpoParams{});
@@ -74,7 +75,7 @@ TEST_CASE("exploding gradients stop the update before they reach the weights", "
 }
 
 TEST_CASE("a policy whose action is not finite fails at its first step", "[exp][numerical]") {
-  const Setup s(kAnt);
+  const Setup s(kAntWalker);
   rl::LearnerState state = fresh(s).state();
   state.policy.actor.layers[0].weight(0, 0) = std::numeric_limits<float>::quiet_NaN();
   rl::PpoLearner learner(state, s.params.episode_steps, rl::PpoParams{});

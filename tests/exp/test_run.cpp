@@ -14,6 +14,7 @@
 #include "exp/evaluation.h"
 #include "exp/run.h"
 #include "support/files.h"
+#include "support/configs.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -23,7 +24,7 @@ using erl2d::test::slurp;
 
 namespace {
 
-const std::string kSmoke = ERL2D_SOURCE_DIR "/configs/smoke.toml";
+using erl2d::test::kSmokeConfig;
 
 // Every event as one line, in the order received; checks that calls never overlap.
 struct Recorder : exp::RunObserver {
@@ -80,7 +81,7 @@ TEST_CASE("a run's events: each trial started, its every episode, finished; seri
   std::map<int, std::string> generations;
   for (int parallel : {1, 2}) {
     exp::RunRequest request;
-    request.config = kSmoke;
+    request.config = kSmokeConfig;
     request.trials = "0-1";
     request.out = base + "/p" + std::to_string(parallel);
     request.parallel_trials = parallel;
@@ -111,7 +112,7 @@ TEST_CASE("a stopped run resumes through prepare_resume, and run's refusals use 
   const std::string out = (fresh_dir("exp_run_resume") / "run").string();
   exp::ThreadDispatcher dispatcher(2);
   exp::RunRequest request;
-  request.config = kSmoke;
+  request.config = kSmokeConfig;
   request.trials = "0";
   request.out = out;
   exp::StopRule stop;

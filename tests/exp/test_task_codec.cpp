@@ -15,6 +15,7 @@
 #include "rl/learner_state.h"
 #include "sim/model.h"
 #include "support/input_error.h"
+#include "support/configs.h"
 
 using namespace erl2d;
 using Catch::Contains;
@@ -23,7 +24,7 @@ using erl2d::test::input_error;
 
 namespace {
 
-exp::Config smoke_config() { return exp::load_config(ERL2D_SOURCE_DIR "/configs/smoke.toml"); }
+using erl2d::test::smoke_config;
 
 exp::EvaluationTask baseline_task(const exp::Config& c, int episodes) {
   exp::EvaluationTask t;

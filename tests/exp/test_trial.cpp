@@ -16,6 +16,7 @@
 #include "morph/mjcf_reader.h"
 #include "morph/without_locations.h"
 #include "support/files.h"
+#include "support/configs.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -27,7 +28,7 @@ namespace {
 const char* const kResultFiles[] = {"generations.csv", "episodes.csv", "failures.csv", "manifest.json", "config.toml",
                                      "best/gen_002.xml"};
 
-exp::Config smoke_config() { return exp::load_config(ERL2D_SOURCE_DIR "/configs/smoke.toml"); }
+using erl2d::test::smoke_config;
 std::uint64_t smoke_seed(const exp::Config& c) { return exp::read_seed_list(c.experiment.seeds_path()).at(0); }
 
 std::vector<exp::EvaluationTask> baseline_tasks(const exp::Config& c, int count, int episodes) {

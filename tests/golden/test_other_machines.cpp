@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMask = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4";
+using erl2d::test::kHwcapsMask;
 
 void check_layers(const std::string& prefix, const std::vector<std::string>& layers) {
   std::string args = "golden golden";
@@ -28,22 +28,22 @@ void check_layers(const std::string& prefix, const std::vector<std::string>& lay
           std::string::npos);
 }
 
-bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0; }
+using erl2d::test::have_qemu;
 
 }  // namespace
 
 TEST_CASE("the layer goldens hold under the glibc hwcaps mask", "[golden][other_machine]") {
-  check_layers(kMask, {"det_math", "rng", "physics", "terrain-slope", "terrain-steps", "terrain-rough", "ppo_update",
+  check_layers(kHwcapsMask, {"det_math", "rng", "physics", "terrain-slope", "terrain-steps", "terrain-rough", "ppo_update",
                        "train"});
 }
 
 TEST_CASE("a smoke trial under the glibc hwcaps mask equals its golden", "[golden][other_machine]") {
   const fs::path dir = fs::temp_directory_path() / "erl2d_test_golden_mask";
   fs::remove_all(dir);
-  const auto run = run_cli("run configs/smoke.toml --trials 1 --threads 3 --out " + dir.string(), kMask);
+  const auto run = run_cli("run configs/smoke.toml --trials 1 --threads 3 --out " + dir.string(), kHwcapsMask);
   INFO(run.output);
   REQUIRE(run.code == 0);
-  const auto v = run_cli("verify " + (dir / "trial_01").string() + " --golden golden/trial-smoke-erl.csv", kMask);
+  const auto v = run_cli("verify " + (dir / "trial_01").string() + " --golden golden/trial-smoke-erl.csv", kHwcapsMask);
   INFO(v.output);
   CHECK(v.code == 0);
   fs::remove_all(dir);
@@ -53,5 +53,5 @@ TEST_CASE("the layer goldens hold under qemu -cpu Nehalem", "[golden][other_mach
   if (!have_qemu()) ERL2D_SKIP("qemu-x86_64 (Debian package qemu-user) is not installed");
   // train is left out to keep ctest short (about 15 s of emulation); tests/cli runs erl2d train
   // under Nehalem, and tools/cross-check runs every layer under Nehalem and qemu64.
-  check_layers("qemu-x86_64 -cpu Nehalem", {"det_math", "rng", "physics", "terrain-rough", "ppo_update"});
+  check_layers(erl2d::test::kNehalem, {"det_math", "rng", "physics", "terrain-rough", "ppo_update"});
 }

@@ -25,7 +25,8 @@ const std::string kGoldenBodyEdit = "golden/trial-smoke-body-edit.csv";
 const std::string kGoldenControllers = "golden/trial-smoke-controllers.csv";
 const std::string kGoldenHealth = "golden/trial-smoke-health.csv";
 
-fs::path fresh_dir(const std::string& name) {
+// TMPDIR/erl2d_test_golden_NAME, with nothing there (the run creates it).
+fs::path removed_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("erl2d_test_golden_" + name);
   fs::remove_all(d);
   return d;
@@ -34,7 +35,7 @@ fs::path fresh_dir(const std::string& name) {
 
 // Runs `config` trials 0-1 into a fresh folder (once per test binary run and config).
 fs::path smoke_run(const std::string& config, const std::string& name) {
-  const fs::path out = fresh_dir(name);
+  const fs::path out = removed_dir(name);
   const auto r = run_cli("run " + config + " --trials 0-1 --threads 2 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.code == 0);
@@ -144,7 +145,7 @@ TEST_CASE("the smoke trials with a terminating health rule equal their golden on
   for (const std::string& row : gait) terminating += std::stoi(row.substr(row.rfind(',') + 1)) > 0 ? 1 : 0;
   CHECK(terminating * 4 > static_cast<int>(gait.size()));
   for (const int threads : {1, 2, 3}) {
-    const fs::path run = fresh_dir("health_" + std::to_string(threads));
+    const fs::path run = removed_dir("health_" + std::to_string(threads));
     const auto r = run_cli("run configs/smoke-health.toml --trials 0-1 --threads " + std::to_string(threads) +
                            " --out " + run.string());
     INFO(r.output);
@@ -174,7 +175,7 @@ TEST_CASE("the smoke trials with a terminating health rule equal their golden on
 
 TEST_CASE("changing one reward constant makes verify fail at generation 0 naming episode_return", "[golden][trials]") {
   // The demonstration of issue 6: smoke.toml with torque_cost 2e-6 instead of 1e-6.
-  const fs::path dir = fresh_dir("reward");
+  const fs::path dir = removed_dir("reward");
   fs::create_directories(dir);
   const std::string src = ERL2D_SOURCE_DIR;
   spit(dir / "reward.toml", "[experiment]\nmethod = \"erl\"\ngenerations = 3\npopulation = 4\n"
@@ -220,7 +221,7 @@ TEST_CASE("one changed bit in a run's episodes.csv is the first divergence", "[g
 }
 
 TEST_CASE("verify refuses bad input with exit 2 naming the file and line", "[golden][trials]") {
-  const fs::path dir = fresh_dir("bad");
+  const fs::path dir = removed_dir("bad");
   fs::create_directories(dir / "trial_00");
   // Missing golden, missing run.
   auto r = run_cli("verify " + dir.string() + " --golden " + (dir / "none.csv").string());
@@ -251,7 +252,7 @@ TEST_CASE("verify refuses bad input with exit 2 naming the file and line", "[gol
 }
 
 TEST_CASE("an unfinished run diverges where it ends", "[golden][trials]") {
-  const fs::path dir = fresh_dir("short");
+  const fs::path dir = removed_dir("short");
   const auto run = run_cli("run configs/smoke.toml --trials 0-1 --stop-after 1 --out " + dir.string());
   INFO(run.output);
   REQUIRE(run.code == 75);  // stopped after one of three generations

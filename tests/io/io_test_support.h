@@ -11,10 +11,11 @@
 #include "io/trial_snapshot.h"
 #include "morph/mjcf_reader.h"
 #include "rl/ppo_learner.h"
+#include "support/bodies.h"
 
 namespace erl2d::io_test {
 
-inline const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 
 inline rl::LearnerState fresh_learner(std::uint64_t seed) {
   rl::PpoLearner learner(24, 8, 100, rl::PpoParams{},
@@ -49,7 +50,7 @@ inline io::TrialSnapshot make_snapshot() {
   s.seed = 0xfeedfacecafebeefull;
   s.next_generation = 4;
   s.next_id = 7;
-  const morph::Morphology ant = morph::read_morphology(kAnt);
+  const morph::Morphology ant = morph::read_morphology(kAntWalker);
   for (int i = 0; i < 3; ++i) {
     evo::Individual ind;
     ind.id = static_cast<std::uint64_t>(4 + i);

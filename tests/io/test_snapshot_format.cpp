@@ -20,10 +20,10 @@ using Catch::Contains;
 
 namespace {
 
-const std::string kSource = "mem/snapshot.bin";
+const std::string kSnapshotName = "mem/snapshot.bin";
 
 // The InputError message f throws (a test failure when it throws nothing or something else).
-std::string input_error(const std::function<void()>& f) {
+std::string snapshot_input_error(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -36,7 +36,7 @@ std::string input_error(const std::function<void()>& f) {
 }
 
 std::string decode_error(const std::string& bytes) {
-  return input_error([&] { io::decode_snapshot(bytes, kSource); });
+  return snapshot_input_error([&] { io::decode_snapshot(bytes, kSnapshotName); });
 }
 
 void put_u64(std::string& bytes, std::size_t at, std::uint64_t v) {
@@ -59,7 +59,7 @@ TEST_CASE("a snapshot survives encode and decode bit for bit", "[io][snapshot]")
   const io::TrialSnapshot s = io_test::make_snapshot();
   const std::string bytes = io::encode_snapshot(s);
   io::SnapshotInfo info;
-  const io::TrialSnapshot back = io::decode_snapshot(bytes, kSource, &info);
+  const io::TrialSnapshot back = io::decode_snapshot(bytes, kSnapshotName, &info);
   CHECK(back == s);
   CHECK(io::encode_snapshot(back) == bytes);
   CHECK(std::isnan(back.population[2].fitness));
@@ -81,7 +81,7 @@ TEST_CASE("the same snapshot always gives the same bytes", "[io][snapshot]") {
   CHECK(io::encode_snapshot(a) == io::encode_snapshot(b));
   CHECK(io::encode_payload(a)[0] == 1);  // little-endian flag, whatever the host
   io::TrialSnapshot empty;
-  CHECK(io::decode_snapshot(io::encode_snapshot(empty), kSource) == empty);
+  CHECK(io::decode_snapshot(io::encode_snapshot(empty), kSnapshotName) == empty);
 }
 
 TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
@@ -115,20 +115,20 @@ TEST_CASE("snapshot equality sees any changed bit", "[io][snapshot]") {
 
 TEST_CASE("empty and truncated snapshots are refused", "[io][snapshot][corrupt]") {
   const std::string bytes = io::encode_snapshot(io_test::make_snapshot());
-  CHECK_THAT(decode_error(""), Contains(kSource + ": empty snapshot file (0 bytes)"));
+  CHECK_THAT(decode_error(""), Contains(kSnapshotName + ": empty snapshot file (0 bytes)"));
   CHECK_THAT(decode_error(bytes.substr(0, 5)), Contains("truncated snapshot: the file holds only 5 bytes"));
   CHECK_THAT(decode_error(bytes.substr(0, 20)), Contains("truncated snapshot: the file ends (20 bytes) inside the header"));
   CHECK_THAT(decode_error(bytes.substr(0, bytes.size() - 1)),
              Contains("truncated snapshot: the header promises") && Contains("the file holds"));
   // Every cut point gives an InputError, never a crash.
-  const io::SnapshotInfo info = io::read_snapshot_header(bytes, kSource);
+  const io::SnapshotInfo info = io::read_snapshot_header(bytes, kSnapshotName);
   for (std::size_t n = 0; n < bytes.size(); n += n < info.header_bytes + 64 ? 1 : 997)
-    CHECK_THAT(decode_error(bytes.substr(0, n)), Contains(kSource + ":"));
+    CHECK_THAT(decode_error(bytes.substr(0, n)), Contains(kSnapshotName + ":"));
 }
 
 TEST_CASE("a flipped byte anywhere is caught", "[io][snapshot][corrupt]") {
   const std::string bytes = io::encode_snapshot(io_test::make_snapshot());
-  const io::SnapshotInfo info = io::read_snapshot_header(bytes, kSource);
+  const io::SnapshotInfo info = io::read_snapshot_header(bytes, kSnapshotName);
   std::string payload_flip = bytes;
   payload_flip[info.header_bytes + info.payload_bytes / 2] ^= 0x10;
   CHECK_THAT(decode_error(payload_flip), Contains("corrupt snapshot: the payload checksum is"));
@@ -138,7 +138,7 @@ TEST_CASE("a flipped byte anywhere is caught", "[io][snapshot][corrupt]") {
   for (std::size_t i = 0; i < bytes.size(); i += i < info.header_bytes ? 1 : 503) {
     std::string b = bytes;
     b[i] ^= 0x40;
-    CHECK_THAT(decode_error(b), Contains(kSource + ":"));
+    CHECK_THAT(decode_error(b), Contains(kSnapshotName + ":"));
   }
 }
 
@@ -160,7 +160,7 @@ TEST_CASE("a class version newer than this build knows is refused", "[io][snapsh
   REQUIRE(payload.substr(1, 4) == std::string("\x03\x00\x00\x00", 4));
   payload[1] = 5;
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash)),
-             Contains(kSource + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 5, this "
+             Contains(kSnapshotName + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 5, this "
                                 "build reads up to version 4)"));
 }
 
@@ -198,7 +198,7 @@ TEST_CASE("a version-1 snapshot (before episodes.csv) is still read, as one betw
   // Version 1 ends in generations.csv's text.
   std::string v1 = payload_before_results(s) + length_prefixed(runfolder::table_text(s.generation_rows));
   v1[1] = 1;
-  const io::TrialSnapshot read = io::decode_payload(v1, kSource);
+  const io::TrialSnapshot read = io::decode_payload(v1, kSnapshotName);
   CHECK(read == s);
 }
 
@@ -214,14 +214,14 @@ TEST_CASE("a version-2 snapshot (results as CSV text) is read into the same rows
   const std::string v3_no_progress = io::encode_payload(no_progress);
   v2 += v3.substr(v3_no_progress.size() - 8);
   v2[1] = 2;
-  const io::TrialSnapshot read = io::decode_payload(v2, kSource);
+  const io::TrialSnapshot read = io::decode_payload(v2, kSnapshotName);
   CHECK(read == s);  // NaN signs and -0 included: the text says them
   CHECK(io::encode_payload(read) == v3);
   // A bad row in the old text is refused naming the file it stood for.
   std::string bad = payload_before_results(s) + length_prefixed("generation,individual\n0,0\n");
   bad[1] = 1;
-  CHECK_THAT(input_error([&] { io::decode_payload(bad, kSource); }),
-             Contains(kSource + ": corrupt snapshot: the text of generations.csv it holds: generations.csv:1: header "
+  CHECK_THAT(snapshot_input_error([&] { io::decode_payload(bad, kSnapshotName); }),
+             Contains(kSnapshotName + ": corrupt snapshot: the text of generations.csv it holds: generations.csv:1: header "
                                 "is 'generation,individual'"));
   // Text of builds that did not refuse infinities yet still reads; empty text is no rows.
   io::TrialSnapshot grown = s;
@@ -231,7 +231,7 @@ TEST_CASE("a version-2 snapshot (results as CSV text) is read into the same rows
                          length_prefixed(runfolder::table_text(grown.episode_rows)) + length_prefixed("");
   with_inf += std::string(8, '\0');  // no generation in progress
   with_inf[1] = 2;
-  const io::TrialSnapshot read_inf = io::decode_payload(with_inf, kSource);
+  const io::TrialSnapshot read_inf = io::decode_payload(with_inf, kSnapshotName);
   CHECK(std::isinf(read_inf.episode_rows.at(0).final_x));
   CHECK(read_inf.failure_rows.empty());
 }
@@ -272,7 +272,7 @@ TEST_CASE("too deep or too large body trees are refused", "[io][snapshot][corrup
   io::TrialSnapshot s;
   morph::Body* b = &s.population.emplace_back().morphology.root;
   for (int level = 1; level < io::kMaxTreeDepth; ++level) b = &b->children.emplace_back();
-  CHECK(io::decode_snapshot(io::encode_snapshot(s), kSource) == s);  // exactly at the depth limit
+  CHECK(io::decode_snapshot(io::encode_snapshot(s), kSnapshotName) == s);  // exactly at the depth limit
   b->children.emplace_back();
   CHECK_THAT(decode_error(io::encode_snapshot(s)), Contains("a body tree nests deeper than the limit of 1024 levels"));
 
@@ -317,7 +317,7 @@ TEST_CASE("a snapshot from another build is read, and says which build wrote it"
   u64(fnv(file));
   file += payload;
   io::SnapshotInfo info;
-  CHECK(io::decode_snapshot(file, kSource, &info) == s);
+  CHECK(io::decode_snapshot(file, kSnapshotName, &info) == s);
   CHECK(info.erl2d_version == "9.9.9");
   CHECK(info.fingerprint == "Clang 99.0.0; -O2 -ffp-contract=off");
   CHECK(info.fingerprint != io::build_fingerprint());

@@ -13,8 +13,17 @@ import sys
 import tempfile
 
 src, build = sys.argv[1], sys.argv[2]
+commands = {}
 with open(os.path.join(build, "compile_commands.json")) as f:
-    commands = {os.path.relpath(e["file"], src): e for e in json.load(f)}
+    for e in json.load(f):
+        commands[os.path.relpath(e["file"], src)] = e
+        # A unity build's batch (CMake's Unity/unity_N_cxx.cxx) includes its sources by absolute
+        # path: each of them is compiled with the batch's command.
+        if "/Unity/unity_" in e["file"]:
+            with open(os.path.join(e["directory"], e["file"])) as u:
+                for line in u:
+                    if line.startswith('#include "'):
+                        commands.setdefault(os.path.relpath(line.split('"')[1], src), e)
 
 # (file whose command is used, header it may include, header it may not)
 CASES = [
@@ -43,7 +52,7 @@ with tempfile.TemporaryDirectory() as tmp:
             if a in ("-o", "-c"):
                 skip = a == "-o"
                 continue
-            if a.endswith(os.path.basename(file)):
+            if a == entry["file"] or a.endswith(os.path.basename(file)):
                 continue
             keep.append(a)
         for header, should_compile in ((allowed, True), (refused, False)):

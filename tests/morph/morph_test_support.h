@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/input_error.h"
 
 namespace morph_test {
 
@@ -27,16 +28,7 @@ inline bool have_shared_mjcf() {
   return std::filesystem::is_directory(std::string(ERL2D_SHARED_DIR) + "/mjcf");
 }
 
-// The message of the InputError that f() throws, or "" when it throws none.
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const erl2d::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using erl2d::test::input_error;
 
 // A small valid robot, line 1 = <mujoco>: torso (line 4), leg (line 9) with hinge 'hip'
 // (line 10) and capsule 'leg_geom' (line 11), motor 'hip_motor' (line 16).

@@ -20,7 +20,7 @@ namespace {
 // The leg capsule's shape attributes in kTwoLink, replaced whole by the geometry tests.
 const std::string kLegShape = "size=\"0.05\" fromto=\"0 0 0 0.3 0 -0.3\"";
 
-std::string error_of(const std::string& xml) {
+std::string mjcf_error(const std::string& xml) {
   return input_error([&] { parse_morphology(xml, "t.xml"); });
 }
 
@@ -233,98 +233,98 @@ TEST_CASE("the two-link test robot is valid", "[morph][reader]") {
 
 TEST_CASE("reader errors name the source, the line and the problem", "[morph][reader][errors]") {
   SECTION("malformed XML") {
-    const std::string msg = error_of(two_link_with("<geom name=\"leg_geom\"", "<geom name=\"leg_geom"));
+    const std::string msg = mjcf_error(two_link_with("<geom name=\"leg_geom\"", "<geom name=\"leg_geom"));
     CHECK_THAT(msg, StartsWith("t.xml:11: malformed XML: "));
   }
   SECTION("no mujoco root") {
-    CHECK_THAT(error_of("<robot/>"), StartsWith("t.xml:1: the top-level element is <robot>"));
-    CHECK_THAT(error_of(""), StartsWith("t.xml:1: malformed XML: "));
+    CHECK_THAT(mjcf_error("<robot/>"), StartsWith("t.xml:1: the top-level element is <robot>"));
+    CHECK_THAT(mjcf_error(""), StartsWith("t.xml:1: malformed XML: "));
   }
   SECTION("unknown element") {
-    CHECK_THAT(error_of(two_link_with("  <actuator>", "  <gadget/>\n  <actuator>")),
+    CHECK_THAT(mjcf_error(two_link_with("  <actuator>", "  <gadget/>\n  <actuator>")),
                StartsWith("t.xml:15: unknown element <gadget> in <mujoco>"));
   }
   SECTION("unsupported physics elements") {
-    CHECK_THAT(error_of(two_link_with("  <actuator>", "  <equality/>\n  <actuator>")),
+    CHECK_THAT(mjcf_error(two_link_with("  <actuator>", "  <equality/>\n  <actuator>")),
                StartsWith("t.xml:15: <equality> is not supported"));
-    CHECK_THAT(error_of(two_link_with("<motor name", "<position name")),
+    CHECK_THAT(mjcf_error(two_link_with("<motor name", "<position name")),
                StartsWith("t.xml:16: <position> is not supported") && Contains("<motor>"));
-    CHECK_THAT(error_of(two_link_with("<geom name=\"leg_geom\"", "<inertial pos=\"0 0 0\" mass=\"1\"/><geom name=\"leg_geom\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<geom name=\"leg_geom\"", "<inertial pos=\"0 0 0\" mass=\"1\"/><geom name=\"leg_geom\"")),
                StartsWith("t.xml:11: <inertial> is not supported"));
   }
   SECTION("unknown attribute") {
-    CHECK_THAT(error_of(two_link_with("range=\"-30 30\"", "range=\"-30 30\" springiness=\"2\"")),
+    CHECK_THAT(mjcf_error(two_link_with("range=\"-30 30\"", "range=\"-30 30\" springiness=\"2\"")),
                StartsWith("t.xml:10: unknown attribute 'springiness' on <joint>"));
-    CHECK_THAT(error_of(two_link_with("<mujoco model", "<mujoco version=\"2\" model")),
+    CHECK_THAT(mjcf_error(two_link_with("<mujoco model", "<mujoco version=\"2\" model")),
                StartsWith("t.xml:1: unknown attribute 'version' on <mujoco>"));
   }
   SECTION("refused attributes say what to do") {
-    CHECK_THAT(error_of(two_link_with("size=\"0.05\"", "size=\"0.05\" mass=\"2\"")),
+    CHECK_THAT(mjcf_error(two_link_with("size=\"0.05\"", "size=\"0.05\" mass=\"2\"")),
                StartsWith("t.xml:11: attribute 'mass' on <geom> is not supported") && Contains("density"));
-    CHECK_THAT(error_of(two_link_with("size=\"0.05\"", "size=\"0.05\" class=\"leg\"")),
+    CHECK_THAT(mjcf_error(two_link_with("size=\"0.05\"", "size=\"0.05\" class=\"leg\"")),
                StartsWith("t.xml:11: attribute 'class' on <geom> is not supported"));
   }
   SECTION("non-planar axis") {
-    CHECK_THAT(error_of(two_link_with("axis=\"0 -1 0\"", "axis=\"0 -1 0.1\"")),
+    CHECK_THAT(mjcf_error(two_link_with("axis=\"0 -1 0\"", "axis=\"0 -1 0.1\"")),
                StartsWith("t.xml:10: non-planar axis \"0 -1 0.1\" on <joint 'hip'>"));
     // MuJoCo's default hinge axis is 0 0 1: not planar.
-    CHECK_THAT(error_of(two_link_with(" axis=\"0 -1 0\"", "")),
+    CHECK_THAT(mjcf_error(two_link_with(" axis=\"0 -1 0\"", "")),
                StartsWith("t.xml:10: non-planar axis on <joint 'hip'>") && Contains("0 0 1"));
-    CHECK_THAT(error_of(two_link_with("axis=\"0 -1 0\"", "axis=\"0 0 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("axis=\"0 -1 0\"", "axis=\"0 0 0\"")),
                StartsWith("t.xml:10: <joint 'hip'> has a zero axis"));
   }
   SECTION("non-planar coordinate") {
-    CHECK_THAT(error_of(two_link_with("pos=\"0 0 0.5\"", "pos=\"0 0.3 0.5\"")),
+    CHECK_THAT(mjcf_error(two_link_with("pos=\"0 0 0.5\"", "pos=\"0 0.3 0.5\"")),
                StartsWith("t.xml:4: non-planar coordinate: pos of <body 'torso'> has y = 0.3"));
-    CHECK_THAT(error_of(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0.3 0.1 -0.3\"")),
+    CHECK_THAT(mjcf_error(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0.3 0.1 -0.3\"")),
                StartsWith("t.xml:11: non-planar coordinate: fromto of <geom 'leg_geom'>"));
-    CHECK_THAT(error_of(two_link_with("range=\"-30 30\"", "range=\"-30 30\" pos=\"0 1 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("range=\"-30 30\"", "range=\"-30 30\" pos=\"0 1 0\"")),
                StartsWith("t.xml:10: non-planar coordinate: pos of <joint 'hip'>"));
   }
   SECTION("non-planar rotation") {
-    CHECK_THAT(error_of(two_link_with(kLegShape, "size=\"0.05 0.2\" quat=\"1 0.2 0 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with(kLegShape, "size=\"0.05 0.2\" quat=\"1 0.2 0 0\"")),
                StartsWith("t.xml:11: <geom 'leg_geom'>: non-planar rotation quat"));
-    CHECK_THAT(error_of(two_link_with(kLegShape, "size=\"0.05 0.2\" axisangle=\"1 0 0 30\"")),
+    CHECK_THAT(mjcf_error(two_link_with(kLegShape, "size=\"0.05 0.2\" axisangle=\"1 0 0 30\"")),
                StartsWith("t.xml:11: <geom 'leg_geom'>: non-planar rotation axisangle"));
-    CHECK_THAT(error_of(two_link_with("<body name=\"leg\" pos=\"0.2 0 0\"", "<body name=\"leg\" pos=\"0.2 0 0\" axisangle=\"0 1 0 30\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<body name=\"leg\" pos=\"0.2 0 0\"", "<body name=\"leg\" pos=\"0.2 0 0\" axisangle=\"0 1 0 30\"")),
                StartsWith("t.xml:9: <body 'leg'> is rotated"));
   }
   SECTION("range min > max") {
-    CHECK_THAT(error_of(two_link_with("range=\"-30 30\"", "range=\"10 -10\"")),
+    CHECK_THAT(mjcf_error(two_link_with("range=\"-30 30\"", "range=\"10 -10\"")),
                StartsWith("t.xml:10: joint 'hip' has range min 10 > max -10"));
   }
   SECTION("zero and negative sizes") {
-    CHECK_THAT(error_of(two_link_with("size=\"0.05\"", "size=\"0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("size=\"0.05\"", "size=\"0\"")),
                StartsWith("t.xml:11: geom 'leg_geom' has radius 0: sizes must be > 0"));
-    CHECK_THAT(error_of(two_link_with("size=\"0.2\"", "size=\"-0.2\"")),
+    CHECK_THAT(mjcf_error(two_link_with("size=\"0.2\"", "size=\"-0.2\"")),
                StartsWith("t.xml:8: geom 'torso_geom' has radius -0.2: sizes must be > 0"));
-    CHECK_THAT(error_of(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0 0 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0 0 0\"")),
                StartsWith("t.xml:11: geom 'leg_geom' is a capsule of length 0"));
-    CHECK_THAT(error_of(two_link_with(kLegShape, "size=\"0.05 -0.1\"")),
+    CHECK_THAT(mjcf_error(two_link_with(kLegShape, "size=\"0.05 -0.1\"")),
                StartsWith("t.xml:11: <geom 'leg_geom'> has half-length -0.1: sizes must be > 0"));
-    CHECK_THAT(error_of(two_link_with("type=\"sphere\" size=\"0.2\"", "type=\"box\" size=\"0.2 0 0.1\"")),
+    CHECK_THAT(mjcf_error(two_link_with("type=\"sphere\" size=\"0.2\"", "type=\"box\" size=\"0.2 0 0.1\"")),
                StartsWith("t.xml:8: geom 'torso_geom' has half size y 0: sizes must be > 0"));
   }
   SECTION("motor on a missing joint, on a root joint, twice on one joint") {
-    CHECK_THAT(error_of(two_link_with("joint=\"hip\"", "joint=\"knee\"")),
+    CHECK_THAT(mjcf_error(two_link_with("joint=\"hip\"", "joint=\"knee\"")),
                StartsWith("t.xml:16: motor 'hip_motor' drives joint 'knee', which does not exist"));
-    CHECK_THAT(error_of(two_link_with("joint=\"hip\"", "joint=\"rooty\"")),
+    CHECK_THAT(mjcf_error(two_link_with("joint=\"hip\"", "joint=\"rooty\"")),
                StartsWith("t.xml:16: motor 'hip_motor' drives the root joint 'rooty'"));
-    CHECK_THAT(error_of(two_link_with("  </actuator>", "    <motor joint=\"hip\"/>\n  </actuator>")),
+    CHECK_THAT(mjcf_error(two_link_with("  </actuator>", "    <motor joint=\"hip\"/>\n  </actuator>")),
                StartsWith("t.xml:17: joint 'hip' has two motors (the first at line 16)"));
-    CHECK_THAT(error_of(two_link_with(" joint=\"hip\"", "")),
+    CHECK_THAT(mjcf_error(two_link_with(" joint=\"hip\"", "")),
                StartsWith("t.xml:16: <motor 'hip_motor'> names no joint"));
   }
   SECTION("duplicate names name both lines") {
-    CHECK_THAT(error_of(two_link_with("<body name=\"leg\"", "<body name=\"torso\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<body name=\"leg\"", "<body name=\"torso\"")),
                StartsWith("t.xml:9: duplicate body name 'torso' (first used at line 4)"));
-    CHECK_THAT(error_of(two_link_with("<joint name=\"hip\"", "<joint name=\"rootz\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<joint name=\"hip\"", "<joint name=\"rootz\"")),
                StartsWith("t.xml:10: duplicate joint name 'rootz'"));
-    CHECK_THAT(error_of(two_link_with("<geom name=\"leg_geom\"", "<geom name=\"torso_geom\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<geom name=\"leg_geom\"", "<geom name=\"torso_geom\"")),
                StartsWith("t.xml:11: duplicate geom name 'torso_geom' (first used at line 8)"));
     const std::string two_motors = two_link_with(
         "  </actuator>", "    <motor name=\"hip_motor\" joint=\"hip\"/>\n  </actuator>");
-    CHECK_THAT(error_of(two_motors), StartsWith("t.xml:17: duplicate motor name 'hip_motor' (first used at line 16)"));
+    CHECK_THAT(mjcf_error(two_motors), StartsWith("t.xml:17: duplicate motor name 'hip_motor' (first used at line 16)"));
   }
   SECTION("too many segments") {
     MorphLimits limits;
@@ -334,56 +334,56 @@ TEST_CASE("reader errors name the source, the line and the problem", "[morph][re
     CHECK_THAT(msg, Contains("morph.max_segments"));
   }
   SECTION("missing or wrong root joints") {
-    CHECK_THAT(error_of(two_link_with("      <joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\"/>\n", "")),
+    CHECK_THAT(mjcf_error(two_link_with("      <joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\" limited=\"false\"/>\n", "")),
                StartsWith("t.xml:4: the root body 'torso' lacks its planar root joints (a hinge about y") &&
                    Contains("<joint name=\"rooty\" type=\"hinge\" axis=\"0 1 0\""));
-    CHECK_THAT(error_of(two_link_with("name=\"rootx\" type=\"slide\" axis=\"1 0 0\"", "name=\"rootx\" type=\"slide\" axis=\"0 1 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("name=\"rootx\" type=\"slide\" axis=\"1 0 0\"", "name=\"rootx\" type=\"slide\" axis=\"0 1 0\"")),
                StartsWith("t.xml:5: root joint 'rootx' (slide, axis \"0 1 0\") is not one of the three"));
-    CHECK_THAT(error_of(two_link_with("axis=\"0 0 1\" limited=\"false\"", "axis=\"0 0 1\" range=\"0 2\"")),
+    CHECK_THAT(mjcf_error(two_link_with("axis=\"0 0 1\" limited=\"false\"", "axis=\"0 0 1\" range=\"0 2\"")),
                StartsWith("t.xml:6: root joint 'rootz' is limited"));
-    CHECK_THAT(error_of(two_link_with("name=\"rooty\" type=\"hinge\"", "name=\"rooty\" type=\"ball\"")),
+    CHECK_THAT(mjcf_error(two_link_with("name=\"rooty\" type=\"hinge\"", "name=\"rooty\" type=\"ball\"")),
                StartsWith("t.xml:7: <joint 'rooty'> is a ball joint, which is not planar"));
-    CHECK_THAT(error_of(two_link_with("<geom name=\"torso_geom\"", "<freejoint/><geom name=\"torso_geom\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<geom name=\"torso_geom\"", "<freejoint/><geom name=\"torso_geom\"")),
                StartsWith("t.xml:8: <freejoint> is a free joint, which is not planar"));
   }
   SECTION("bad numbers") {
-    CHECK_THAT(error_of(two_link_with("size=\"0.05\"", "size=\"0,05\"")),
+    CHECK_THAT(mjcf_error(two_link_with("size=\"0.05\"", "size=\"0,05\"")),
                StartsWith("t.xml:11: bad number in attribute 'size' of <geom 'leg_geom'>: \"0,05\""));
-    CHECK_THAT(error_of(two_link_with("gear=\"100\"", "gear=\"1e999\"")),
+    CHECK_THAT(mjcf_error(two_link_with("gear=\"100\"", "gear=\"1e999\"")),
                StartsWith("t.xml:16: bad number in attribute 'gear'"));
-    CHECK_THAT(error_of(two_link_with("gear=\"100\"", "gear=\"nan\"")),
+    CHECK_THAT(mjcf_error(two_link_with("gear=\"100\"", "gear=\"nan\"")),
                StartsWith("t.xml:16: bad number in attribute 'gear'"));
-    CHECK_THAT(error_of(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0.3 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("fromto=\"0 0 0 0.3 0 -0.3\"", "fromto=\"0 0 0 0.3 0\"")),
                StartsWith("t.xml:11: attribute 'fromto' of <geom 'leg_geom'> needs 6 numbers, got 5"));
-    CHECK_THAT(error_of(two_link_with("limited=\"false\"", "limited=\"no\"")),
+    CHECK_THAT(mjcf_error(two_link_with("limited=\"false\"", "limited=\"no\"")),
                StartsWith("t.xml:5: attribute 'limited' of <joint 'rootx'> must be \"true\", \"false\" or \"auto\""));
   }
   SECTION("other refusals") {
-    CHECK_THAT(error_of(two_link_with("type=\"hinge\" axis=\"0 -1 0\"", "type=\"slide\" axis=\"0 -1 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("type=\"hinge\" axis=\"0 -1 0\"", "type=\"slide\" axis=\"0 -1 0\"")),
                StartsWith("t.xml:10: <joint 'hip'> is a slide joint"));
-    CHECK_THAT(error_of(two_link_with("range=\"-30 30\"", "range=\"-30 30\" ref=\"5\"")),
+    CHECK_THAT(mjcf_error(two_link_with("range=\"-30 30\"", "range=\"-30 30\" ref=\"5\"")),
                StartsWith("t.xml:10: <joint 'hip'> has ref=\"5\""));
-    CHECK_THAT(error_of(two_link_with("range=\"-30 30\"", "limited=\"true\"")),
+    CHECK_THAT(mjcf_error(two_link_with("range=\"-30 30\"", "limited=\"true\"")),
                StartsWith("t.xml:10: <joint 'hip'> is limited but has no range"));
-    CHECK_THAT(error_of(two_link_with("  <worldbody>", "  <worldbody>\n    <geom type=\"box\" size=\"1 1 1\"/>")),
+    CHECK_THAT(mjcf_error(two_link_with("  <worldbody>", "  <worldbody>\n    <geom type=\"box\" size=\"1 1 1\"/>")),
                StartsWith("t.xml:4: <geom> stands in <worldbody> outside any body"));
-    CHECK_THAT(error_of(two_link_with("type=\"sphere\"", "type=\"cylinder\"")),
+    CHECK_THAT(mjcf_error(two_link_with("type=\"sphere\"", "type=\"cylinder\"")),
                StartsWith("t.xml:8: <geom 'torso_geom'> has type \"cylinder\", which erl2d does not support"));
-    CHECK_THAT(error_of(two_link_with("type=\"sphere\" size=\"0.2\"", "type=\"sphere\" size=\"0.2\" fromto=\"0 0 0 1 0 0\"")),
+    CHECK_THAT(mjcf_error(two_link_with("type=\"sphere\" size=\"0.2\"", "type=\"sphere\" size=\"0.2\" fromto=\"0 0 0 1 0 0\"")),
                StartsWith("t.xml:8: <geom 'torso_geom'> has fromto, which erl2d reads on capsules only"));
-    CHECK_THAT(error_of(two_link_with("<compiler angle=\"degree\"/>", "<compiler angle=\"degree\" coordinate=\"global\"/>")),
+    CHECK_THAT(mjcf_error(two_link_with("<compiler angle=\"degree\"/>", "<compiler angle=\"degree\" coordinate=\"global\"/>")),
                StartsWith("t.xml:2: coordinate=\"global\" is not supported"));
-    CHECK_THAT(error_of(two_link_with("ctrlrange=\"-1 1\"", "ctrlrange=\"0 1\"")),
+    CHECK_THAT(mjcf_error(two_link_with("ctrlrange=\"-1 1\"", "ctrlrange=\"0 1\"")),
                StartsWith("t.xml:16: <motor 'hip_motor'> has the asymmetric ctrlrange \"0 1\""));
-    CHECK_THAT(error_of(two_link_with("<geom name=\"leg_geom\" type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0.3 0 -0.3\"/>", "")),
+    CHECK_THAT(mjcf_error(two_link_with("<geom name=\"leg_geom\" type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0.3 0 -0.3\"/>", "")),
                StartsWith("t.xml:9: body 'leg' has no geom"));
-    CHECK_THAT(error_of(two_link_with("<body name=\"leg\" ", "<body ")),
+    CHECK_THAT(mjcf_error(two_link_with("<body name=\"leg\" ", "<body ")),
                StartsWith("t.xml:9: <body> has no name"));
-    CHECK_THAT(error_of(two_link_with("  <worldbody>", "  <default>\n    <default class=\"a\"/>\n  </default>\n  <worldbody>")),
+    CHECK_THAT(mjcf_error(two_link_with("  <worldbody>", "  <default>\n    <default class=\"a\"/>\n  </default>\n  <worldbody>")),
                StartsWith("t.xml:4: nested <default class=...> is not supported"));
-    CHECK_THAT(error_of(two_link_with("<body name=\"torso\"", "<body childclass=\"a\" name=\"torso\"")),
+    CHECK_THAT(mjcf_error(two_link_with("<body name=\"torso\"", "<body childclass=\"a\" name=\"torso\"")),
                StartsWith("t.xml:4: attribute 'childclass' on <body> is not supported"));
-    CHECK_THAT(error_of(std::string(morph_test::kTwoLink) + "<mujoco/>"),
+    CHECK_THAT(mjcf_error(std::string(morph_test::kTwoLink) + "<mujoco/>"),
                StartsWith("t.xml:19: a second top-level element <mujoco>"));
   }
 }

@@ -6,16 +6,14 @@
 
 #include "core/rng.h"
 #include "nn/affine_kernel.h"
+#include "nn/nn_test_support.h"
+#include "support/same_bits.h"
 
 namespace {
 
-std::vector<float> randoms(erl2d::Stream& rng, std::size_t n) {
-  std::vector<float> v(n);
-  for (float& x : v) x = static_cast<float>(rng.normal());
-  return v;
-}
+using erl2d::nn_test::randoms;
 
-bool same_bits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
+using erl2d::test::same_bits;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include "core/det_math.h"
 #include "core/rng.h"
 #include "nn/diag_gaussian.h"
+#include "support/same_bits.h"
 
 using erl2d::Purpose;
 using erl2d::Stream;
@@ -17,7 +18,7 @@ namespace det = erl2d::det;
 
 namespace {
 
-bool same_bits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
+using erl2d::test::same_bits;
 
 }  // namespace
 

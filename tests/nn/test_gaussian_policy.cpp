@@ -12,6 +12,8 @@
 #include "nn/diag_gaussian.h"
 #include "nn/gaussian_policy.h"
 #include "nn/grad_clip.h"
+#include "nn/nn_test_support.h"
+#include "support/same_bits.h"
 
 using erl2d::Purpose;
 using erl2d::Stream;
@@ -21,23 +23,18 @@ namespace nn = erl2d::nn;
 
 namespace {
 
-bool same_bits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
+using erl2d::test::same_bits;
 
 GaussianPolicy make(std::uint64_t seed, std::uint64_t individual, int obs = 24, int act = 8) {
   Stream init(seed, Purpose::kPolicyInit, {0, individual});
   return GaussianPolicy(obs, act, init);
 }
 
-MatrixT<float> random_matrix(Stream& rng, int rows, int cols) {
-  MatrixT<float> m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = static_cast<float>(rng.normal());
-  return m;
-}
+using erl2d::nn_test::random_matrix;
 
 // A few PPO-shaped updates on fixed data (stand-in losses: advantage-weighted log-prob and a
 // squared value error), to check that whole updates are deterministic.
-void train(GaussianPolicy& policy, int steps) {
+void train_policy(GaussianPolicy& policy, int steps) {
   Stream data(5, Purpose::kTest, {7});
   const int obs = policy.obs_dim(), act = policy.act_dim(), batch = 64;
   auto ws = policy.make_workspace(batch);
@@ -142,8 +139,8 @@ TEST_CASE("act() is mean + exp(log_std) * normal, with its log-prob and value", 
 TEST_CASE("training updates are deterministic", "[nn][policy]") {
   GaussianPolicy a = make(11, 0), b = make(11, 0);
   const std::uint64_t h0 = a.hash();
-  train(a, 5);
-  train(b, 5);
+  train_policy(a, 5);
+  train_policy(b, 5);
   CHECK(a.hash() != h0);
   CHECK(a.hash() == b.hash());
 }
@@ -154,6 +151,6 @@ TEST_CASE("policy hashes are pinned (goldens)", "[nn][policy][golden]") {
   // x86-64 machine and may change only with a deliberate, documented change of numerics.
   GaussianPolicy p = make(2024, 1);
   CHECK(erl2d::hex64(p.hash()) == "86fd8c481348d85f");  // after init
-  train(p, 3);
+  train_policy(p, 3);
   CHECK(erl2d::hex64(p.hash()) == "aa285de783a1bbb9");  // after 3 updates
 }

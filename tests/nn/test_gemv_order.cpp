@@ -10,6 +10,8 @@
 #include "core/rng.h"
 #include "nn/gemv_order.h"
 #include "nn/tensor.h"
+#include "nn/nn_test_support.h"
+#include "support/same_bits.h"
 
 namespace {
 
@@ -17,18 +19,9 @@ using erl2d::Purpose;
 using erl2d::Stream;
 namespace nn = erl2d::nn;
 
-nn::MatrixT<float> random_matrix(Stream& rng, int rows, int cols) {
-  nn::MatrixT<float> m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = static_cast<float>(rng.normal());
-  return m;
-}
+using erl2d::nn_test::random_matrix;
 
-bool same_bits(const float* a, const float* b, int n) {
-  for (int i = 0; i < n; ++i)
-    if (std::bit_cast<std::uint32_t>(a[i]) != std::bit_cast<std::uint32_t>(b[i])) return false;
-  return true;
-}
+using erl2d::test::same_bits;
 
 }  // namespace
 

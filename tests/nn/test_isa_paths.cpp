@@ -15,6 +15,7 @@
 #include "nn/isa.h"
 #include "support/run_cli.h"
 #include "support/skip.h"
+#include "nn/nn_test_support.h"
 
 using erl2d::test::run_cli;
 namespace fs = std::filesystem;
@@ -22,16 +23,11 @@ namespace nn = erl2d::nn;
 
 namespace {
 
-std::vector<nn::Isa> paths() {
-  std::vector<nn::Isa> v;
-  for (const nn::Isa isa : nn::kAllIsas)
-    if (nn::isa_supported(isa)) v.push_back(isa);
-  return v;
-}
+using erl2d::nn_test::runnable_isas;
 
 std::string force(nn::Isa isa) { return std::string("ERL2D_ISA=") + nn::isa_name(isa); }
 
-bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0; }
+using erl2d::test::have_qemu;
 
 // qemu-user warns about CPUID bits its TCG lacks; only erl2d's own lines matter.
 std::string without_qemu_warnings(const std::string& s) {
@@ -55,7 +51,7 @@ TEST_CASE("erl2d --version names the vector path; ERL2D_ISA forces it or is refu
   CHECK(native.code == 0);
   CHECK(native.output.find(std::string("; isa ") + nn::isa_name(nn::widest_supported_isa()) + ")") !=
         std::string::npos);
-  for (const nn::Isa isa : paths()) {
+  for (const nn::Isa isa : runnable_isas()) {
     const auto r = run_cli("--version", force(isa));
     INFO(r.output);
     CHECK(r.code == 0);
@@ -76,7 +72,7 @@ TEST_CASE("erl2d --version names the vector path; ERL2D_ISA forces it or is refu
 
 TEST_CASE("the layer goldens and both smoke trials verify under every forced vector path",
           "[nn][simd][golden][whole-run]") {
-  for (const nn::Isa isa : paths()) {
+  for (const nn::Isa isa : runnable_isas()) {
     INFO("ERL2D_ISA=" << nn::isa_name(isa));
     const auto layers = run_cli("golden golden", force(isa));
     INFO(layers.output);
@@ -137,7 +133,7 @@ TEST_CASE("under qemu the CPUID choice is SSE2 on a Nehalem and AVX2 on a Haswel
           "[nn][simd][qemu]") {
   if (!have_qemu()) ERL2D_SKIP("qemu-x86_64 (Debian package qemu-user) is not installed");
   if (erl2d::test::kAddressSanitizer) ERL2D_SKIP("qemu-user cannot host AddressSanitizer");
-  const auto nehalem = run_cli("--version", "qemu-x86_64 -cpu Nehalem");
+  const auto nehalem = run_cli("--version", erl2d::test::kNehalem);
   INFO(nehalem.output);
   CHECK(nehalem.output.find("; isa sse2)") != std::string::npos);
   const auto refused = run_cli("--version", "ERL2D_ISA=avx2 qemu-x86_64 -cpu Nehalem");

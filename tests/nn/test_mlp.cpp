@@ -9,6 +9,8 @@
 
 #include "core/rng.h"
 #include "nn/mlp.h"
+#include "nn/nn_test_support.h"
+#include "support/same_bits.h"
 
 using erl2d::Purpose;
 using erl2d::Stream;
@@ -19,13 +21,7 @@ using erl2d::nn::VectorT;
 
 namespace {
 
-template <class T>
-MatrixT<T> random_matrix(Stream& rng, int rows, int cols, double scale = 1.0) {
-  MatrixT<T> m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = static_cast<T>(scale * rng.normal());
-  return m;
-}
+using erl2d::nn_test::random_matrix;
 
 // Orthogonal weights plus nonzero biases, so every gradient path is exercised.
 template <class T>
@@ -52,11 +48,7 @@ bool close(double analytic, double numeric, double* worst) {
   return err / scale < 1e-4;
 }
 
-template <class T>
-bool same_bits(T a, T b) {
-  if constexpr (sizeof(T) == 4) return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-  else return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using erl2d::test::same_bits;
 
 }  // namespace
 

@@ -23,6 +23,7 @@
 #include "nn/simd/kernel_table.h"
 #ifdef ERL2D_CLI
 #include "support/run_cli.h"
+#include "nn/nn_test_support.h"
 #endif
 
 namespace {
@@ -32,11 +33,7 @@ using erl2d::Stream;
 namespace nn = erl2d::nn;
 namespace simd = erl2d::nn::simd;
 
-std::vector<float> randoms(Stream& rng, std::size_t n) {
-  std::vector<float> v(n);
-  for (float& x : v) x = static_cast<float>(rng.normal());
-  return v;
-}
+using erl2d::nn_test::randoms;
 
 std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
 
@@ -47,19 +44,13 @@ std::size_t differ(const std::vector<float>& a, const std::vector<float>& b) {
   return n;
 }
 
-// The paths this machine can run (SSE2 always).
-std::vector<nn::Isa> paths() {
-  std::vector<nn::Isa> v;
-  for (const nn::Isa isa : nn::kAllIsas)
-    if (nn::isa_supported(isa)) v.push_back(isa);
-  return v;
-}
+using erl2d::nn_test::runnable_isas;
 
 // Runs f with each runnable path active, restoring the path in use afterwards.
 template <class F>
 void for_each_path(F&& f) {
   const nn::Isa before = nn::active_isa();
-  for (const nn::Isa isa : paths()) {
+  for (const nn::Isa isa : runnable_isas()) {
     nn::set_active_isa(isa);
     f(isa);
   }
@@ -68,12 +59,7 @@ void for_each_path(F&& f) {
 
 using Mat = nn::MatrixT<float>;
 
-Mat random_matrix(Stream& rng, int rows, int cols) {
-  Mat m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = static_cast<float>(rng.normal());
-  return m;
-}
+using erl2d::nn_test::random_matrix;
 
 std::vector<float> flat(const Mat& m) { return std::vector<float>(m.data(), m.data() + m.size()); }
 
@@ -92,7 +78,7 @@ TEST_CASE("the path is named, parsed and chosen by CPUID", "[nn][simd]") {
   }
   for (const nn::Isa isa : nn::kAllIsas)
     if (!nn::isa_supported(isa)) CHECK_THROWS_AS(nn::set_active_isa(isa), erl2d::InputError);
-  WARN("paths this machine runs: " << paths().size() << " (widest " << nn::isa_name(nn::widest_supported_isa())
+  WARN("paths this machine runs: " << runnable_isas().size() << " (widest " << nn::isa_name(nn::widest_supported_isa())
                                    << ")");
 }
 

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void sample(draw::Canvas& c) {
+void draw_sample(draw::Canvas& c) {
   c.rect(10, 10, 80, 40, {.fill = draw::Colour::hex("#1f77b4"), .stroke = {}});
   const draw::Point pts[] = {{0, 0}, {50, 50}, {100, 0}};
   c.polyline(pts, {draw::Colour::hex("#d62728"), 3, {4, 2}});
@@ -48,18 +48,18 @@ class ScopedEnv {
 }  // namespace
 
 TEST_CASE("render_png: a PNG of the drawing at the asked scale, png_size reads its header", "[raster]") {
-  const std::string png = raster::render_png(100, 60, sample, 2);
+  const std::string png = raster::render_png(100, 60, draw_sample, 2);
   CHECK(png.size() > 500);
   const raster::Size s = raster::png_size(png);
   CHECK(s.width == 200);
   CHECK(s.height == 120);
-  CHECK(raster::png_size(raster::render_png(100, 60, sample)).width == 100);
-  CHECK(raster::render_png(100, 60, sample, 2) == png);  // the same drawing, the same bytes
+  CHECK(raster::png_size(raster::render_png(100, 60, draw_sample)).width == 100);
+  CHECK(raster::render_png(100, 60, draw_sample, 2) == png);  // the same drawing, the same bytes
   CHECK_THROWS_AS(raster::png_size("%PDF-1.5 not a png at all"), RuntimeError);
 }
 
 TEST_CASE("render_pdf: a one-page PDF of the drawing's size in points", "[raster]") {
-  const std::string pdf = raster::render_pdf(900, 540, sample);
+  const std::string pdf = raster::render_pdf(900, 540, draw_sample);
   REQUIRE(pdf.size() > 500);
   CHECK(pdf.rfind("%PDF-", 0) == 0);
   CHECK_THAT(pdf, Contains("/MediaBox [ 0 0 900 540 ]"));

@@ -10,6 +10,7 @@
 #include "report/report_markdown.h"
 #include "report_fixtures.h"
 #include "support/run_cli.h"
+#include "support/files.h"
 
 using erl2d::test::report_data;
 using erl2d::test::run_cli;
@@ -19,17 +20,8 @@ namespace fs = std::filesystem;
 using Catch::Detail::Approx;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-// A fresh empty temporary folder.
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("erl2d_test_report_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using erl2d::test::slurp;
+fs::path temp_dir(const std::string& name) { return erl2d::test::fresh_dir("report_" + name); }
 const char* const kTable =
     "| Method | Trials | Generations | Fitness (final x, m) | Last-episode return |\n"
     "|---|---:|---:|---:|---:|\n"

@@ -7,15 +7,16 @@
 #include "morph/mjcf_reader.h"
 #include "rl/ppo_learner.h"
 #include "sim/model.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 
 namespace {
 
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 
 struct ShortTask {
-  sim::Model model = sim::compile(morph::read_morphology(kAnt), sim::SimParams{});
+  sim::Model model = sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{});
   env::EnvParams env_params;
   ShortTask(int steps, float height_weight) {
     env_params.episode_steps = steps;
@@ -23,7 +24,7 @@ struct ShortTask {
   }
 };
 
-std::vector<exp::EpisodeRecord> train(const ShortTask& task, std::uint64_t seed, int episodes) {
+std::vector<exp::EpisodeRecord> train_learner(const ShortTask& task, std::uint64_t seed, int episodes) {
   env::WalkerEnv env(task.model, task.env_params);
   rl::PpoLearner learner(env.obs_dim(), env.act_dim(), task.env_params.episode_steps, rl::PpoParams{},
                          exp::learner_seeds(seed, {0}));
@@ -45,7 +46,7 @@ double mean_return(const std::vector<exp::EpisodeRecord>& r, std::size_t from, s
 
 TEST_CASE("a learner is sized to the body and reproducible from its seed", "[rl][ppo]") {
   const ShortTask task(200, 1.0f);
-  const auto a = train(task, 5, 3), b = train(task, 5, 3), c = train(task, 6, 3);
+  const auto a = train_learner(task, 5, 3), b = train_learner(task, 5, 3), c = train_learner(task, 6, 3);
   for (int e = 0; e < 3; ++e) {
     CHECK(a[e].learner_hash == b[e].learner_hash);
     CHECK(a[e].episode_return == b[e].episode_return);
@@ -107,7 +108,7 @@ TEST_CASE("PPO learns to move forward on a short task", "[rl][ppo][learning][who
   const ShortTask task(500, 0.0f);
   double margin = 0;
   for (std::uint64_t seed : {1, 2, 3, 4}) {
-    const auto r = train(task, seed, 40);
+    const auto r = train_learner(task, seed, 40);
     const double first = mean_return(r, 0, 10), last = mean_return(r, 30, 40);
     INFO("seed " << seed << ": mean return first 10 " << first << ", last 10 " << last);
     CHECK(last > first);
@@ -139,7 +140,7 @@ TEST_CASE("PPO raises the return on the baseline AntWalker over 50 episodes", "[
   const float random_x = random_env.fitness();
   double margin = 0;
   for (std::uint64_t seed : {1, 2, 3, 4}) {
-    const auto r = train(task, seed, 50);
+    const auto r = train_learner(task, seed, 50);
     const double first = mean_return(r, 0, 10), last = mean_return(r, 40, 50);
     double last_x = 0;
     for (int e = 40; e < 50; ++e) last_x += r[e].final_x / 10.0;

@@ -11,6 +11,7 @@
 #include "exp/seed_list.h"
 #include "runfolder/run_plan.h"
 #include "support/files.h"
+#include "support/configs.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -20,11 +21,11 @@ using erl2d::test::slurp;
 
 namespace {
 
-const std::string kSmoke = ERL2D_SOURCE_DIR "/configs/smoke.toml";
+using erl2d::test::kSmokeConfig;
 
 runfolder::RunPlan smoke_plan(const std::vector<int>& trials) {
-  const exp::Config c = exp::load_config(kSmoke);
-  return runfolder::make_run_plan(kSmoke, exp::config_hash(c), config_name(c.experiment.method),
+  const exp::Config c = exp::load_config(kSmokeConfig);
+  return runfolder::make_run_plan(kSmokeConfig, exp::config_hash(c), config_name(c.experiment.method),
                                   c.experiment.generations, trials, exp::read_seed_list(c.experiment.seeds_path()));
 }
 

@@ -4,15 +4,16 @@
 
 #include "morph/mjcf_reader.h"
 #include "sim/model.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 
 namespace {
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 }
 
 TEST_CASE("the baseline compiles to 9 links, 8 hinges and 8 motors", "[sim][model]") {
-  const morph::Morphology m = morph::read_morphology(kAnt);
+  const morph::Morphology m = morph::read_morphology(kAntWalker);
   const sim::Model model = sim::compile(m, sim::SimParams{});
   // torso + four fixed hips merge into one link; thighs and shins are links of their own
   CHECK(model.links.size() == 9);
@@ -51,7 +52,7 @@ TEST_CASE("a single capsule's mass properties are exact", "[sim][model]") {
 }
 
 TEST_CASE("hinge sign and limits follow the file's axis", "[sim][model]") {
-  morph::Morphology m = morph::read_morphology(kAnt);
+  morph::Morphology m = morph::read_morphology(kAntWalker);
   morph::Body& thigh = m.root.children[0].children[0];
   REQUIRE(thigh.joint);
   thigh.joint->axis_sign = 1;  // "0 1 0": q is clockwise in Box2D

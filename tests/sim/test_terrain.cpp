@@ -15,12 +15,14 @@
 #include "sim/model.h"
 #include "sim/terrain.h"
 #include "sim/world.h"
+#include "support/bodies.h"
+#include "support/same_bits.h"
 
 using namespace erl2d;
 
 namespace {
 
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 
 sim::SimParams on(sim::Terrain t) {
   sim::SimParams p;
@@ -36,12 +38,7 @@ const b2Body* ground_body(sim::World& w) {
   return g;
 }
 
-bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) return false;
-  return true;
-}
+using erl2d::test::same_bits;
 
 }  // namespace
 
@@ -55,7 +52,7 @@ TEST_CASE("flat terrain is exactly the thesis' ground: one two-sided edge at hei
   CHECK(g.height_at(3.7f) == 0.0f);
   CHECK(sim::describe_terrain(p) == "flat");
 
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), p);
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), p);
   sim::World w(model);
   const b2Body* ground = ground_body(w);
   REQUIRE(ground);
@@ -91,7 +88,7 @@ TEST_CASE("a non-flat terrain is one chain, level behind terrain_start, shaped a
     CHECK(g.x.back() == p.ground_half_length);
     for (std::size_t i = 1; i < g.x.size(); ++i) CHECK(g.x[i] >= g.x[i - 1]);
     for (const float x : {-100.0f, -1.0f, 0.0f, 0.5f, 0.99f}) CHECK(g.height_at(x) == 0.0f);
-    const sim::Model model = sim::compile(morph::read_morphology(kAnt), p, 7);
+    const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), p, 7);
     sim::World w(model);
     const b2Fixture* f = ground_body(w)->GetFixtureList();
     REQUIRE(f);
@@ -143,11 +140,11 @@ TEST_CASE("rough terrain is a function of its seed: the same for a seed, another
   CHECK(hi <= p.rough_amplitude);
   CHECK(hi - lo > p.rough_amplitude);  // it is rough
   // Two worlds of one seed step identically (the ground is the model's, built the same each time).
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), p, 0x1234);
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), p, 0x1234);
   env::WalkerEnv e1(model, env::EnvParams{}), e2(model, env::EnvParams{});
   CHECK(exp::run_scripted(e1, exp::ScriptedActions::kRandom, 3, 1000).hash ==
         exp::run_scripted(e2, exp::ScriptedActions::kRandom, 3, 1000).hash);
-  const sim::Model other = sim::compile(morph::read_morphology(kAnt), p, 0x1235);
+  const sim::Model other = sim::compile(morph::read_morphology(kAntWalker), p, 0x1235);
   env::WalkerEnv e3(other, env::EnvParams{});
   CHECK(exp::run_scripted(e1, exp::ScriptedActions::kSine, 1, 1500).hash !=
         exp::run_scripted(e3, exp::ScriptedActions::kSine, 1, 1500).hash);
@@ -157,7 +154,7 @@ TEST_CASE("the height term is above the ground under the torso on non-flat terra
   sim::SimParams p = on(sim::Terrain::kSlope);
   p.terrain_start = 0;  // the torso stands where the slope begins
   p.slope_angle = 20;
-  const sim::Model model = sim::compile(morph::read_morphology(kAnt), p);
+  const sim::Model model = sim::compile(morph::read_morphology(kAntWalker), p);
   sim::World w(model);
   for (int s = 0; s < 120; ++s) w.step();
   const sim::LinkState t = w.link_state(0);

@@ -7,13 +7,14 @@
 #include "morph/mjcf_reader.h"
 #include "sim/model.h"
 #include "sim/world.h"
+#include "support/bodies.h"
 
 using namespace erl2d;
 
 namespace {
-const std::string kAnt = ERL2D_SOURCE_DIR "/morphologies/antwalker.xml";
+using erl2d::test::kAntWalker;
 
-sim::Model ant_model() { return sim::compile(morph::read_morphology(kAnt), sim::SimParams{}); }
+sim::Model ant_model() { return sim::compile(morph::read_morphology(kAntWalker), sim::SimParams{}); }
 }  // namespace
 
 TEST_CASE("the baseline stands on its four feet", "[sim][world]") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -26,6 +27,15 @@ inline constexpr bool kAddressSanitizer = false;
 #else
 inline constexpr bool kAddressSanitizer = false;
 #endif
+
+// The other machines the determinism checks stand in for: glibc's hwcaps mask (glibc and its libm
+// then pick the baseline code paths a pre-AVX2 machine would), and a 2008 CPU without AVX under
+// Debian's qemu-user. Each is a prefix for run_cli.
+inline const std::string kHwcapsMask = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4";
+inline const std::string kNehalem = "qemu-x86_64 -cpu Nehalem";
+
+// Whether qemu-x86_64 (Debian's qemu-user) is installed.
+inline bool have_qemu() { return std::system("command -v qemu-x86_64 >/dev/null 2>&1") == 0; }
 
 struct CliResult {
   int code = -1;       // exit code
