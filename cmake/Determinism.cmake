@@ -160,8 +160,19 @@ cmake_language(DEFER DIRECTORY "${CMAKE_SOURCE_DIR}" CALL _erl2d_check_isa_flags
 option(ERL2D_WERROR "Treat compiler warnings as errors" OFF)
 
 # erl2d_deterministic(target): apply the flags to one target (every erl2d target calls it).
+# GCC 12's object-size warnings (-Warray-bounds, -Wstringop-overflow/-overread) misfire on
+# std::string concatenation once enough is inlined (known GCC 12 false positives): whether they fire
+# depends on the inlining context and even on the length of a path literal (ERL2D_SOURCE_DIR), so a
+# unity batch or another checkout folder turned a clean build red. Off for GCC 12 and older only;
+# the sanitizer pass checks the bounds those warnings guess at.
+set(ERL2D_GCC_FALSE_POSITIVES "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(ERL2D_GCC_FALSE_POSITIVES -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
+endif()
+
 function(erl2d_deterministic target)
-  target_compile_options(${target} PRIVATE ${ERL2D_DETERMINISM_FLAGS} -Wall -Wextra $<$<BOOL:${ERL2D_WERROR}>:-Werror>)
+  target_compile_options(${target} PRIVATE ${ERL2D_DETERMINISM_FLAGS} -Wall -Wextra ${ERL2D_GCC_FALSE_POSITIVES}
+                                           $<$<BOOL:${ERL2D_WERROR}>:-Werror>)
   # Eigen: no multithreading inside products, no CPU-dependent blocking (cache sizes are fixed in
   # code before the first product), no vectorisation wider than SSE2 (implied by baseline ISA).
   target_compile_definitions(${target} PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -88,11 +88,13 @@ else()
 endif()
 # ERL2D_TEST_SPEC: a Catch2 test spec choosing the cases ctest runs (tools/run-tests' sanitizer
 # build leaves out "~[slow]~[qemu]"); empty = all.
+# --warn NoTests: a ctest whose name selects no test case fails instead of passing empty (a name
+# with ';' reached ctest cut at it, a CMake list separator, and so ran nothing).
 set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")
 if(ERL2D_TEST_SPEC)
-  catch_discover_tests(erl2d_tests TEST_SPEC "${ERL2D_TEST_SPEC}")
+  catch_discover_tests(erl2d_tests TEST_SPEC "${ERL2D_TEST_SPEC}" EXTRA_ARGS --warn NoTests)
 else()
-  catch_discover_tests(erl2d_tests)
+  catch_discover_tests(erl2d_tests EXTRA_ARGS --warn NoTests)
 endif()
 
 # The build refuses non-baseline ISA and fast-math flags (a configure per case, a few seconds).

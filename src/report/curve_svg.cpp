@@ -33,6 +33,13 @@ std::vector<std::vector<const GenerationStats*>> runs_of(const MethodSummary& m,
   return runs;
 }
 
+// The thesis' Figure 2.3 plots the best agent's return per generation; the fitness beside it is
+// the same figure's other quantity (the thesis gives only the return).
+std::string figure_title(Quantity q) {
+  return q == Quantity::kFitness ? "Figure 2.3b: best agent's fitness per generation"
+                                 : "Figure 2.3a: best agent's last-episode return";
+}
+
 void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
   const bool fitness = q == Quantity::kFitness;
   // Data ranges: every generation any method has, and every mean ± std drawn.
@@ -47,14 +54,20 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
       y_hi = std::max(y_hi, s.mean + s.std);
     }
   }
+  std::vector<LegendGroup> groups;
+  std::vector<std::string> names;
+  for (const MethodSummary& m : summary.methods) {
+    groups.push_back({m.method, m.kind, m.trials.size()});
+    names.push_back(m.method);
+  }
   Axes a;
   a.x = nice_ticks(0, std::max(last_gen, 1), 8, 1, false);
-  a.y = nice_ticks(y_lo, y_hi, 6, 0, true);
+  a.y = data_ticks(y_lo, y_hi);
   draw_axes(c, a,
-            {fitness ? "Best agent's fitness per generation" : "Figure 2.3: best agent's last-episode return",
+            {figure_title(q),
              "Best agent = highest fitness in its generation. Solid: mean over trials; dotted and shaded: mean ± 1 "
              "sample std",
-             "Generation (rl-only: one block of PPO episodes, as many as an ERL generation)",
+             generation_label(groups),
              fitness ? "Best agent's fitness: final torso x (m)" : "Best agent's last-episode return (cumulative reward)"});
 
   // Curves: bands first (under every line), then the dotted edges, then the means on top.
@@ -63,7 +76,7 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
   for (int layer = 0; layer < 3; ++layer)
     for (std::size_t mi = 0; mi < summary.methods.size(); ++mi) {
       const MethodSummary& m = summary.methods[mi];
-      const draw::Colour colour = method_colour(m.method, mi);
+      const draw::Colour colour = method_colour(m.method, colour_index(names, mi));
       for (const auto& run : runs_of(m, q)) {
         std::vector<CurvePoint> points;
         for (const GenerationStats* g : run) points.push_back({g->generation, value_of(*g, q)});
@@ -73,8 +86,6 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
   c.pop_clip();
 
   // Legend: a swatch per method (mean line over its band), then what solid and dotted mean.
-  std::vector<LegendGroup> groups;
-  for (const MethodSummary& m : summary.methods) groups.push_back({m.method, m.trials.size()});
   const double y = draw_method_legend(c, p, groups);
   const draw::Colour grey = draw::Colour::hex("#444444");
   draw_legend(c, p, y + 10, {{"mean", grey, LegendRow::kLine}, {"mean ± 1 std", grey, LegendRow::kDotted}});
@@ -85,8 +96,7 @@ void draw_curves(draw::Canvas& c, const Summary& summary, Quantity q) {
 Figure curve_figure(const Summary& summary, Quantity q) {
   const bool fitness = q == Quantity::kFitness;
   auto s = std::make_shared<const Summary>(summary);
-  return {fitness ? "report_fitness" : "report_return",
-          fitness ? "Best agent's fitness per generation" : "Figure 2.3: best agent's last-episode return", 900, 540,
+  return {fitness ? "report_fitness" : "report_return", figure_title(q), 900, 540,
           [s, q](draw::Canvas& c) { draw_curves(c, *s, q); }};
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 
 #include "draw/svg_canvas.h"
@@ -14,11 +16,37 @@ std::string figure_svg(const Figure& f) {
   return c.finish();
 }
 
-draw::Colour method_colour(const std::string& method, std::size_t index) {
+Ticks data_ticks(double lo, double hi) {
+  const double margin = std::isfinite(hi - lo) && hi > lo ? 0.04 * (hi - lo) : 0;
+  return nice_ticks(lo - margin, hi + margin, 6, 0, false);
+}
+
+bool fixed_colour(const std::string& name) { return name == "erl" || name == "rl-only"; }
+
+draw::Colour method_colour(const std::string& method, std::size_t colour_index) {
   if (method == "erl") return draw::Colour::hex("#1f77b4");
   if (method == "rl-only") return draw::Colour::hex("#d62728");
   static const char* const kOthers[] = {"#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  return draw::Colour::hex(kOthers[index % std::size(kOthers)]);
+  return draw::Colour::hex(kOthers[colour_index % std::size(kOthers)]);
+}
+
+std::size_t colour_index(const std::vector<std::string>& names, std::size_t i) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < i && k < names.size(); ++k) n += fixed_colour(names[k]) ? 0 : 1;
+  return n;
+}
+
+bool any_labelled(const std::vector<LegendGroup>& groups) {
+  for (const LegendGroup& g : groups)
+    if (!g.method.empty() && g.method != g.name) return true;
+  return false;
+}
+
+std::string generation_label(const std::vector<LegendGroup>& groups) {
+  for (const LegendGroup& g : groups)
+    if (g.method == "rl-only" || (g.method.empty() && g.name == "rl-only"))
+      return "Generation (rl-only: one block of PPO episodes, as many as an ERL generation)";
+  return "Generation";
 }
 
 void draw_axes(draw::Canvas& c, const Axes& a, const AxesText& t) {
@@ -90,11 +118,46 @@ double draw_legend(draw::Canvas& c, const PlotArea& area, double y, const std::v
 }
 
 double draw_method_legend(draw::Canvas& c, const PlotArea& area, const std::vector<LegendGroup>& groups) {
-  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
+  std::vector<LegendRow> rows{{any_labelled(groups) ? "Label (trials)" : "Method (trials)", {}, LegendRow::kHeading}};
+  std::vector<std::string> names;
+  for (const LegendGroup& g : groups) names.push_back(g.name);
   for (std::size_t i = 0; i < groups.size(); ++i)
-    rows.push_back({fmt::format("{} ({})", groups[i].name, groups[i].trials), method_colour(groups[i].name, i),
-                    LegendRow::kBandLine});
+    rows.push_back({fmt::format("{} ({})", groups[i].name, groups[i].trials),
+                    method_colour(groups[i].name, colour_index(names, i)), LegendRow::kBandLine});
   return draw_legend(c, area, area.top + 8, rows);
+}
+
+TextBox text_box(draw::Point at, std::string_view text, double size) {
+  // DejaVu Sans' advances (kFontFamily): digits 0.636 em, "#" 0.838 em; any other character is
+  // given 0.9 em, wider than most, so a box is never smaller than its text.
+  double em = 0;
+  for (const char ch : text) em += ch >= '0' && ch <= '9' ? 0.64 : ch == '#' ? 0.84 : 0.9;
+  return {at.x, at.y - size, at.x + em * size, at.y + 0.25 * size};
+}
+
+std::vector<std::optional<draw::Point>> place_labels(std::span<const draw::Point> anchors,
+                                                     std::span<const std::string> texts, double size,
+                                                     const PlotArea& area) {
+  std::vector<std::optional<draw::Point>> out(anchors.size());
+  std::vector<TextBox> placed;
+  for (std::size_t i = 0; i < anchors.size() && i < texts.size(); ++i) {
+    const draw::Point p = anchors[i];
+    const double w = text_box({0, 0}, texts[i], size).x1;
+    const double h = size;
+    const draw::Point tries[] = {{p.x + 4, p.y - 6},         {p.x + 4, p.y + 6 + h},         {p.x - 4 - w, p.y - 6},
+                                 {p.x - 4 - w, p.y + 6 + h}, {p.x + 4, p.y - 6 - h},         {p.x + 4, p.y + 6 + 2 * h},
+                                 {p.x - 4 - w, p.y - 6 - h}, {p.x - 4 - w, p.y + 6 + 2 * h}, {p.x + 4, p.y - 6 - 2 * h},
+                                 {p.x + 4, p.y + 6 + 3 * h}};
+    for (const draw::Point& at : tries) {
+      const TextBox b = text_box(at, texts[i], size);
+      if (b.x0 < area.left || b.x1 > area.right || b.y0 < area.top || b.y1 > area.bottom) continue;
+      if (std::any_of(placed.begin(), placed.end(), [&](const TextBox& o) { return o.overlaps(b); })) continue;
+      placed.push_back(b);
+      out[i] = at;
+      break;
+    }
+  }
+  return out;
 }
 
 void clip_to_plot(draw::Canvas& c, const PlotArea& area) {

@@ -61,12 +61,14 @@ void draw_gait(draw::Canvas& c, const GaitSummary& gait) {
     }
   if (!(lo <= hi)) lo = 0, hi = 1;  // nothing drawable: an empty plot with a sensible axis
   const Ticks x = nice_ticks(0, std::max(last_gen, 1), 8, 1, false);
-  const std::string x_label = "Generation (rl-only: one block of PPO episodes, as many as an ERL generation)";
+  std::vector<LegendGroup> groups;
+  for (const MethodGait& m : gait.methods) groups.push_back({m.method, m.kind, m.trials.size()});
+  const std::string x_label = generation_label(groups);
 
   Axes height;
   height.area = {.left = 90, .right = 690, .top = 70, .bottom = 390, .legend_x = 712};
   height.x = x;
-  height.y = nice_ticks(lo, hi, 6, 0, true);
+  height.y = data_ticks(lo, hi);
   draw_axes(c, height,
             {"Best agent's torso height per generation",
              "Best agent = highest fitness in its generation, its last episode. Solid: mean over trials; dotted and "
@@ -85,7 +87,7 @@ void draw_gait(draw::Canvas& c, const GaitSummary& gait) {
 
   // One legend for both plots: a swatch per group (its trials with gait measures), then what
   // solid and dotted mean.
-  std::vector<LegendRow> rows{{"Method (trials)", {}, LegendRow::kHeading}};
+  std::vector<LegendRow> rows{{any_labelled(groups) ? "Label (trials)" : "Method (trials)", {}, LegendRow::kHeading}};
   for (const MethodGait& m : gait.methods)
     rows.push_back({fmt::format("{} ({})", m.method, m.trials.size()), method_colour(m.method, m.index),
                     LegendRow::kBandLine});

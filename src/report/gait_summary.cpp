@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "report/figure.h"
+
 namespace erl2d::report {
 
 bool gait_measured(const runfolder::Gait& g) { return g.falls >= 0; }
@@ -28,10 +30,12 @@ const MethodGait* GaitSummary::find(const std::string& method) const {
 
 GaitSummary gait_summary(const Summary& summary) {
   GaitSummary out;
+  std::vector<std::string> names;
+  for (const MethodSummary& m : summary.methods) names.push_back(m.method);
   for (std::size_t mi = 0; mi < summary.methods.size(); ++mi) {
     const MethodSummary& m = summary.methods[mi];
     MethodGait mg;
-    mg.index = mi;
+    mg.index = colour_index(names, mi);
     mg.method = m.method;
     mg.kind = m.kind;
     mg.group_trials = static_cast<int>(m.trials.size());

@@ -39,7 +39,7 @@ struct GaitPoint {
 struct MethodGait {
   std::string method;             // the group (MethodSummary::method)
   std::string kind;               // its trials' method
-  std::size_t index = 0;          // its index in Summary::methods: method_colour(method, index) in every figure
+  std::size_t index = 0;          // its colour_index among Summary::methods: method_colour(method, index), as every figure
   int group_trials = 0;           // trials in the group, measured or not
   int generations = 0;            // the group's final values are at generation `generations - 1`
   std::vector<int> trials;        // trials whose final best agent has gait measures, ascending

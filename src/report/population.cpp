@@ -28,6 +28,7 @@ double quantile(const std::vector<double>& v, double p) {
 MethodPopulation method_population(const std::string& method, const std::vector<const TrialTable*>& trials) {
   MethodPopulation m;
   m.method = method;
+  m.kind = trials.empty() ? "" : trials.front()->manifest.method;
   m.trials = static_cast<int>(trials.size());
   int longest = 0;
   for (const TrialTable* t : trials) longest = std::max(longest, t->generations);
@@ -121,11 +122,15 @@ int last_generation(const PopulationSummary& p) {
 
 std::vector<LegendGroup> method_groups(const PopulationSummary& p) {
   std::vector<LegendGroup> groups;
-  for (const MethodPopulation& m : p.methods) groups.push_back({m.method, static_cast<std::size_t>(m.trials)});
+  for (const MethodPopulation& m : p.methods) groups.push_back({m.method, m.kind, static_cast<std::size_t>(m.trials)});
   return groups;
 }
 
-const char* const kGenerationLabel = "Generation (rl-only: one block of PPO episodes, as many as an ERL generation)";
+draw::Colour group_colour(const PopulationSummary& p, std::size_t i) {
+  std::vector<std::string> names;
+  for (const MethodPopulation& m : p.methods) names.push_back(m.method);
+  return method_colour(p.methods[i].method, colour_index(names, i));
+}
 
 void draw_population(draw::Canvas& c, const PopulationSummary& p) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -137,16 +142,16 @@ void draw_population(draw::Canvas& c, const PopulationSummary& p) {
       }
   Axes a;
   a.x = nice_ticks(0, std::max(last_generation(p), 1), 8, 1, false);
-  a.y = nice_ticks(lo, hi, 6, 0, true);
+  a.y = data_ticks(lo, hi);
   draw_axes(c, a,
             {"Population fitness per generation",
              "Every individual of every trial, pooled per generation. Solid: median; shaded: quartiles; dashed: best",
-             kGenerationLabel, "Fitness: final torso x (m)"});
+             generation_label(method_groups(p)), "Fitness: final torso x (m)"});
   clip_to_plot(c, a.area);
   for (int layer = 0; layer < 2; ++layer)
     for (std::size_t mi = 0; mi < p.methods.size(); ++mi) {
       const MethodPopulation& m = p.methods[mi];
-      const draw::Colour colour = method_colour(m.method, mi);
+      const draw::Colour colour = group_colour(p, mi);
       std::vector<int> gens;
       std::vector<double> q1, med, q3, best;
       for (const PopulationPoint& g : m.curve) {
@@ -187,12 +192,12 @@ void draw_body_size(draw::Canvas& c, const PopulationSummary& p) {
             {"Body size per generation",
              "Every individual of every trial, pooled per generation. Solid: mean segments; shaded: their range; dashed: "
              "mean motors",
-             kGenerationLabel, "Body size (segments, motors)"});
+             generation_label(method_groups(p)), "Body size (segments, motors)"});
   clip_to_plot(c, a.area);
   for (int layer = 0; layer < 2; ++layer)
     for (std::size_t mi = 0; mi < p.methods.size(); ++mi) {
       const MethodPopulation& m = p.methods[mi];
-      const draw::Colour colour = method_colour(m.method, mi);
+      const draw::Colour colour = group_colour(p, mi);
       std::vector<int> gens;
       std::vector<double> seg, mot, lo, up;
       for (const PopulationPoint& g : m.curve) {
@@ -218,10 +223,15 @@ void draw_body_size(draw::Canvas& c, const PopulationSummary& p) {
                {"mean motors", grey, LegendRow::kDashed}});
 }
 
-const char* const kLineageColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf",
-                                       "#bcbd22"};
+// The colours of the ancestors the legend lists (the newest kListed), all distinct; older ones are
+// drawn in grey, unlabelled (the legend says how many).
+constexpr std::size_t kListed = 15;
+const char* const kLineageColours[kListed] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b",
+                                              "#e377c2", "#17becf", "#bcbd22", "#d62728", "#393b79",
+                                              "#637939", "#8c6d31", "#7b4173", "#3182bd", "#e6550d"};
 
 void draw_lineage(draw::Canvas& c, const Lineage& l) {
+  constexpr double kLabelSize = 10;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const double f : l.others_fitness) lo = std::min(lo, f), hi = std::max(hi, f);
   for (const Ancestor& an : l.ancestors)
@@ -231,7 +241,7 @@ void draw_lineage(draw::Canvas& c, const Lineage& l) {
   const Ancestor& final_best = l.ancestors.back();
   Axes a;
   a.x = nice_ticks(0, std::max(l.generation, 1), 8, 1, false);
-  a.y = nice_ticks(lo, hi, 6, 0, true);
+  a.y = data_ticks(lo, hi);
   draw_axes(c, a,
             {"Lineage of the final best body",
              fmt::format("{} trial {}: individual {} and its ancestors ({}). Grey: every other individual of the trial",
@@ -250,26 +260,40 @@ void draw_lineage(draw::Canvas& c, const Lineage& l) {
     c.line({a.X(parent.generations[k - 1]), a.Y(parent.fitness[k - 1])}, {a.X(child.born), a.Y(child.fitness[0])},
            {draw::Colour::hex("#555555"), 1, {3, 3}});
   }
+  const std::size_t first = l.ancestors.size() > kListed ? l.ancestors.size() - kListed : 0;
+  auto colour_of = [&](std::size_t i) {
+    return i < first ? draw::Colour::hex("#4d4d4d") : draw::Colour::hex(kLineageColours[i - first]);
+  };
   for (std::size_t i = 0; i < l.ancestors.size(); ++i) {
     const Ancestor& an = l.ancestors[i];
-    const draw::Colour colour = draw::Colour::hex(kLineageColours[i % std::size(kLineageColours)]);
+    const draw::Colour colour = colour_of(i);
     for (const auto& r : runs(an.generations, an.fitness, a)) {
-      c.polyline(r, {colour, 2, {}, true});
-      for (const draw::Point& pt : r) c.circle(pt, 2.6, {.fill = colour, .stroke = {}});
+      c.polyline(r, {colour, i < first ? 1.2 : 2.0, {}, true});
+      for (const draw::Point& pt : r) c.circle(pt, i < first ? 1.8 : 2.6, {.fill = colour, .stroke = {}});
     }
-    if (std::isfinite(an.fitness[0]))
-      c.text({a.X(an.born) + 4, a.Y(an.fitness[0]) - 6}, fmt::format("#{}", an.individual),
-             {.size = 10, .colour = colour});
   }
+  // "#id" at each listed ancestor's birth, newest first (the final best gets the first choice of
+  // place), where no other label is.
+  std::vector<std::size_t> labelled;
+  std::vector<draw::Point> anchors;
+  std::vector<std::string> texts;
+  for (std::size_t i = l.ancestors.size(); i-- > first;) {
+    const Ancestor& an = l.ancestors[i];
+    if (!std::isfinite(an.fitness[0])) continue;
+    labelled.push_back(i);
+    anchors.push_back({a.X(an.born), a.Y(an.fitness[0])});
+    texts.push_back(fmt::format("#{}", an.individual));
+  }
+  const auto places = place_labels(anchors, texts, kLabelSize, a.area);
+  for (std::size_t k = 0; k < labelled.size(); ++k)
+    if (places[k]) c.text(*places[k], texts[k], {.size = kLabelSize, .colour = colour_of(labelled[k])});
   if (std::isfinite(final_best.fitness.back()))
     c.circle({a.X(final_best.generations.back()), a.Y(final_best.fitness.back())}, 5,
              {.fill = draw::Colour::hex("#ffd700"), .stroke = draw::Stroke{draw::Colour::hex("#000000"), 1.5}});
   c.pop_clip();
 
-  constexpr std::size_t kRows = 15;
   std::vector<LegendRow> rows{{"Ancestors, oldest first", {}, LegendRow::kHeading}};
-  const std::size_t first = l.ancestors.size() > kRows ? l.ancestors.size() - kRows : 0;
-  if (first > 0) rows.push_back({fmt::format("({} older not listed)", first), {}, LegendRow::kText});
+  if (first > 0) rows.push_back({fmt::format("({} older, grey)", first), {}, LegendRow::kText});
   for (std::size_t i = first; i < l.ancestors.size(); ++i) {
     const Ancestor& an = l.ancestors[i];
     double best = -std::numeric_limits<double>::infinity();
@@ -277,7 +301,7 @@ void draw_lineage(draw::Canvas& c, const Lineage& l) {
       if (std::isfinite(f)) best = std::max(best, f);
     rows.push_back({fmt::format("#{} g{}-{}, {}/{}, {}", an.individual, an.born, an.generations.back(), an.segments,
                                 an.motors, std::isfinite(best) ? fmt::format("{:.1f}", best) : std::string("failed")),
-                    draw::Colour::hex(kLineageColours[i % std::size(kLineageColours)]), LegendRow::kDot});
+                    colour_of(i), LegendRow::kDot});
   }
   const double y = draw_legend(c, a.area, a.area.top + 8, rows);
   draw_legend(c, a.area, y + 6,

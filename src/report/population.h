@@ -24,7 +24,8 @@ struct PopulationPoint {
 };
 
 struct MethodPopulation {
-  std::string method;
+  std::string method;  // the group's name: its trials' label, or their method
+  std::string kind;    // the method of its trials
   int trials = 0;
   std::vector<PopulationPoint> curve;  // generation 0 .. longest - 1
 };

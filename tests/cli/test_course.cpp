@@ -42,7 +42,7 @@ TEST_CASE("mutate applies one mutation with a seed, deterministically, and says 
   CHECK(run_cli("mutate morphologies/antwalker.xml --seed -1 -o " + (d / "x.xml").string()).code == 2);
 }
 
-TEST_CASE("replay recomputes an episode bit for bit from the snapshot; render draws a generation",
+TEST_CASE("replay recomputes an episode bit for bit from the snapshot, render draws a generation",
           "[cli][course][replay]") {
   const fs::path d = fresh_dir("replay");
   const auto run = run_cli("run configs/smoke.toml --trials 0 --threads 2 --stop-after 2 --out " + d.string());

@@ -63,7 +63,7 @@ TEST_CASE("rewards are registered by name", "[env][reward]") {
                     Contains("env.reward") && Contains("'distance'") && Contains("forward-velocity"));
 }
 
-TEST_CASE("forward-velocity gives the thesis reward bit for bit; velocity-only drops the height", "[env][reward]") {
+TEST_CASE("forward-velocity gives the thesis reward bit for bit, velocity-only drops the height", "[env][reward]") {
   env::EnvParams p;
   p.episode_steps = 300;
   p.torque_cost = 1e-3f;  // large enough to matter in the sum

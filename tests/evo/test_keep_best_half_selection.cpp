@@ -25,7 +25,7 @@ TEST_CASE("keep-best-half keeps the fitter ceil(n/2), in index order", "[evo][ke
   CHECK(best_half({}).empty());
 }
 
-TEST_CASE("keep-best-half breaks ties by age, then id; NaN last", "[evo][keep-best-half]") {
+TEST_CASE("keep-best-half breaks ties by age, then id, NaN last", "[evo][keep-best-half]") {
   // Three keep two: the fittest, then one of the tied pair.
   CHECK(best_half({individual(5, 2, 3), individual(6, 1, 3), individual(7, 9, 5)}) == Indices{1, 2});  // younger
   CHECK(best_half({individual(9, 1, 3), individual(4, 1, 3), individual(7, 9, 5)}) == Indices{1, 2});  // lower id

@@ -78,7 +78,7 @@ TEST_CASE("every [mutation] key is checked", "[exp][config][mutation]") {
              Contains("known mutations: add-remove-segment, reshape, grow-limb, body-edit, motor-strength"));
 }
 
-TEST_CASE("a plug-in mutation reads its own section [mutation.NAME]; unset, nothing is written", "[exp][config][mutation]") {
+TEST_CASE("a plug-in mutation reads its own section [mutation.NAME], unset, nothing is written", "[exp][config][mutation]") {
   const std::string base = "[experiment]\nmutation = \"motor-strength\"\n";
   const exp::Config plain = exp::parse_config(base, "c.toml");
   CHECK(exp::to_toml(plain).find("[mutation") == std::string::npos);

@@ -75,7 +75,7 @@ std::vector<std::string> of_trial(const Recorder& r, int k) {
 
 }  // namespace
 
-TEST_CASE("a run's events: each trial started, its every episode, finished; serialised; no byte changed", "[exp][run]") {
+TEST_CASE("a run's events: each trial started, its every episode, finished, serialised, no byte changed", "[exp][run]") {
   const std::string base = fresh_dir("exp_run_events").string();
   exp::ThreadDispatcher dispatcher(3);
   std::map<int, std::string> generations;

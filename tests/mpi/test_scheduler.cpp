@@ -130,7 +130,7 @@ TEST_CASE("scheduler: workers in use limit assignment, and a second config goes 
   CHECK(b.sent[1].m.value == 2);  // the task names its config id
 }
 
-TEST_CASE("scheduler: a worker's error lands at its task index naming rank and individual; late answers are ignored",
+TEST_CASE("scheduler: a worker's error lands at its task index naming rank and individual, late answers are ignored",
           "[mpi][scheduler]") {
   Bench b({2});
   const exp::Config config;
@@ -173,7 +173,7 @@ TEST_CASE("scheduler: a pause flag stops a call's unsent tasks and tells the wor
   CHECK(a.results[4].episodes.empty());  // not started
 }
 
-TEST_CASE("scheduler: heartbeats once a second; a silent worker is lost, its tasks not started, every call paused",
+TEST_CASE("scheduler: heartbeats once a second, a silent worker is lost, its tasks not started, every call paused",
           "[mpi][scheduler]") {
   Bench b({1, 1}, /*timeout_s=*/2);
   const exp::Config config;

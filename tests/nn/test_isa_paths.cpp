@@ -45,7 +45,7 @@ std::string without_qemu_warnings(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("erl2d --version names the vector path; ERL2D_ISA forces it or is refused", "[nn][simd][cli]") {
+TEST_CASE("erl2d --version names the vector path, ERL2D_ISA forces it or is refused", "[nn][simd][cli]") {
   const auto native = run_cli("--version");
   INFO(native.output);
   CHECK(native.code == 0);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest: the published reports of docs/results/robots/, docs/results/future-work/ and
 # docs/results/upright/ are exactly what `erl2d report` makes from the published runs of
-# golden/robots/, golden/future-work/ and golden/thesis-upright/
+# golden/robots/, golden/future-work/ and golden/thesis-upright/ (tools/same-report: the page, CSVs
+# and SVGs byte for byte, PNG and PDF too or by their SVG where this machine's Cairo differs)
 # (reading the goldens only: a few seconds). A report that no longer matches its runs fails here.
 # Usage: published_reports_match.sh SOURCE_DIR ERL2D WORK_DIR
 set -uo pipefail
@@ -15,11 +16,7 @@ check() {  # check REPORT_DIR GOLDEN...
   if ! "$erl2d" report "$@" -o "$out" >"$out.log" 2>&1; then
     echo "FAIL: erl2d report $* exited non-zero: $(tail -n 2 "$out.log")"; failed=1; return
   fi
-  for f in "$dir"/*; do
-    if ! cmp -s "$f" "$out/$(basename "$f")"; then
-      echo "FAIL: $f differs from erl2d report $*"; failed=1
-    fi
-  done
+  "$src/tools/same-report" "$dir" "$out" || { failed=1; return; }
   echo "ok: $dir ($(ls "$dir" | wc -l) files) = erl2d report $*"
 }
 check docs/results/robots/hopper golden/robots/hopper.csv golden/robots/hopper-rl-only.csv

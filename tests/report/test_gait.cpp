@@ -144,7 +144,7 @@ TEST_CASE("the gait figure: both plots, the measured groups, the same bytes each
   CHECK(svg == report::figure_svg(report::gait_figure(g)));
 }
 
-TEST_CASE("erl2d report prints the gait table and writes the gait figure; old runs get neither", "[report][cli][gait]") {
+TEST_CASE("erl2d report prints the gait table and writes the gait figure, old runs get neither", "[report][cli][gait]") {
   const fs::path out = fresh_dir("report_gait");
   const auto r = run_cli("report tests/data/report/run_gait tests/data/report/run_rl -o " + out.string());
   INFO(r.output);

@@ -12,11 +12,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::vector<report::TrialTable> fixture_trials(const std::vector<std::string>& dirs) {
-  std::vector<report::TrialTable> trials;
-  for (const std::string& f : report::find_trial_folders(dirs)) trials.push_back(report::read_trial(f));
-  return trials;
-}
+using erl2d::test::fixture_trials;
 
 }  // namespace
 
