@@ -25,6 +25,9 @@ target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_MATH_PROBE="$<TARGET_FILE:erl2d_math_probe>"
   ERL2D_CLI="$<TARGET_FILE:erl2d>")
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
+if(TARGET erl2d_mpi)  # fuzz/fuzz_inputs.cpp then checks MPI messages too
+  target_compile_definitions(erl2d_tests PRIVATE ERL2D_FUZZ_MPI=1)
+endif()
 erl2d_deterministic(erl2d_tests)
 # Catch2 v2 is one large header: parse it once for all the test files (a good part of the
 # suite's build time in CI, which builds it twice: Release and sanitizers). The precompiled

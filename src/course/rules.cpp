@@ -23,6 +23,8 @@ namespace erl2d::course {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+const double kLowest = std::numeric_limits<double>::lowest();  // the most negative finite double
 
 // A permutation of 0..n-1 from `rng` (Fisher-Yates with rng.below).
 std::vector<int> permutation(std::size_t n, Stream& rng) {
@@ -147,9 +149,12 @@ std::string handout_path(const std::string& rules_path) {
 }
 
 std::vector<Rule> read_handout(const std::string& path) {
-  const runfolder::ParsedTable<Rule> t = runfolder::parse_table<Rule>(
-      read_file(path, runfolder::kMaxTableBytes, "handout file (the rules in words, kept beside the rules file)"), path,
-      false, /*comments=*/true);
+  return parse_handout(
+      read_file(path, runfolder::kMaxTableBytes, "handout file (the rules in words, kept beside the rules file)"), path);
+}
+
+std::vector<Rule> parse_handout(std::string_view text, const std::string& path) {
+  const runfolder::ParsedTable<Rule> t = runfolder::parse_table<Rule>(text, path, false, /*comments=*/true);
   std::vector<std::string> keys;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const Rule& r = t.rows[i];
@@ -193,19 +198,31 @@ std::vector<RuleCase> course_rule_cases() {
   pair("fitness", 2, 310, {0, 5}, {1.0, 3.0});
   pair("fitness", 3, 320, {1, 1}, {-0.5, -2.25});
   pair("fitness", 4, 330, {0, 2}, {-7.0, 0.125});
+  pair("fitness", 5, 340, {0, 1}, {-kInf, kLowest});  // -inf is a number: below the most negative finite one
   // On equal fitness the lower age wins.
   pair("tie-age", 1, 600, {3, 1}, {1.5, 1.5});
   pair("tie-age", 2, 610, {1, 3}, {1.5, 1.5});
   pair("tie-age", 3, 620, {0, 4}, {-2.0, -2.0});
-  // On equal fitness and age the lower index wins (index 1 is drawn first).
+  // On equal fitness and age the lower index wins (index 1 is drawn first), whatever the ids: in
+  // tie-index-3 index 0 has the larger id (an operator that breaks ties by id picks index 1).
   pair("tie-index", 1, 700, {1, 1}, {4.0, 4.0});
   pair("tie-index", 2, 710, {0, 0}, {-1.0, -1.0});
+  pair("tie-index", 3, 720, {2, 2}, {0.5, 0.5});
+  std::swap(cases.back().ids[0], cases.back().ids[1]);
+  // Three, two of them tied above the third: the survivors are not the first indices, so an
+  // operator that returns 0 .. m - 1 whatever the population earns nothing here.
+  cases.push_back(make_case("tie-index", 4, 730, {1, 1, 1}, {-5.0, 2.0, 2.0}));
   // NaN below every number (a NaN drawn first must lose), two NaNs equal (then the tie rules).
   pair("nan", 1, 800, {0, 0}, {1.0, kNaN});
   pair("nan", 2, 810, {2, 0}, {kNaN, -3.5});
   pair("nan", 3, 820, {0, 1}, {-1e300, kNaN});
   pair("nan", 4, 830, {1, 1}, {kNaN, kNaN});
   pair("nan", 5, 840, {3, 0}, {-0.25, kNaN});
+  // NaN below -inf and below the most negative number: with NaN ranked as -inf the younger NaN
+  // would win nan-6 and nan-7 on age.
+  pair("nan", 6, 850, {1, 0}, {-kInf, kNaN});
+  pair("nan", 7, 860, {0, 1}, {kNaN, -kInf});
+  pair("nan", 8, 870, {1, 0}, {kLowest, kNaN});
   // With replacement: pairs under seeds whose 3 draws all give the same index, the worse one; it
   // wins its tournament alone.
   k = 0;
@@ -244,8 +261,11 @@ std::string course_rules_text(const evo::Selection& selection, const std::string
 }
 
 std::vector<RuleCase> read_course_rules(const std::string& path) {
-  const runfolder::ParsedTable<RuleCaseRow> t = runfolder::parse_table<RuleCaseRow>(
-      read_file(path, runfolder::kMaxTableBytes, "rules file"), path, false, /*comments=*/true);
+  return parse_course_rules(read_file(path, runfolder::kMaxTableBytes, "rules file"), path);
+}
+
+std::vector<RuleCase> parse_course_rules(std::string_view text, const std::string& path) {
+  const runfolder::ParsedTable<RuleCaseRow> t = runfolder::parse_table<RuleCaseRow>(text, path, false, /*comments=*/true);
   std::vector<RuleCase> cases;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const RuleCaseRow& r = t.rows[i];
@@ -290,21 +310,31 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
                             "      {}",
                             c.name, rules_path, c.line, c.ids.size(), c.seed, population_words(c), what);
   };
-  bool order_seen = false;  // some population returned the right count, so its order was checked
+  // Points are for evidence: a rule earns its points only when every population made for it gave
+  // an answer of the right shape that showed the rule (and at least one did). count, size and
+  // sorted are seen on every population that gave an answer of the right count.
+  std::vector<std::string> seen;  // rules with at least one population checked
+  auto saw = [&](const std::string& key) {
+    if (std::find(seen.begin(), seen.end(), key) == seen.end()) seen.push_back(key);
+  };
   for (const RuleCase& c : cases) {
     const Outcome o = run_case(selection, c);
     if (!o.error.empty()) {
       fail(c.rule, c, "your survivors() threw: " + o.error);
       continue;
     }
-    // A wrong count is charged to the count only; the draws only to the size; the order only to
-    // sorted; who survives to the rule the population was made for.
+    // A wrong count is charged to the count, and to the population's own rule, which it did not
+    // show; the draws to the size; the order to sorted; who survives to the rule the population
+    // was made for.
     if (o.raw.size() != c.survivors.size()) {
-      fail("count", c, fmt::format("you returned {} survivors ({}); expected {} ({})", o.raw.size(), join(o.raw),
-                                   c.survivors.size(), join(c.survivors)));
+      const std::string what = fmt::format("you returned {} survivors ({}); expected {} ({})", o.raw.size(),
+                                           join(o.raw), c.survivors.size(), join(c.survivors));
+      fail("count", c, what);
+      if (c.rule != "count") fail(c.rule, c, what + ", so this rule could not be checked on it");
       continue;
     }
-    order_seen = true;
+    for (const char* key : {"count", "size", "sorted"}) saw(key);
+    saw(c.rule);
     std::vector<std::size_t> sorted = o.raw;
     std::sort(sorted.begin(), sorted.end());
     if (sorted != o.raw) fail("sorted", c, fmt::format("you returned {}; expected {}", join(o.raw), join(c.survivors)));
@@ -316,10 +346,13 @@ RulesResult grade_course_rules(const evo::Selection& selection, const std::strin
     if (c.rule != "count" && c.rule != "size" && sorted != c.survivors)
       fail(c.rule, c, fmt::format("survivors (sorted): yours {}; expected {}", join(sorted), join(c.survivors)));
   }
-  // Points are for evidence: a survivors() that threw or miscounted everywhere showed no order.
-  if (!order_seen)
-    fail("sorted", cases.front(),
-         "no population got survivors of the right count from your survivors(), so their order could not be checked");
+  // A rule no population showed (a survivors() that threw or miscounted on all of them) earns nothing.
+  for (const RuleScore& r : std::vector<RuleScore>(res.rules))
+    if (std::find(seen.begin(), seen.end(), r.rule.key) == seen.end()) {
+      const auto own = std::find_if(cases.begin(), cases.end(), [&](const RuleCase& c) { return c.rule == r.rule.key; });
+      fail(r.rule.key, own == cases.end() ? cases.front() : *own,
+           "no population gave survivors of the right count from your survivors(), so this rule could not be checked");
+    }
   std::string lines;
   for (const RuleScore& s : res.rules) {
     res.earned += s.earned;

@@ -23,6 +23,7 @@
 #include <concepts>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -94,6 +95,7 @@ std::string handout_path(const std::string& rules_path);
 // Reads a handout; InputError naming the file (and line) when malformed or when its keys are not
 // exactly kRuleKeys.
 std::vector<Rule> read_handout(const std::string& path);
+std::vector<Rule> parse_handout(std::string_view text, const std::string& path);  // the same on its text
 // The built-in populations (expected survivors not filled in).
 std::vector<RuleCase> course_rule_cases();
 // The rules file of `selection` on the built-in populations; `note` is the first comment line.
@@ -101,6 +103,7 @@ std::string course_rules_text(const evo::Selection& selection, const std::string
 // Reads a rules file; InputError naming the file and line when malformed or when a row's rule
 // is not one of kRuleKeys.
 std::vector<RuleCase> read_course_rules(const std::string& path);
+std::vector<RuleCase> parse_course_rules(std::string_view text, const std::string& path);  // the same on its text
 
 struct RuleScore {
   Rule rule;

@@ -210,8 +210,9 @@ class Section {
         throw InputError(at(v, fmt::format("config section [{}.{}]: mutation '{}' has no config section of its own",
                                            name_, name, name)));
       for (const auto& [key, value] : *sub) {
+        const std::string_view key_name = key.str();  // a structured binding cannot be captured (before clang 16)
         const auto declared = std::find_if(keys.begin(), keys.end(),
-                                           [&](const evo::PluginKey& p) { return key.str() == p.name; });
+                                           [&](const evo::PluginKey& p) { return key_name == p.name; });
         const std::string full = fmt::format("{}.{}.{}", name_, name, key.str());
         if (declared == keys.end()) {
           std::string known;

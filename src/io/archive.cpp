@@ -17,13 +17,15 @@ void corrupt(InArchive& ar, const std::string& what) {
 
 std::uint64_t remaining(InArchive& ar) { return context(ar).bytes->remaining(); }
 
-void check_version(InArchive& ar, std::uint32_t version, const char* type, std::uint32_t newest) {
+void check_version(InArchive& ar, std::uint32_t version, const char* type, std::uint32_t newest,
+                   std::uint32_t oldest_written) {
   if (version > newest)
     throw InputError(fmt::format(
         "{}: this snapshot was written by a newer erl2d ({} is at version {}, this build reads up to version {}); "
         "use that erl2d or a newer one to resume it",
         *context(ar).source, type, version, newest));
   if (version == 0) corrupt(ar, fmt::format("{} has class version 0, which no erl2d writes", type));
+  if (version < (oldest_written ? oldest_written : newest)) context(ar).migrated = true;
 }
 
 void put_int(OutArchive& ar, int v) { ar(static_cast<std::int32_t>(v)); }

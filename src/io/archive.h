@@ -50,6 +50,7 @@ struct LoadContext {
   int depth = 0;                        // nesting of the body being read
   std::uint64_t bodies = 0;             // bodies of the current morphology so far
   const char* kind = "snapshot";        // what is being read, for messages ("snapshot", "value")
+  bool migrated = false;                // a class was read at a version this build no longer writes
 };
 
 // An InArchive with its LoadContext. Every archive io reads with is one; the load functions take
@@ -70,9 +71,11 @@ LoadContext& context(InArchive& ar);  // the context of the ReadingArchive `ar` 
 
 std::uint64_t remaining(InArchive& ar);  // bytes not yet read
 
-// Refuses a class version newer than `newest` (written by a newer erl2d) or 0.
+// Refuses a class version newer than `newest` (written by a newer erl2d) or 0. A version this
+// build no longer writes (below `oldest_written`, by default `newest`) marks the load as a
+// migration (LoadContext::migrated): the state re-encodes in today's versions, not to its bytes.
 void check_version(InArchive& ar, std::uint32_t version, const char* type,
-                   std::uint32_t newest = kPayloadClassVersion);
+                   std::uint32_t newest = kPayloadClassVersion, std::uint32_t oldest_written = 0);
 
 template <class T>
 T get(InArchive& ar) {

@@ -50,7 +50,8 @@ void save_trial_snapshot(OutArchive& ar, const TrialSnapshot& s, std::uint32_t v
   io::put_vector(ar, s.controller_rows);
 }
 void load_trial_snapshot(InArchive& ar, TrialSnapshot& s, std::uint32_t version) {
-  io::check_version(ar, version, "TrialSnapshot", io::kTrialSnapshotClassVersion);
+  // Version 3 is still written (one controller per body), 4 for several: older ones migrate.
+  io::check_version(ar, version, "TrialSnapshot", io::kTrialSnapshotClassVersion, 3);
   s.config_toml = io::get_string(ar, "the config text");
   ar(s.config_hash);
   s.trial = io::get_int(ar);
@@ -153,7 +154,7 @@ std::string encode_payload(const TrialSnapshot& s) {
   return std::move(out).str();
 }
 
-TrialSnapshot decode_payload(std::string_view payload, const std::string& source) {
+TrialSnapshot decode_payload(std::string_view payload, const std::string& source, bool* migrated) {
   ByteView bytes(payload);
   LoadContext context{&source, &bytes};
   auto refuse = [&](const std::string& what) {
@@ -171,6 +172,7 @@ TrialSnapshot decode_payload(std::string_view payload, const std::string& source
   }
   if (bytes.remaining() != 0)
     refuse(fmt::format("the payload goes on for {} bytes after the snapshot's end", bytes.remaining()));
+  if (migrated) *migrated = context.migrated;
   return s;
 }
 

@@ -17,7 +17,9 @@ std::string encode_payload(const TrialSnapshot& s);
 
 // Reads a payload. Every length is checked against io/snapshot_limits.h and against the bytes
 // that remain before anything is allocated. InputError "SOURCE: ..." on any problem: corrupt
-// data, a class version newer than this build knows, bytes left over.
-TrialSnapshot decode_payload(std::string_view payload, const std::string& source);
+// data, a class version newer than this build knows, bytes left over. `migrated` (when given)
+// says whether a class was at a version this build no longer writes: then encode_payload gives
+// today's bytes for the same state, otherwise exactly `payload` again.
+TrialSnapshot decode_payload(std::string_view payload, const std::string& source, bool* migrated = nullptr);
 
 }  // namespace erl2d::io

@@ -64,7 +64,11 @@ std::string manifest_json(const Manifest& m) {
 }
 
 Manifest read_manifest(const std::string& path) {
-  const JsonDocument d = parse_json(read_file(path, kMaxManifestBytes, "manifest"), path);
+  return parse_manifest(read_file(path, kMaxManifestBytes, "manifest"), path);
+}
+
+Manifest parse_manifest(std::string_view json, const std::string& path) {
+  const JsonDocument d = parse_json(json, path);
   if (!d.value.is_object())
     throw InputError(d.at("", fmt::format("a manifest is one JSON object, not {}", d.value.type_name())));
   Manifest m;

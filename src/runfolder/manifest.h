@@ -3,6 +3,7 @@
 // writes it after every generation; report, golden and cli read it.
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace erl2d::runfolder {
 
@@ -37,5 +38,7 @@ std::string manifest_json(const Manifest& m);
 // missing or wrong key, or what is malformed. Required: method, trial, seed, generations,
 // population, complete; the others are read when present, unknown keys are ignored.
 Manifest read_manifest(const std::string& path);
+// The same checks on a manifest's text (`path` names it in messages).
+Manifest parse_manifest(std::string_view text, const std::string& path);
 
 }  // namespace erl2d::runfolder

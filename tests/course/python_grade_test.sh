@@ -44,6 +44,9 @@ without-replacement replacement
 swap-pop removal
 size-2 size
 unsorted sorted
+nan-as-inf nan
+constant size fitness replacement removal tie-age tie-index nan
+ties-by-id tie-index
 VERSIONS
 
 # Usage errors: exit 2.

@@ -7,14 +7,13 @@ import math
 TOURNAMENT_SIZE = 3  # contestants drawn per tournament
 
 
-def _ranked(fitness):
-    return -math.inf if math.isnan(fitness) else fitness
-
-
 def _beats(pop, a, b):
-    """Whether index a beats index b: higher fitness (NaN lowest), then lower age, then lower index."""
-    fa, fb = _ranked(pop[a].fitness), _ranked(pop[b].fitness)
-    if fa != fb:
+    """Whether index a beats index b: higher fitness (a NaN below every number, -inf too; two NaNs
+    equal), then lower age, then lower index."""
+    fa, fb = pop[a].fitness, pop[b].fitness
+    if math.isnan(fa) != math.isnan(fb):
+        return math.isnan(fb)
+    if not math.isnan(fa) and fa != fb:
         return fa > fb
     if pop[a].age != pop[b].age:
         return pop[a].age < pop[b].age

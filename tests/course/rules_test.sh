@@ -35,6 +35,9 @@ age-first fitness
 extra-draw size
 ids fitness removal
 throws count size fitness replacement removal tie-age tie-index nan sorted
+nan-as-inf nan
+constant size fitness replacement removal tie-age tie-index nan
+ties-by-id tie-index
 VERSIONS
 # A crash in the student's code: tools/grade says so in words (exit 1), for the rules and the trial.
 for mode in --rules-only --generations; do
@@ -46,6 +49,11 @@ for mode in --rules-only --generations; do
   [ $rc -eq 1 ] && grep -q "^FAIL: erl2d crashed (signal 11)" "$work/crash.txt" ||
     { cat "$work/crash.txt"; fail "a crash in survivors() ($mode) should give exit 1 and the crash message, got exit $rc"; }
 done
+# A run that fails in the trial: the rules part is still graded and shown rule by rule, then the failure.
+ERL2D_WRONG_TOURNAMENT=throws "$src/tools/grade" --erl2d "$wrong" --generations 2 --out "$work/throws-run" >"$work/throws-run.txt" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -qE '^ +0/8 +count:' "$work/throws-run.txt" && grep -qE '^ +0/6 +sorted:' "$work/throws-run.txt" &&
+  grep -q "^FAIL: the run stopped with an error" "$work/throws-run.txt" ||
+  { cat "$work/throws-run.txt"; fail "a run that fails should still show the rules' scores, then FAIL (exit 1), got exit $rc"; }
 # Bad rules files: exit 2 with the file and line named.
 printf '# x\nrule,case,seed,ids,ages,fitness,survivors,next_u64\ncount,c,1,1 2,0 0,1.5 x,0,5\n' >"$work/bad.csv"
 "$solution" grade --rules "$work/bad.csv" >"$work/bad.txt" 2>&1; rc=$?

@@ -43,6 +43,24 @@ TEST_CASE("the published handout lists every rule the grader tests, 60 points in
   CHECK(points == 60);
 }
 
+TEST_CASE("the two tracks' handouts: the same rules and points, each in its own language", "[course][handout]") {
+  const std::vector<course::Rule> cpp = course::read_handout(course::handout_path(kRules));
+  const std::vector<course::Rule> py =
+      course::read_handout((fs::path(kRules).parent_path() / "handout_python.csv").string());
+  REQUIRE(py.size() == cpp.size());
+  for (std::size_t i = 0; i < cpp.size(); ++i) {
+    INFO(cpp[i].key);
+    CHECK(py[i].key == cpp[i].key);
+    CHECK(py[i].points == cpp[i].points);
+    auto mentions = [](const course::Rule& r, const std::string& token) {
+      return (r.words + " " + r.advice).find(token) != std::string::npos;
+    };
+    for (const char* cpp_only : {"std::", ".size()", "erase", "kTournamentSize"}) CHECK_FALSE(mentions(py[i], cpp_only));
+    for (const char* py_only : {"len(", "math.", "//", "sorted(", "TOURNAMENT_SIZE", "False"})
+      CHECK_FALSE(mentions(cpp[i], py_only));
+  }
+}
+
 TEST_CASE("the rules report takes the handout's words and advice from the file beside the rules", "[course][handout]") {
   const fs::path dir = test::fresh_dir("course_handout");
   fs::copy_file(kRules, dir / "tournament.csv");

@@ -8,6 +8,9 @@ wrong_tournaments.cpp does for C++. Instructor side: it contains a solution.
   swap-pop             the winner removed by swapping it with the last of remaining
   size-2               2 contestants per tournament
   unsorted             the survivors in the order they won
+  nan-as-inf           NaN ranked as -inf (so it ties with -inf instead of losing)
+  constant             the first (n + 1) // 2 indices, no selection at all
+  ties-by-id           on equal fitness and age the lower .id wins, not the lower index
 """
 import math
 import os
@@ -17,17 +20,27 @@ VERSION = os.environ.get("ERL2D_WRONG_TOURNAMENT", "none")
 
 def _beats(pop, a, b):
     fa, fb = pop[a].fitness, pop[b].fitness
-    if VERSION != "nan-gt":
-        fa = -math.inf if math.isnan(fa) else fa
-        fb = -math.inf if math.isnan(fb) else fb
-    if fa != fb:
-        return fa > fb
+    if VERSION == "nan-gt":
+        if fa != fb:
+            return fa > fb
+    else:
+        if VERSION == "nan-as-inf":
+            fa = -math.inf if math.isnan(fa) else fa
+            fb = -math.inf if math.isnan(fb) else fb
+        if math.isnan(fa) != math.isnan(fb):
+            return math.isnan(fb)  # the rule: NaN below every number, -inf included
+        if not math.isnan(fa) and fa != fb:
+            return fa > fb
     if pop[a].age != pop[b].age:
         return pop[a].age > pop[b].age if VERSION == "older-wins" else pop[a].age < pop[b].age
+    if VERSION == "ties-by-id":
+        return pop[a].id < pop[b].id
     return a < b
 
 
 def survivors(pop, rng):
+    if VERSION == "constant":
+        return list(range((len(pop) + 1) // 2))
     remaining = list(range(len(pop)))
     chosen = []
     size = 2 if VERSION == "size-2" else 3

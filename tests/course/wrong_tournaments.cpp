@@ -19,7 +19,7 @@
 namespace erl2d::evo {
 namespace {
 
-double ranked(double f) { return std::isnan(f) ? -std::numeric_limits<double>::infinity() : f; }
+double as_minus_inf(double f) { return std::isnan(f) ? -std::numeric_limits<double>::infinity() : f; }
 
 class WrongTournament final : public Selection {
  public:
@@ -27,23 +27,30 @@ class WrongTournament final : public Selection {
   std::string_view name() const override { return "tournament"; }
 
   bool beats(std::span<const Individual> pop, std::size_t a, std::size_t b) const {
-    const double fa = v_ == "nan-gt" ? pop[a].fitness : ranked(pop[a].fitness);
-    const double fb = v_ == "nan-gt" ? pop[b].fitness : ranked(pop[b].fitness);
+    double fa = pop[a].fitness, fb = pop[b].fitness;
     if (v_ == "age-first" && pop[a].age != pop[b].age) return pop[a].age < pop[b].age;
     if (v_ == "nan-gt") {
       if (fa > fb) return true;
       if (fa < fb) return false;
       if (!(fa == fb)) return false;  // a NaN on either side: the incumbent stays
-    } else if (fa != fb) {
-      return fa > fb;
+    } else {
+      if (v_ == "nan-as-inf") fa = as_minus_inf(fa), fb = as_minus_inf(fb);  // NaN ties with -inf
+      if (std::isnan(fa) != std::isnan(fb)) return std::isnan(fb);  // the rule: NaN below every number
+      if (!std::isnan(fa) && fa != fb) return fa > fb;
     }
     if (pop[a].age != pop[b].age) return v_ == "older-wins" ? pop[a].age > pop[b].age : pop[a].age < pop[b].age;
+    if (v_ == "ties-by-id") return pop[a].id < pop[b].id;
     return v_ == "first-drawn" ? false : a < b;
   }
 
   std::vector<std::size_t> survivors(std::span<const Individual> pop, Stream& rng) const override {
     if (v_ == "crash") std::raise(SIGSEGV);  // what an index past the end often ends in
     if (v_ == "throws") throw RuntimeError("not written yet");  // earns nothing, the order included
+    if (v_ == "constant") {  // the right count, no selection at all: earns no behaviour rule's points
+      std::vector<std::size_t> first((pop.size() + 1) / 2);
+      for (std::size_t i = 0; i < first.size(); ++i) first[i] = i;
+      return first;
+    }
     std::vector<std::size_t> remaining(pop.size());
     for (std::size_t i = 0; i < pop.size(); ++i) remaining[i] = i;
     std::vector<std::size_t> chosen;

@@ -27,6 +27,34 @@ bool seed_list(std::string_view bytes);
 // `erl2d inspect` prints) and must encode back to the same payload.
 bool snapshot(std::string_view bytes);
 
+// Trial golden files (erl2d verify --golden reads any file a user names): parse_golden with the
+// trial shape; an accepted golden's text reads back to itself.
+bool trial_golden(std::string_view bytes);
+// The run folder's results tables (generations, episodes, failures, controllers, timing.csv)
+// through runfolder's reader, each table type on the same bytes; an accepted table's text reads
+// back to itself.
+bool run_tables(std::string_view bytes);
+// manifest.json and run.json (report, resume, replay read folders a user names); each accepted
+// document's text reads back to itself.
+bool run_json(std::string_view bytes);
+// The course's rules file and its handout (tools/grade reads them from a kit).
+bool course_rules(std::string_view bytes);
+// What crosses between MPI ranks: evaluation tasks and results (exp/task_codec.h) and, in a build
+// with MPI, the messages around them; each decodes and encodes back to the same bytes.
+bool evaluation(std::string_view bytes);
+
+// Every target, by the name tests/fuzz/targets.txt gives it (the regression test checks that the
+// two lists agree and that each target has a seed corpus).
+struct Target {
+  const char* name;
+  bool (*run)(std::string_view bytes);
+};
+inline constexpr Target kTargets[] = {{"morphology", morphology},     {"config", config},
+                                      {"seed_list", seed_list},       {"snapshot", snapshot},
+                                      {"trial_golden", trial_golden}, {"run_tables", run_tables},
+                                      {"run_json", run_json},         {"course_rules", course_rules},
+                                      {"evaluation", evaluation}};
+
 // A broken invariant on input the reader accepted: print it and abort (a finding).
 [[noreturn]] inline void broken(const char* what) {
   std::fprintf(stderr, "erl2d fuzz: invariant broken: %s\n", what);

@@ -134,9 +134,12 @@ def test_grade_rules_of_the_stub_as_the_handout_shows():
     stub = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(stub)
     score = erl2d.grade(stub.survivors, trial=False, verbose=False)
-    assert (score.earned, score.points, score.full_marks) == (20, 60, False)
-    assert score.lost == ["size", "fitness", "replacement", "removal", "tie-age", "nan"]
-    assert score.report.startswith("rules (37 populations of ") and "SCORE: 20/60 (rules only" in score.report
+    # The placeholder returns the first half: the right count, in order, and no selection, so it
+    # earns count and sorted and none of the rules of who survives.
+    assert (score.earned, score.points, score.full_marks) == (14, 60, False)
+    assert score.lost == ["size", "fitness", "replacement", "removal", "tie-age", "tie-index", "nan"]
+    assert score.report.startswith("rules (43 populations of ") and "SCORE: 14/60 (rules only" in score.report
+    assert "rng.below(len(remaining))" in score.report  # the Python track's words and advice
 
     def raises(pop, rng):
         raise ValueError("not yet")
@@ -148,6 +151,18 @@ def test_grade_rules_of_the_stub_as_the_handout_shows():
     assert (score.earned, score.full_marks) == (0, False)
     assert "your survivors() threw: selection 'tournament': raises() (" in score.report
     assert "raised ValueError: not yet" in score.report
+
+
+def test_a_grade_whose_trial_fails_still_reports_the_rules(tmp_path, capsys):
+    def raises(pop, rng):
+        raise ValueError("not yet")
+
+    with pytest.raises(erl2d.RuntimeError):
+        erl2d.grade(raises, generations=2, out=str(tmp_path / "grade"))
+    out = capsys.readouterr().out
+    assert "rules (43 populations of " in out
+    assert " 0/8  count: " in out and " 0/6  sorted: " in out  # every rule's line, before the error
+    assert "SCORE:" not in out
 
 
 def test_docs_course_python_examples_run(monkeypatch, capsys):
@@ -165,5 +180,5 @@ def test_docs_course_python_examples_run(monkeypatch, capsys):
         if code.lstrip().startswith("def survivors"):
             continue  # the signature, not an example
         exec(compile(code, f"{doc} (example {i + 1})", "exec"), namespace)
-    assert namespace["score"].earned == 20
-    assert "SCORE: 20/60 (rules only" in capsys.readouterr().out
+    assert namespace["score"].earned == 14
+    assert "SCORE: 14/60 (rules only" in capsys.readouterr().out

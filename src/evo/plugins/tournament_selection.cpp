@@ -1,5 +1,5 @@
 // Tournament selection, registered as "tournament": three contestants drawn with replacement
-// from the not-yet-selected individuals, the best (higher fitness, NaN lowest; then lower age;
+// from the not-yet-selected individuals, the best (higher fitness, NaN below every number; then lower age;
 // then lower index) survives, m = ceil(n / 2) times (docs/evolution.md). It is also the course
 // assignment's solution (docs/course/assignment.md): a student's kit (tools/make-student-kit)
 // carries docs/course/student-kit/src/evo/plugins/tournament_selection.cpp, a placeholder, in
@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,12 +19,12 @@ namespace {
 
 constexpr std::size_t kTournamentSize = 3;  // contestants drawn per tournament
 
-double ranked(double fitness) { return std::isnan(fitness) ? -std::numeric_limits<double>::infinity() : fitness; }
-
-// Whether a beats b: higher fitness (NaN lowest), then lower age, then lower index.
+// Whether a beats b: higher fitness, a NaN below every number (-inf too) and two NaNs equal; then
+// lower age; then lower index.
 bool beats(std::span<const Individual> pop, std::size_t a, std::size_t b) {
-  const double fa = ranked(pop[a].fitness), fb = ranked(pop[b].fitness);
-  if (fa != fb) return fa > fb;
+  const double fa = pop[a].fitness, fb = pop[b].fitness;
+  if (std::isnan(fa) != std::isnan(fb)) return std::isnan(fb);
+  if (!std::isnan(fa) && fa != fb) return fa > fb;
   if (pop[a].age != pop[b].age) return pop[a].age < pop[b].age;
   return a < b;
 }

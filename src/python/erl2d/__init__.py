@@ -287,14 +287,21 @@ def grade(survivors, rules=None, golden=None, config=None, trial=True, generatio
     output goes to `log`, default OUT.log), then is compared with golden
     (golden/course/tournament.csv); generations=N compares generations 0..N-1 only.
     Prints the report (unless verbose=False) and returns an erl2d.CourseScore. A run that fails
-    (an exception in survivors, a bad return) raises erl2d.RuntimeError, as erl2d.run does."""
+    (an exception in survivors, a bad return) raises erl2d.RuntimeError, as erl2d.run does, after
+    printing the rules part's score per rule. The rules' words and advice are the Python track's
+    (handout_python.csv beside the rules file) unless handout= names another table."""
     if not callable(survivors):
         raise InputError(f"erl2d.grade: {survivors!r} is not callable (a function survivors(pop, rng))")
     rules = _path(rules) if rules is not None else _course_file("docs", "course", "rules", "tournament.csv")
     if rules is None:
         raise InputError("erl2d.grade: no rules file found (docs/course/rules/tournament.csv): give rules=PATH, "
                          "run from the checkout or set ERL2D_SOURCE_DIR to it")
+    # The rules' words and advice in Python's terms (the C++ track's are handout.csv).
+    if handout is None:
+        beside = _os.path.join(_os.path.dirname(rules), "handout_python.csv")
+        handout = beside if _os.path.isfile(beside) else None
     trial_dir = ""
+    run_error = None
     if trial:
         golden = _path(golden) if golden is not None else _course_file("golden", "course", "tournament.csv")
         config = _path(config) if config is not None else _course_file("configs", "course-assignment.toml")
@@ -317,6 +324,8 @@ def grade(survivors, rules=None, golden=None, config=None, trial=True, generatio
                     run(config, trials="0", threads=threads, out=out, force=True,
                         stop_after=generations if generations else None,
                         selection_override={"tournament": survivors})
+                except RuntimeError as e:
+                    run_error = e
                 finally:
                     sys.stdout.flush()
                     sys.stderr.flush()
@@ -326,6 +335,12 @@ def grade(survivors, rules=None, golden=None, config=None, trial=True, generatio
             _os.close(saved[0])
             _os.close(saved[1])
         trial_dir = _os.path.join(out, "trial_00")
+    if run_error is not None:
+        # The trial cannot be compared, but the rules can: their score per rule still comes first.
+        report, _, _, _ = _erl2d._grade_course(survivors, _label(survivors), rules, "", "", 0, _path(handout))
+        if verbose:
+            print(report.rsplit("SCORE:", 1)[0], end="", flush=True)
+        raise run_error
     report, earned, points, lost = _erl2d._grade_course(survivors, _label(survivors), rules, trial_dir,
                                                         _path(golden) if trial else "", int(generations or 0),
                                                         _path(handout))
