@@ -72,6 +72,10 @@ int run_render(RenderArgs a) {
   if (folder != (a.generation >= 0))
     throw InputError(folder ? fmt::format("{} is a folder: give --generation G to draw that generation", a.morph)
                             : fmt::format("--generation draws a trial folder's generation; {} is a file", a.morph));
+  // render draws SVG only: another ending would hold SVG under a name that says otherwise.
+  if (!a.out.empty() && lowercase_extension(a.out) != ".svg")
+    throw InputError(fmt::format("-o {}: render writes SVG; name the file NAME.svg (PNG and PDF pictures of a run "
+                                 "are erl2d report's figures and erl2d replay --strip's film strips)", a.out));
   a.out = picture_path(a.out, folder ? fmt::format("sheet_gen{}.svg", a.generation)
                                      : fs::path(a.morph).stem().string() + ".svg");
   if (folder) return run_sheet(a);

@@ -78,6 +78,10 @@ void check_combination(const ReplayArgs& a) {
     if (ext == ".png" || ext == ".pdf")
       throw InputError(fmt::format("-o {}: a PNG or PDF of the episode is a film strip: add --strip (the animation "
                                    "is .svg, a video .mp4 or .gif)", a.out));
+    // Any other name would hold an animated SVG under a name that says otherwise.
+    if (!a.out.empty() && ext != ".svg" && ext != ".mp4" && ext != ".gif")
+      throw InputError(fmt::format("-o {}: replay writes an animated .svg, a video .mp4 or .gif, or with --strip a "
+                                   "picture .png, .pdf or .svg; name the file with one of those endings", a.out));
   }
 }
 

@@ -20,42 +20,20 @@
 #include "cli/commands.h"
 #include "cli/stopped.h"
 #include "core/build_info.h"
+#include "core/closest_word.h"
 #include "core/build_stamp.h"
 #include "core/error.h"
 #include "nn/isa.h"
 
 namespace {
 
-// Edit distance (insertions, deletions, substitutions) between two short words.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // "unknown subcommand 'rn' (did you mean 'run'?)"; the suggestion only when it is close.
 std::string unknown_subcommand(std::string_view word) {
-  const erl2d::cli::Command* best = nullptr;
-  std::size_t best_distance = 0;
-  for (const erl2d::cli::Command& c : erl2d::cli::command_table()) {
-    const std::size_t d = edit_distance(word, c.name);
-    if (!best || d < best_distance) {
-      best = &c;
-      best_distance = d;
-    }
-  }
-  const bool close = best && best_distance <= std::max<std::size_t>(2, word.size() / 3);
+  std::vector<std::string> names;
+  for (const erl2d::cli::Command& c : erl2d::cli::command_table()) names.push_back(c.name);
+  const std::optional<std::string> close = erl2d::closest_word(word, names);
   return fmt::format("unknown subcommand '{}'{}; `erl2d --help` lists them", word,
-                     close ? fmt::format(" (did you mean '{}'?)", best->name) : "");
+                     close ? fmt::format(" (did you mean '{}'?)", *close) : "");
 }
 
 // A usage error: printed with the erl2d: error: prefix (exit 2).
@@ -102,6 +80,22 @@ int run_command_line(int argc, const char* const* argv) {
     return app.exit(CLI::CallForAllHelp());
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    // An unknown option: named, with the option that was likely meant (CLI11 lists the leftovers only).
+    std::string where = "erl2d";
+    const CLI::App* sub = &app;
+    for (const CLI::App* s : app.get_subcommands()) where += " " + s->get_name(), sub = s;
+    for (const std::string& extra : sub->remaining(true)) {
+      if (extra.size() < 2 || extra[0] != '-') continue;
+      const std::string flag = extra.substr(0, extra.find('='));
+      std::vector<std::string> known;
+      for (const CLI::Option* o : sub->get_options())
+        for (const std::string& n : o->get_lnames()) known.push_back("--" + n);
+      const std::optional<std::string> close = closest_word(flag, known);
+      return usage_error(fmt::format("unknown option {}{}", flag, close ? fmt::format(" (did you mean {}?)", *close) : ""),
+                         where);
+    }
+    return usage_error(e.what(), where);
   } catch (const CLI::ParseError& e) {
     std::string where = "erl2d";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "core/closest_word.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
@@ -234,8 +235,12 @@ class Section {
   void finish() const {
     if (!table_) return;
     for (const auto& [k, v] : *table_)
-      if (!read_.count(std::string(k.str())))
-        throw InputError(at(v, fmt::format("unknown config key {}.{}", name_, k.str())));
+      if (!read_.count(std::string(k.str()))) {
+        const std::vector<std::string> known(read_.begin(), read_.end());
+        const std::optional<std::string> close = closest_word(k.str(), known);
+        throw InputError(at(v, fmt::format("unknown config key {}.{}{}", name_, k.str(),
+                                           close ? fmt::format(" (did you mean {}.{}?)", name_, *close) : "")));
+      }
   }
 
  private:

@@ -61,6 +61,19 @@ TEST_CASE("usage errors carry the erl2d: error: prefix and name the help command
   CHECK_THAT(bad.output, StartsWith("erl2d: error: --threads: '010' is not a decimal integer"));
 }
 
+TEST_CASE("a mistyped option or config key is named with the one likely meant", "[cli][help]") {
+  const auto flag = run_cli_stderr("run configs/smoke.toml --thread 2");
+  CHECK(flag.code == 2);
+  CHECK_THAT(flag.output, Contains("erl2d: error: unknown option --thread (did you mean --threads?)"));
+  const auto with_value = run_cli_stderr("run configs/smoke.toml --thrads=2");
+  CHECK_THAT(with_value.output, Contains("unknown option --thrads (did you mean --threads?)"));
+  const auto far = run_cli_stderr("run configs/smoke.toml --zzzzzz");
+  CHECK_THAT(far.output, Contains("unknown option --zzzzzz") && !Contains("did you mean"));
+  const auto key = run_cli_stderr("run configs/smoke.toml --set ppo.learning_rat=0.001");
+  CHECK(key.code == 2);
+  CHECK_THAT(key.output, Contains("unknown config key ppo.learning_rat (did you mean ppo.learning_rate?)"));
+}
+
 TEST_CASE("every subcommand's help shows option defaults and ends with examples that parse", "[cli][help]") {
   // The subcommands, from the table `erl2d --help` prints.
   const std::string top = run_cli("--help").output;

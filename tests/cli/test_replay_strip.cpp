@@ -169,7 +169,8 @@ TEST_CASE("erl2d replay: a film strip's bad options exit 2 naming the option, be
            {"--frames 4 -o " + (d / "x.svg").string(), "--frames: sets a film strip's panels; add --strip"},
            {"--interval 1 -o " + (d / "x.svg").string(), "--interval: sets a film strip's panels; add --strip"},
            {"-o " + (d / "x.png").string(), "x.png: a PNG or PDF of the episode is a film strip: add --strip"},
-           {"-o " + (d / "x.pdf").string(), "add --strip"}}) {
+           {"-o " + (d / "x.pdf").string(), "add --strip"},
+           {"-o " + (d / "x.webm").string(), "x.webm: replay writes an animated .svg, a video .mp4 or .gif"}}) {
     const auto r = run_cli(replay + c.args);
     INFO(c.args << "\n" << r.output);
     CHECK(r.code == 2);
@@ -177,6 +178,17 @@ TEST_CASE("erl2d replay: a film strip's bad options exit 2 naming the option, be
     CHECK_THAT(r.output, !Contains("replayed generation"));  // refused before the replay
   }
   for (const char* name : {"x.webm", "x.mp4", "x.png", "x.svg", "x.pdf"}) CHECK_FALSE(fs::exists(d / name));
+  // render draws SVG only: another ending is refused, not written as SVG under that name.
+  for (const std::string& args : {"render morphologies/antwalker.xml -o " + (d / "body.png").string(),
+                                  "render " + (d / "run" / "trial_00").string() + " --generation 1 -o " +
+                                      (d / "sheet.png").string()}) {
+    const auto r = run_cli(args);
+    INFO(args << "\n" << r.output);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.output, Contains(".png: render writes SVG"));
+  }
+  CHECK_FALSE(fs::exists(d / "body.png"));
+  CHECK_FALSE(fs::exists(d / "sheet.png"));
   fs::remove_all(d);
 }
 
