@@ -44,6 +44,20 @@ bool accepted(F&& f) {
   }
 }
 
+// What a reader accepted, its writer writes as `text`; that text must read back (`parse`) to a
+// value whose text is `text` again. `what` names the document in the finding.
+template <class Parse, class Write>
+auto reads_back(const std::string& text, Parse&& parse, Write&& write, const std::string& what) {
+  decltype(parse(text)) again;
+  try {
+    again = parse(text);
+  } catch (const InputError&) {
+    broken(("an accepted " + what + "'s text is refused").c_str());
+  }
+  check(write(again) == text, (what + ": its text is not stable (written, read and written again, it changes)").c_str());
+  return again;
+}
+
 }  // namespace
 
 bool morphology(std::string_view bytes) {
@@ -52,15 +66,10 @@ bool morphology(std::string_view bytes) {
     const morph::Morphology m = morph::parse_morphology(bytes, "fuzz.xml", {}, &warnings);
     // The canonical text of an accepted tree must read back to the same tree (run folders and
     // snapshots rely on it).
-    const std::string text = morph::write_morphology(m);
-    morph::Morphology again;
-    try {
-      again = morph::parse_morphology(text, "fuzz.xml");
-    } catch (const InputError&) {
-      broken("an accepted morphology's canonical text is refused");
-    }
+    const morph::Morphology again = reads_back(
+        morph::write_morphology(m), [](const std::string& t) { return morph::parse_morphology(t, "fuzz.xml"); },
+        [](const morph::Morphology& x) { return morph::write_morphology(x); }, "morphology");
     check(morph::without_locations(again) == morph::without_locations(m), "write then read changes a morphology");
-    check(morph::write_morphology(again) == text, "the canonical text is not stable");
   });
 }
 
@@ -68,14 +77,9 @@ bool config(std::string_view bytes) {
   return accepted([&] {
     const exp::Config c = exp::parse_config(bytes, "fuzz.toml");
     // resume parses the resolved text a snapshot holds and requires the same hash.
-    const std::string text = exp::to_toml(c);
-    exp::Config again;
-    try {
-      again = exp::parse_config(text, "fuzz.toml");
-    } catch (const InputError&) {
-      broken("an accepted config's resolved TOML is refused");
-    }
-    check(exp::to_toml(again) == text, "to_toml then parse_config changes a config");
+    reads_back(
+        exp::to_toml(c), [](const std::string& t) { return exp::parse_config(t, "fuzz.toml"); },
+        [](const exp::Config& x) { return exp::to_toml(x); }, "config (its resolved TOML)");
   });
 }
 
@@ -113,8 +117,7 @@ bool snapshot(std::string_view bytes) {
 
 namespace {
 
-// parse(text(parse(x))) gives text(parse(x)) again: what a reader accepts, its writer writes in
-// a form the reader reads back to the same thing.
+// Each results table type on the same bytes: refused, or read back from its own text.
 template <class Row>
 void table_round_trip(std::string_view bytes) {
   std::vector<Row> rows;
@@ -123,14 +126,9 @@ void table_round_trip(std::string_view bytes) {
   } catch (const InputError&) {
     return;  // refused: fine (the other tables may accept it)
   }
-  const std::string text = runfolder::table_text(rows);
-  std::vector<Row> again;
-  try {
-    again = runfolder::parse_table<Row>(text, "fuzz.csv").rows;
-  } catch (const InputError&) {
-    broken("an accepted results table's text is refused");
-  }
-  check(runfolder::table_text(again) == text, "a results table's text is not stable");
+  reads_back(
+      runfolder::table_text(rows), [](const std::string& t) { return runfolder::parse_table<Row>(t, "fuzz.csv").rows; },
+      [](const std::vector<Row>& x) { return runfolder::table_text(x); }, "results table");
 }
 
 }  // namespace
@@ -138,14 +136,10 @@ void table_round_trip(std::string_view bytes) {
 bool trial_golden(std::string_view bytes) {
   return accepted([&] {
     const golden::GoldenFile g = golden::parse_golden(bytes, "fuzz.csv", golden::trial_golden_shape());
-    const std::string text = golden::to_text(g);
-    golden::GoldenFile again;
-    try {
-      again = golden::parse_golden(text, "fuzz.csv", golden::trial_golden_shape());
-    } catch (const InputError&) {
-      broken("an accepted golden's text is refused");
-    }
-    check(golden::to_text(again) == text, "a golden's text is not stable");
+    reads_back(
+        golden::to_text(g),
+        [](const std::string& t) { return golden::parse_golden(t, "fuzz.csv", golden::trial_golden_shape()); },
+        [](const golden::GoldenFile& x) { return golden::to_text(x); }, "trial golden");
   });
 }
 
@@ -161,26 +155,16 @@ bool run_tables(std::string_view bytes) {
 
 bool run_json(std::string_view bytes) {
   const bool manifest = accepted([&] {
-    const runfolder::Manifest m = runfolder::parse_manifest(bytes, "manifest.json");
-    const std::string text = runfolder::manifest_json(m);
-    runfolder::Manifest again;
-    try {
-      again = runfolder::parse_manifest(text, "manifest.json");
-    } catch (const InputError&) {
-      broken("an accepted manifest's text is refused");
-    }
-    check(runfolder::manifest_json(again) == text, "a manifest's text is not stable");
+    reads_back(
+        runfolder::manifest_json(runfolder::parse_manifest(bytes, "manifest.json")),
+        [](const std::string& t) { return runfolder::parse_manifest(t, "manifest.json"); },
+        [](const runfolder::Manifest& x) { return runfolder::manifest_json(x); }, "manifest");
   });
   const bool plan = accepted([&] {
-    const runfolder::RunPlan p = runfolder::parse_run_plan(std::string(bytes), "run.json");
-    const std::string text = runfolder::run_plan_text(p);
-    runfolder::RunPlan again;
-    try {
-      again = runfolder::parse_run_plan(text, "run.json");
-    } catch (const InputError&) {
-      broken("an accepted run plan's text is refused");
-    }
-    check(runfolder::run_plan_text(again) == text, "a run plan's text is not stable");
+    reads_back(
+        runfolder::run_plan_text(runfolder::parse_run_plan(std::string(bytes), "run.json")),
+        [](const std::string& t) { return runfolder::parse_run_plan(t, "run.json"); },
+        [](const runfolder::RunPlan& x) { return runfolder::run_plan_text(x); }, "run plan");
   });
   return manifest || plan;
 }
