@@ -200,6 +200,24 @@ int default_parallel_trials(int threads, int tasks_per_generation, int trials) {
   return std::clamp(n, 1, std::max(trials, 1));
 }
 
+namespace {
+
+// A file the config names must exist: otherwise the message names the config, its key and value,
+// and the folder a relative path was resolved against (a config copied elsewhere keeps its
+// "../seeds/..." and finds nothing there).
+void require_named_file(const std::string& config, const char* key, const std::string& value,
+                        const std::string& resolved, const std::string& base_dir, const char* what) {
+  std::error_code ec;
+  if (fs::is_regular_file(resolved, ec)) return;
+  const bool relative = !fs::path(value).is_absolute();
+  throw InputError(fmt::format("{}: experiment.{} = \"{}\": no such {} {}{}", config, key, value, what, resolved,
+                               relative ? fmt::format(" (a relative path is resolved against the config file's "
+                                                      "folder, {})", base_dir.empty() ? "." : base_dir)
+                                        : ""));
+}
+
+}  // namespace
+
 RunSchedule prepare_run(const RunRequest& r, int threads, const OptionNames& names) {
   if (r.force && r.resume)
     throw InputError(fmt::format("{} and {} exclude each other: choose one", names.force, names.resume));
@@ -207,6 +225,8 @@ RunSchedule prepare_run(const RunRequest& r, int threads, const OptionNames& nam
   s.config = load_config(r.config, r.overrides);
   s.has_config = true;
   const ExperimentParams& ex = s.config.experiment;
+  require_named_file(r.config, "seeds", ex.seeds, ex.seeds_path(), ex.base_dir, "seed list");
+  require_named_file(r.config, "morphology", ex.morphology, ex.morphology_path(), ex.base_dir, "morphology file");
   const std::vector<std::uint64_t> seeds = read_seed_list(ex.seeds_path());
   const std::vector<int> trials = parse_trial_set(r.trials, static_cast<int>(seeds.size()), ex.seeds_path());
   s.out = r.out.empty() ? default_run_folder(r.config) : r.out;

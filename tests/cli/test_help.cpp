@@ -74,6 +74,18 @@ TEST_CASE("a mistyped option or config key is named with the one likely meant", 
   CHECK_THAT(key.output, Contains("unknown config key ppo.learning_rat (did you mean ppo.learning_rate?)"));
 }
 
+TEST_CASE("a config copied elsewhere names the key, the path and the folder it was resolved against", "[cli][config]") {
+  const auto dir = erl2d::test::fresh_dir("copied_config");
+  erl2d::test::spit(dir / "smoke.toml", erl2d::test::slurp(ERL2D_SOURCE_DIR "/configs/smoke.toml"));
+  const auto r = run_cli_stderr("run " + (dir / "smoke.toml").string() + " --out " + (dir / "out").string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.output, Contains((dir / "smoke.toml").string() + ": experiment.seeds = \"../seeds/thesis.txt\": no such "
+                                "seed list") &&
+                           Contains("resolved against the config file's folder, " + dir.string()));
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("every subcommand's help shows option defaults and ends with examples that parse", "[cli][help]") {
   // The subcommands, from the table `erl2d --help` prints.
   const std::string top = run_cli("--help").output;
