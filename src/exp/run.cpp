@@ -228,7 +228,7 @@ RunSchedule prepare_run(const RunRequest& r, int threads, const OptionNames& nam
   require_named_file(r.config, "seeds", ex.seeds, ex.seeds_path(), ex.base_dir, "seed list");
   require_named_file(r.config, "morphology", ex.morphology, ex.morphology_path(), ex.base_dir, "morphology file");
   const std::vector<std::uint64_t> seeds = read_seed_list(ex.seeds_path());
-  const std::vector<int> trials = parse_trial_set(r.trials, static_cast<int>(seeds.size()), ex.seeds_path());
+  const std::vector<int> trials = parse_trial_set(r.trials, static_cast<int>(seeds.size()), ex.seeds_path(), names.trials);
   s.out = r.out.empty() ? default_run_folder(r.config) : r.out;
   for (int t : trials) {
     const std::string dir = trial_dir_in(s.out, t);

@@ -35,6 +35,7 @@ struct OptionNames {
   std::string force = "--force";    // delete the trials' folders and start again
   std::string resume = "--resume";  // run: continue the trials with a snapshot, start the others
   std::string out = "--out";        // the run folder
+  std::string trials = "--trials";  // which trials ("trials=" in Python)
   // The call that continues the run or trial folder DIR.
   std::function<std::string(const std::string& dir)> resume_call = [](const std::string& dir) {
     return "erl2d resume " + dir;

@@ -52,16 +52,20 @@ std::vector<std::uint64_t> read_seed_list(const std::string& path) {
   return parse_seed_list(read_file(path, kMaxSeedFileBytes, "seed list", "the limit is fixed; split the list"), path);
 }
 
-std::vector<int> parse_trial_set(const std::string& text, int count, const std::string& seeds_source) {
+std::vector<int> parse_trial_set(const std::string& text, int count, const std::string& seeds_source,
+                                 const std::string& option) {
+  // "--trials '0-99'" on the command line, "trials='0-99'" from Python (option "trials=").
+  const std::string given =
+      !option.empty() && option.back() == '=' ? fmt::format("{}'{}'", option, text) : fmt::format("{} '{}'", option, text);
   std::set<int> out;
   auto number = [&](std::string_view s) {
     int v = -1;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec != std::errc() || end != s.data() + s.size() || v < 0)
-      throw InputError(fmt::format("--trials '{}': '{}' is not a trial index (use e.g. 0-19 or 0,3,5)", text, s));
+      throw InputError(fmt::format("{}: '{}' is not a trial index (use e.g. 0-19 or 0,3,5)", given, s));
     if (v >= count)
-      throw InputError(fmt::format("--trials '{}': trial {} does not exist; {} has {} seeds (trials 0-{})", text, v,
-                                   seeds_source, count, count - 1));
+      throw InputError(fmt::format("{}: trial {} does not exist; {} has {} seeds (trials 0-{})", given, v, seeds_source,
+                                   count, count - 1));
     return v;
   };
   std::string_view rest = text;
@@ -73,7 +77,7 @@ std::vector<int> parse_trial_set(const std::string& text, int count, const std::
       out.insert(number(item));
     } else {
       const int a = number(item.substr(0, dash)), b = number(item.substr(dash + 1));
-      if (a > b) throw InputError(fmt::format("--trials '{}': range {} is backwards", text, item));
+      if (a > b) throw InputError(fmt::format("{}: range {} is backwards", given, item));
       for (int i = a; i <= b; ++i) out.insert(i);
     }
     if (comma == std::string_view::npos) break;

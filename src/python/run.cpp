@@ -39,6 +39,7 @@ exp::OptionNames python_names() {
   n.force = "force=True";
   n.resume = "resume=True";
   n.out = "out=";
+  n.trials = "trials=";
   n.resume_call = [](const std::string& dir) { return fmt::format("erl2d.resume({})", py_literal(dir)); };
   return n;
 }

@@ -155,6 +155,9 @@ def test_refusals_name_the_python_keywords(tmp_path):
         erl2d.run(SMOKE, trials="0", threads=2, out=out)
     with pytest.raises(erl2d.InputError, match="force=True and resume=True exclude each other"):
         erl2d.run(SMOKE, trials="0", out=out, force=True, resume=True)
+    # Python's names, not the command line's: trials=, not --trials.
+    with pytest.raises(erl2d.InputError, match=r"^trials='99': trial 99 does not exist"):
+        erl2d.run(SMOKE, trials="99", out=out)
     with pytest.raises(erl2d.InputError, match="threads=0: must be in"):
         erl2d.run(SMOKE, trials="0", threads=0, out=out)
     assert erl2d.run(SMOKE, trials="0", threads=2, out=out, resume=True) == out
