@@ -38,7 +38,7 @@ std::string encode_task(const EvaluationTask& task) {
   return w.bytes();
 }
 
-EvaluationTask decode_task(std::string_view bytes, const std::string& source) {
+EvaluationTask decode_task(std::string_view bytes, const std::string& source, bool* migrated) {
   io::ValueReader r(bytes, source);
   const std::uint64_t version = check_version(r, kTaskVersion, "an evaluation task", source);
   EvaluationTask t;
@@ -53,6 +53,7 @@ EvaluationTask decode_task(std::string_view bytes, const std::string& source) {
       throw InputError(fmt::format("{}: corrupt value: a task's controller is {}, not in [1, 255]", source, t.controller));
   }
   r.finish();
+  if (migrated) *migrated = r.migrated();  // versions 1 and 2 are both written today
   return t;
 }
 
@@ -82,7 +83,7 @@ std::string encode_result(const EvaluationResult& result) {
   return w.bytes();
 }
 
-EvaluationResult decode_result(std::string_view bytes, const std::string& source) {
+EvaluationResult decode_result(std::string_view bytes, const std::string& source, bool* migrated) {
   io::ValueReader r(bytes, source);
   const std::uint64_t version = check_version(r, kResultVersion, "an evaluation result", source);
   EvaluationResult res;
@@ -113,6 +114,7 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
   }
   res.failed = r.boolean("a result's failed flag");
   r.finish();
+  if (migrated) *migrated = version < kResultVersion || r.migrated();
   return res;
 }
 

@@ -11,10 +11,12 @@
 namespace erl2d::exp {
 
 std::string encode_task(const EvaluationTask& task);
-// InputError "SOURCE: corrupt ..." when the bytes are not a task this build can read.
-EvaluationTask decode_task(std::string_view bytes, const std::string& source);
+// InputError "SOURCE: corrupt ..." when the bytes are not a task this build can read. `migrated`
+// (when given): whether something was in a layout this build no longer writes, so that encoding
+// the value gives today's bytes rather than `bytes` (a result from before the gait measures).
+EvaluationTask decode_task(std::string_view bytes, const std::string& source, bool* migrated = nullptr);
 
 std::string encode_result(const EvaluationResult& result);
-EvaluationResult decode_result(std::string_view bytes, const std::string& source);
+EvaluationResult decode_result(std::string_view bytes, const std::string& source, bool* migrated = nullptr);
 
 }  // namespace erl2d::exp

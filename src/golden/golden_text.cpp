@@ -148,9 +148,11 @@ GoldenFile parse_golden(std::string_view text, const std::string& file, const Go
     if (line.empty()) continue;
     if (line.front() == '#') {
       if (current) continue;  // a comment inside the tables
-      const std::size_t colon = line.find(": ");
-      if (line.size() < 3 || line[1] != ' ' || colon == std::string_view::npos)
-        fail(line_no, "metadata lines read '# key: value'");
+      // The key ends at the first ':' (a key holds none: to_text could not write it back).
+      const std::size_t colon = line.find(':');
+      if (line.size() < 3 || line[1] != ' ' || colon == std::string_view::npos || colon + 1 >= line.size() ||
+          line[colon + 1] != ' ')
+        fail(line_no, "metadata lines read '# key: value' (a key without ':')");
       g.meta.emplace_back(std::string(line.substr(2, colon - 2)), std::string(line.substr(colon + 2)));
       continue;
     }

@@ -107,6 +107,8 @@ EpisodeDone ValueReader::episode() { return reading(*impl_, [](InArchive& ar) { 
 std::uint64_t ValueReader::count(const char* what, std::uint64_t min_bytes) {
   return reading(*impl_, [&](InArchive& ar) { return get_count(ar, what, kMaxVectorCount, min_bytes); });
 }
+bool ValueReader::migrated() const { return impl_->context.migrated; }
+
 void ValueReader::finish() {
   if (impl_->bytes.remaining() != 0)
     throw InputError(fmt::format("{}: corrupt value: {} bytes left after the last value", impl_->source,

@@ -74,6 +74,9 @@ class ValueReader {
 
   // InputError when bytes remain after the last value read.
   void finish();
+  // Whether a class was read at a version this build no longer writes (io/archive.h's migration):
+  // then the values encode to today's bytes, not to the ones read.
+  bool migrated() const;
 
   struct Impl;  // opaque: the archive over the bytes
 

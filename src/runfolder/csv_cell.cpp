@@ -106,6 +106,11 @@ void parse_cell(std::string_view s, const Column& column, const CellSource& at, 
 void parse_cell(std::string_view s, const Column& column, const CellSource& at, std::string& v) {
   if (column.format == CellFormat::kText && s.empty())
     throw InputError(located(at.file, at.line, fmt::format("column {} is empty", column.name)));
+  // A plain text cell is written as it is: one with a comma, a quote or a line break in it could
+  // not be written back the same (such text is a quoted column's).
+  if (column.format == CellFormat::kText && s.find_first_of(",\"\r\n") != std::string_view::npos)
+    throw InputError(located(at.file, at.line,
+                             fmt::format("column {}: '{}' holds a comma, a quote or a line break", column.name, s)));
   v = std::string(s);
 }
 

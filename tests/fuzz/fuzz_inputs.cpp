@@ -176,13 +176,23 @@ bool course_rules(std::string_view bytes) {
 }
 
 bool evaluation(std::string_view bytes) {
+  // In today's layouts a value encodes back to its bytes; an older one migrates once, exactly.
+  auto same_or_migrated = [&](auto decode, auto encode, const char* what) {
+    bool migrated = false;
+    const std::string again = encode(decode(bytes, &migrated));
+    if (!migrated) return check(again == bytes, what);
+    bool still_old = true;
+    check(encode(decode(again, &still_old)) == again && !still_old, what);
+  };
   const bool task = accepted([&] {
-    const exp::EvaluationTask t = exp::decode_task(bytes, "fuzz.bin");
-    check(exp::encode_task(t) == bytes, "decode then encode changes an evaluation task");
+    same_or_migrated([](std::string_view b, bool* m) { return exp::decode_task(b, "fuzz.bin", m); },
+                     [](const exp::EvaluationTask& t) { return exp::encode_task(t); },
+                     "decode then encode changes an evaluation task");
   });
   const bool result = accepted([&] {
-    const exp::EvaluationResult r = exp::decode_result(bytes, "fuzz.bin");
-    check(exp::encode_result(r) == bytes, "decode then encode changes an evaluation result");
+    same_or_migrated([](std::string_view b, bool* m) { return exp::decode_result(b, "fuzz.bin", m); },
+                     [](const exp::EvaluationResult& r) { return exp::encode_result(r); },
+                     "decode then encode changes an evaluation result (or its migration is not stable)");
   });
   bool message = false;
 #if ERL2D_FUZZ_MPI
