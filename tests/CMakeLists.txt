@@ -94,8 +94,10 @@ endif()
 # --warn NoTests: a ctest whose name selects no test case fails instead of passing empty (a name
 # with ';' reached ctest cut at it, a CMake list separator, and so ran nothing).
 set(ERL2D_TEST_SPEC "" CACHE STRING "Catch2 test spec of the cases ctest runs (empty: all)")
+# A spec of exclusions alone also matches Catch2's hidden ("[.]") cases, so "~[.]" is put before it:
+# a hidden case (a tool such as the fuzz seed writer) never becomes a ctest test.
 if(ERL2D_TEST_SPEC)
-  catch_discover_tests(erl2d_tests TEST_SPEC "${ERL2D_TEST_SPEC}" EXTRA_ARGS --warn NoTests)
+  catch_discover_tests(erl2d_tests TEST_SPEC "~[.]${ERL2D_TEST_SPEC}" EXTRA_ARGS --warn NoTests)
 else()
   catch_discover_tests(erl2d_tests EXTRA_ARGS --warn NoTests)
 endif()
