@@ -54,6 +54,17 @@ if(ERL2D_CAIRO)
                         "-DERL2D_CAIRO=OFF for an erl2d without PNG, PDF and video output")
   endif()
 endif()
+# cpp-httplib (libcpp-httplib-dev; tools/install-deps): erl2d serve's HTTP server (src/serve, the
+# only user). On no simulated or trained path. -DERL2D_SERVE=OFF builds an erl2d without serve
+# (the aarch64 cross build), whose serve is then a clear error.
+option(ERL2D_SERVE "Build erl2d serve, the page over run folders (libcpp-httplib-dev)" ON)
+if(ERL2D_SERVE)
+  pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+  if(NOT HTTPLIB_FOUND)
+    message(FATAL_ERROR "erl2d: cpp-httplib not found: run tools/install-deps (libcpp-httplib-dev), or configure "
+                        "with -DERL2D_SERVE=OFF for an erl2d without serve")
+  endif()
+endif()
 # OpenMPI (libopenmpi-dev, openmpi-bin; tools/install-deps): `erl2d run/resume --mpi` evaluates on
 # the ranks of an MPI job (src/mpi). Built by default; -DERL2D_MPI=OFF builds an erl2d whose
 # --mpi is a clear error. Only the C API is used (MPI_CXX_SKIP_MPICXX: no deprecated C++ bindings).
@@ -138,6 +149,10 @@ add_subdirectory(src/io)
 add_subdirectory(src/exp)
 add_subdirectory(src/report)
 add_subdirectory(src/golden)
+add_subdirectory(src/picture)
+if(ERL2D_SERVE)
+  add_subdirectory(src/serve)
+endif()
 add_subdirectory(src/course)
 if(ERL2D_MPI)
   add_subdirectory(src/mpi)
@@ -147,11 +162,14 @@ if(TARGET erl2d_box2d_fma_check)  # the from-source Box2D is checked before anyt
   add_dependencies(erl2d_sim erl2d_box2d_fma_check)
 endif()
 # Each module's headers on the include path of what links it, and nowhere else (cmake/Layering.cmake).
-foreach(_module core draw raster runfolder nn morph evo sim env rl viz io exp report golden course)
+foreach(_module core draw raster runfolder nn morph evo sim env rl viz io exp report golden picture course)
   erl2d_module_headers(erl2d_${_module} ${_module})
 endforeach()
 if(ERL2D_MPI)
   erl2d_module_headers(erl2d_mpi mpi)
+endif()
+if(ERL2D_SERVE)
+  erl2d_module_headers(erl2d_serve serve)
 endif()
 erl2d_module_headers(erl2d_cli_objects cli)
 if(ERL2D_HAVE_PYTHON)

@@ -3,7 +3,7 @@
 #
 #   tools/install-deps --arm64 --box2d-source
 #   cmake -S . -B build-arm64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake \
-#         -DERL2D_BOX2D_FROM_SOURCE=ON -DERL2D_BUILD_TESTS=OFF -DERL2D_MPI=OFF -DERL2D_PYTHON=OFF -DERL2D_CAIRO=OFF
+#         -DERL2D_BOX2D_FROM_SOURCE=ON -DERL2D_BUILD_TESTS=OFF -DERL2D_MPI=OFF -DERL2D_PYTHON=OFF -DERL2D_CAIRO=OFF -DERL2D_SERVE=OFF
 #   nice cmake --build build-arm64 -j2 --target erl2d
 #   qemu-aarch64 build-arm64/src/cli/erl2d golden golden
 #

@@ -2,6 +2,9 @@
 # Each test case becomes a ctest test through catch_discover_tests.
 include(Catch)
 file(GLOB_RECURSE ERL2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+if(NOT ERL2D_SERVE)  # tests/serve needs the serve module and an erl2d with serve
+  list(FILTER ERL2D_TEST_SOURCES EXCLUDE REGEX "/serve/test_[^/]*[.]cpp$")
+endif()
 if(NOT ERL2D_MPI)  # tests/mpi needs the mpi module (its message test) and an erl2d with --mpi
   list(FILTER ERL2D_TEST_SOURCES EXCLUDE REGEX "/mpi/test_[^/]*[.]cpp$")
 endif()
@@ -14,7 +17,7 @@ erl2d_deterministic(erl2d_math_probe)
 add_executable(erl2d_tests main.cpp fuzz/fuzz_inputs.cpp ${ERL2D_TEST_SOURCES})
 target_link_libraries(erl2d_tests PRIVATE erl2d_core erl2d_morph Catch2::Catch2)
 target_include_directories(erl2d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(_lib erl2d_draw erl2d_raster erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden erl2d_course erl2d_mpi)
+foreach(_lib erl2d_draw erl2d_raster erl2d_evo erl2d_sim erl2d_env erl2d_exp erl2d_viz erl2d_rl erl2d_nn erl2d_report erl2d_io erl2d_golden erl2d_picture erl2d_serve erl2d_course erl2d_mpi)
   if(TARGET ${_lib})
     target_link_libraries(erl2d_tests PRIVATE ${_lib})
   endif()
@@ -25,6 +28,9 @@ target_compile_definitions(erl2d_tests PRIVATE
   ERL2D_MATH_PROBE="$<TARGET_FILE:erl2d_math_probe>"
   ERL2D_CLI="$<TARGET_FILE:erl2d>")
 add_dependencies(erl2d_tests erl2d_math_probe erl2d)
+if(TARGET erl2d_serve)  # fuzz/fuzz_inputs.cpp then checks serve's request paths
+  target_compile_definitions(erl2d_tests PRIVATE ERL2D_FUZZ_SERVE=1)
+endif()
 if(TARGET erl2d_mpi)  # fuzz/fuzz_inputs.cpp then checks MPI messages too
   target_compile_definitions(erl2d_tests PRIVATE ERL2D_FUZZ_MPI=1)
 endif()
@@ -139,6 +145,14 @@ set_tests_properties(aarch64_under_qemu_gives_the_goldens PROPERTIES LABELS aarc
 # (tools/make-student-kit) has no tests/course/, and builds and tests without it.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/course/CMakeLists.txt)
   add_subdirectory(course)
+endif()
+# erl2d serve's pages in headless Chromium beside a running run: they render, a new generation
+# appears without a reload, a replay is shown bit-identical; screenshots in tests/serve-screenshots/.
+if(ERL2D_SERVE)
+  add_test(NAME serve_pages_in_chromium
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/serve_in_chromium.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:erl2d> ${CMAKE_CURRENT_BINARY_DIR}/serve-screenshots)
+  set_tests_properties(serve_pages_in_chromium PROPERTIES LABELS chromium SKIP_RETURN_CODE 3 TIMEOUT 240)
 endif()
 # The report's SVG figures (draw's SVG backend) in headless Chromium: non-blank, 900 x 540.
 add_test(NAME report_figures_in_chromium

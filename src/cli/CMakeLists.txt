@@ -7,13 +7,17 @@
 add_library(erl2d_cli_objects OBJECT
   entry.cpp body_loading.cpp cmd_simulate.cpp cmd_render.cpp cmd_check.cpp cmd_bench.cpp cmd_train.cpp cmd_run.cpp
   cmd_resume.cpp cmd_inspect.cpp run_display.cpp run_options.cpp cmd_report.cpp torch_anchor.cpp cmd_mutate.cpp
-  cmd_grade.cpp cmd_replay.cpp trial_folder.cpp cmd_verify.cpp cmd_golden.cpp evaluation_backend.cpp figure_files.cpp)
-target_link_libraries(erl2d_cli_objects PUBLIC erl2d_course erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_raster erl2d_env erl2d_sim
+  cmd_grade.cpp cmd_replay.cpp cmd_serve.cpp cmd_verify.cpp cmd_golden.cpp evaluation_backend.cpp figure_files.cpp)
+target_link_libraries(erl2d_cli_objects PUBLIC erl2d_course erl2d_picture erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_raster erl2d_env erl2d_sim
                       erl2d_morph erl2d_core CLI11::CLI11)
 target_compile_definitions(erl2d_cli_objects PRIVATE ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ERL2D_MPI)  # run/resume --mpi (cli/evaluation_backend.cpp)
   target_link_libraries(erl2d_cli_objects PUBLIC erl2d_mpi)
   target_compile_definitions(erl2d_cli_objects PRIVATE ERL2D_HAVE_MPI=1)
+endif()
+if(ERL2D_SERVE)  # erl2d serve (cli/cmd_serve.cpp)
+  target_link_libraries(erl2d_cli_objects PUBLIC erl2d_serve)
+  target_compile_definitions(erl2d_cli_objects PRIVATE ERL2D_HAVE_SERVE=1)
 endif()
 erl2d_deterministic(erl2d_cli_objects)
 # CLI11 is header-only and large (each subcommand's file spent most of its 12-20 s of compile

@@ -10,15 +10,12 @@
 #include "cli/body_loading.h"
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
-#include "cli/trial_folder.h"
+#include "cli/figure_files.h"
 #include "core/error.h"
 #include "core/file_io.h"
-#include "morph/mjcf_reader.h"
-#include "runfolder/best_of_generation.h"
-#include "runfolder/manifest.h"
-#include "runfolder/trial_files.h"
+#include "picture/generation_sheet.h"
+#include "picture/trial_folder.h"
 #include "viz/body_svg.h"
-#include "viz/contact_sheet.h"
 
 namespace erl2d::cli {
 namespace {
@@ -36,34 +33,11 @@ struct RenderArgs {
 };
 
 int run_sheet(const RenderArgs& a) {
-  const std::string dir = resolve_trial_folder(a.morph, a.trial);
-  const exp::Config config = trial_config(dir);
-  const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
-  const std::size_t best = runfolder::best_of_generation(rows);
-  // The trial's seed keys its rough terrain (the ground the cells stand on).
-  const std::uint64_t seed =
-      std::stoull(runfolder::read_manifest((fs::path(dir) / runfolder::kManifestFile).string()).seed, nullptr, 16);
-  std::vector<std::unique_ptr<sim::Model>> models;
-  std::vector<viz::SheetCell> cells;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const runfolder::GenerationRow& r = rows[i];
-    const std::string file = (fs::path(dir) / r.morphology_file).string();
-    models.push_back(std::make_unique<sim::Model>(sim::compile(morph::read_morphology(file, config.morph), config.sim, seed)));
-    viz::SheetCell c;
-    c.model = models.back().get();
-    c.lines = {fmt::format("#{}{}", r.individual, i == best ? "  (best)" : ""),
-               fmt::format("fitness {} m", r.fitness),
-               fmt::format("{} segments, {} motors", r.segments, r.motors),
-               r.parent == -1 ? fmt::format("age {}, initial body", r.age)
-                                : fmt::format("age {}, parent #{}", r.age, r.parent)};
-    c.highlight = i == best;
-    cells.push_back(std::move(c));
-  }
-  const std::string title = fmt::format("generation {} of {} ({}, {} individuals)", a.generation, dir,
-                                        config_name(config.experiment.method), rows.size());
-  write_file_atomically(a.out, viz::render_contact_sheet(cells, title, a.columns));
-  fmt::print("wrote {} (generation {}: {} bodies, best #{} with fitness {} m)\n", a.out, a.generation, rows.size(),
-             rows[best].individual, rows[best].fitness);
+  const std::string dir = picture::resolve_trial_folder(a.morph, a.trial);
+  const picture::GenerationSheet sheet = picture::generation_sheet(dir, a.generation, a.columns);
+  write_file_atomically(a.out, sheet.svg);
+  fmt::print("wrote {} (generation {}: {} bodies, best #{} with fitness {} m)\n", a.out, a.generation, sheet.bodies,
+             sheet.best, sheet.best_fitness);
   return 0;
 }
 

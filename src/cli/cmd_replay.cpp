@@ -19,12 +19,13 @@
 #include "cli/commands.h"
 #include "cli/decimal_option.h"
 #include "cli/figure_files.h"
-#include "cli/trial_folder.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/hash.h"
 #include "draw/svg_canvas.h"
-#include "exp/replay.h"
+#include "picture/checked_replay.h"
+#include "picture/figure_bytes.h"
+#include "picture/trial_folder.h"
 #include "io/snapshot_file.h"
 #include "raster/cairo_canvas.h"
 #include "raster/video.h"
@@ -117,45 +118,6 @@ std::vector<int> strip_targets(const ReplayArgs& a, int total, double dt) {
   return out;
 }
 
-std::string percent(double fraction) { return fmt::format("{:.1f} %", 100 * fraction); }
-
-std::string gait_text(const env::GaitMeasures& g) {
-  return fmt::format("torso height {:.3f} m, torso contact {}, upright {}, falls {}, terminations {}", g.torso_height,
-                     percent(g.torso_contact), percent(g.upright), g.falls, g.terminations);
-}
-
-// The gait cells as the results files write them (shortest round-trip decimals: equal text is equal bits).
-std::vector<std::pair<std::string, std::string>> gait_fields(const runfolder::Gait& g) {
-  return {{"torso_height", fmt::format("{}", g.torso_height)},
-          {"torso_contact", fmt::format("{}", g.torso_contact)},
-          {"upright", fmt::format("{}", g.upright)},
-          {"falls", fmt::format("{}", g.falls)},
-          {"terminations", fmt::format("{}", g.terminations)}};
-}
-
-// The trial state at the start of generation g: snapshots/gen_GGG.bin when the trial kept its
-// history ([snapshots] keep = "all"), else snapshot.prev.bin or snapshot.bin if one of them is
-// that state (the snapshot after generation g-1, as a run stopped with --stop-after leaves).
-io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
-  const std::string candidates[] = {(fs::path(dir) / runfolder::history_snapshot_file(g)).string(),
-                                    io::previous_snapshot_path(dir), io::snapshot_path(dir)};
-  std::string seen;
-  for (const std::string& path : candidates) {
-    if (!fs::exists(path)) continue;
-    io::LoadedSnapshot s = io::read_snapshot_file(path);
-    // A snapshot taken inside generation g holds learners part-way through it: not the start.
-    const bool inside = !s.snapshot.generation_episodes.empty();
-    if (s.snapshot.next_generation == g && !inside) return s;
-    seen += fmt::format("{}{} ({} generation {})", seen.empty() ? "" : ", ", fs::path(path).filename().string(),
-                        inside ? "inside" : "start of", s.snapshot.next_generation);
-  }
-  throw InputError(fmt::format(
-      "{}: no snapshot of the start of generation {} (found: {}). A trial keeps only its last two snapshots; "
-      "run it with --stop-after {} to stop right after generation {}, or keep the start of every generation with "
-      "[snapshots] keep = \"all\" (snapshots/gen_GGG.bin)",
-      dir, g, seen.empty() ? "none" : seen, g + 1, g));
-}
-
 int run_replay(ReplayArgs a) {
   if (a.out.empty()) a.out = a.strip ? fmt::format("out/strip_gen{}.png", a.generation) : "";
   check_combination(a);
@@ -163,138 +125,17 @@ int run_replay(ReplayArgs a) {
   raster::VideoFormat format{};
   const bool video = !a.strip && raster::video_format_of(a.out, format);
   if (video) raster::require_ffmpeg(a.out);  // before the replay's seconds, not after
-  const std::string dir = resolve_trial_folder(a.dir, a.trial);
-  const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, a.generation);
-  std::size_t which = runfolder::best_of_generation(rows);
-  if (a.individual >= 0) {
-    which = rows.size();
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].individual == static_cast<std::uint64_t>(a.individual)) which = i;
-    if (which == rows.size())
-      throw InputError(fmt::format("{}: individual {} is not in generation {}", dir, a.individual, a.generation));
-  }
-  const runfolder::GenerationRow& row = rows[which];
-  const io::LoadedSnapshot loaded = snapshot_at_start_of(dir, a.generation);
-  const io::TrialSnapshot& s = loaded.snapshot;
-  const exp::Config config = exp::parse_config(s.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
-  if (a.strip) strip_targets(a, config.env.episode_steps, config.sim.dt);  // a bad --interval before the replay
-
-  exp::EvaluationTask task;
-  task.trial_seed = s.seed;
-  task.individual = row.individual;
-  task.episodes = config.experiment.episodes_per_generation;
-  bool found = false;
-  for (const evo::Individual& ind : s.population)
-    if (ind.id == row.individual) {
-      task.morphology = ind.morphology;
-      found = true;
-    }
-  if (!found)
-    throw InputError(fmt::format("{}: individual {} is not in its population (the snapshot belongs to another run?)",
-                                 loaded.path, row.individual));
-  // Which controller, and the record it must reproduce: generations.csv's row for the best one.
-  const int controllers = config.experiment.controllers_per_body;
-  if (a.controller >= controllers)
-    throw InputError(fmt::format("--controller {}: the trial has {} controller{} per body (0 to {})", a.controller,
-                                 controllers, controllers == 1 ? "" : "s", controllers - 1));
-  float expect_x = row.fitness;
-  double expect_return = row.last_return;
-  std::uint64_t expect_hash = row.learner_hash;
-  task.controller = 0;
-  int best_controller = 0;  // the controller generations.csv reports
-  if (controllers > 1) {
-    const std::string file = (fs::path(dir) / runfolder::kControllersFile).string();
-    const auto table = runfolder::read_table<runfolder::ControllerRow>(file);
-    const runfolder::ControllerRow* last = nullptr;  // the chosen controller's last episode of the generation
-    for (const runfolder::ControllerRow& c : table.rows) {
-      if (c.generation != a.generation || c.individual != row.individual) continue;
-      if (a.controller < 0 ? c.best == 1 : c.controller == a.controller) last = &c;
-    }
-    for (const runfolder::ControllerRow& c : table.rows)
-      if (c.generation == a.generation && c.individual == row.individual && c.best == 1) best_controller = c.controller;
-    if (!last)
-      throw InputError(fmt::format("{}: no row of individual {}'s controller{} in generation {}", file, row.individual,
-                                   a.controller < 0 ? "s" : fmt::format(" {}", a.controller), a.generation));
-    task.controller = last->controller;
-    expect_x = last->final_x;
-    expect_return = last->episode_return;
-    expect_hash = last->learner_hash;
-  }
-  if (const rl::LearnerState* learner = io::find_learner(s, row.individual, task.controller)) task.learner = *learner;
-
-  sim::initialize_box2d_globals();
-  // A strip picks its panels' steps from every step of the episode.
-  const exp::Replay r = exp::replay_evaluation(task, config, a.strip ? 1 : a.every);
-  const exp::EpisodeRecord& last = r.episodes.back();
-  const std::string final_x = fmt::format("{}", last.final_x), ret = fmt::format("{}", last.episode_return),
-                    hash = hex64(last.learner_hash);
-  // Shortest round-trip decimals: equal text is equal bits (and any NaN matches "nan").
-  const std::string row_fitness = fmt::format("{}", expect_x), row_return = fmt::format("{}", expect_return),
-                    row_hash = hex64(expect_hash);
-  const char* record = controllers > 1 ? "controllers.csv" : "generations.csv";
-  const bool same_record = final_x == row_fitness && ret == row_return && hash == row_hash;
-  // The gait measures, recomputed, against generations.csv's (the best controller's last episode):
-  // checked where the file has them (version 2) and generations.csv reports this controller.
-  const runfolder::Gait gait = exp::gait_cells(last.gait);
-  const bool reported = controllers == 1 || a.controller < 0 || a.controller == best_controller;
-  const bool gait_recorded = row.gait.falls >= 0 && row.gait.terminations >= 0;
-  std::string gait_check, gait_caption;
-  bool gait_same = true;
-  if (!gait_recorded) {
-    gait_check = "not checked: generations.csv has no gait columns (a version 1 file, written before erl2d measured gaits)";
-    gait_caption = "not in generations.csv (version 1)";
-  } else if (!reported) {
-    gait_check = fmt::format("not checked: generations.csv holds the gait of controller {}, the best", best_controller);
-    gait_caption = "not recorded for this controller";
-  } else {
-    const auto mine = gait_fields(gait), theirs = gait_fields(row.gait);
-    std::string diff, both;
-    for (std::size_t i = 0; i < mine.size(); ++i) {
-      both += fmt::format("{}{} {}", i ? ", " : "", mine[i].first, mine[i].second);
-      if (mine[i].second != theirs[i].second)
-        diff += fmt::format("{}{} {} (generations.csv {})", diff.empty() ? "" : ", ", mine[i].first, mine[i].second,
-                            theirs[i].second);
-    }
-    gait_same = diff.empty();
-    gait_check = gait_same ? fmt::format("equal to generations.csv bit for bit ({})", both)
-                           : fmt::format("DIFFERENT from generations.csv: {}", diff);
-    gait_caption = gait_same ? "equal to generations.csv bit for bit" : "DIFFERENT from generations.csv";
-  }
-  const bool same = same_record && gait_same;
-
-  // The frames on the rollout's clock; where the environment was reset (a health rule's
-  // termination), the frame after the reset starts a new environment episode.
-  std::vector<std::vector<sim::LinkState>> poses;
-  std::vector<int> steps;
-  std::vector<std::size_t> resets, terminals;
-  for (std::size_t i = 0; i < r.frames.size(); ++i) {
-    const exp::ReplayFrame& f = r.frames[i];
-    poses.push_back(f.links);
-    steps.push_back(f.rollout_step);
-    if (i > 0 && f.episode != r.frames[i - 1].episode) resets.push_back(i);
-    if (f.terminated) terminals.push_back(i);
-  }
-  viz::EpisodeSvgOptions opt;
-  opt.seconds_per_step = config.sim.dt;
-  opt.resets = resets;
-  if (!terminals.empty()) opt.final_x = last.final_x;  // the last complete episode's, not the cut one's
-  const std::string episodes_note =
-      last.gait.terminations > 0
-          ? fmt::format("the rollout of {} steps held {} environment episode{}: the health rule ended {} (a reset after "
-                        "each); final x and return are the last complete one's",
-                        config.env.episode_steps, resets.size() + 1, resets.size() ? "s" : "", last.gait.terminations)
-          : "";
-  opt.caption = {
-      fmt::format("generation {}, individual {} (parent {}, age {}; {} segments, {} motors): episode {} of {}",
-                  a.generation, row.individual, row.parent, row.age, row.segments, row.motors, task.episodes,
-                  task.episodes),
-      fmt::format("final x {} m, return {:.1f}{}: {}", final_x, last.episode_return,
-                  controllers > 1 ? fmt::format(", controller {} of {}", task.controller, controllers) : "",
-                  same_record ? fmt::format("recomputed from the snapshot, equal to {} bit for bit", record)
-                       : fmt::format("recomputed from the snapshot, DIFFERENT from {}", record)),
-      fmt::format("gait: {} ({})", gait_text(last.gait), gait_caption),
-      fmt::format("{} ({} seed {:016x})", dir, config_name(config.experiment.method), s.seed)};
-  if (!episodes_note.empty()) opt.caption.insert(opt.caption.end() - 1, episodes_note);
+  const std::string dir = picture::resolve_trial_folder(a.dir, a.trial);
+  // A strip picks its panels' steps from every step of the episode; a bad --interval is refused
+  // before the replay's seconds.
+  const picture::CheckedReplay r = picture::checked_replay(
+      {dir, a.generation, a.individual, a.controller, a.strip ? 1 : a.every}, [&](const exp::Config& config) {
+        if (a.strip) strip_targets(a, config.env.episode_steps, config.sim.dt);
+      });
+  const exp::Config& config = r.config;
+  const std::vector<std::vector<sim::LinkState>>& poses = r.poses;
+  const std::vector<int>& steps = r.steps;
+  const viz::EpisodeSvgOptions opt = picture::episode_options(r);
   std::string what = "animated SVG";
   if (a.strip) {
     const std::vector<int> targets = strip_targets(a, steps.back(), config.sim.dt);
@@ -302,15 +143,15 @@ int run_replay(ReplayArgs a) {
     viz::StripOptions so;
     so.seconds_per_step = config.sim.dt;
     so.caption = opt.caption;
-    so.resets = resets;
-    so.terminals = terminals;
-    const viz::StripSize size = viz::episode_strip_size(r.model, poses, picks, so);
-    const auto drawing = [&](draw::Canvas& c) { viz::draw_episode_strip(c, r.model, poses, steps, picks, so); };
+    so.resets = r.resets;
+    so.terminals = r.terminals;
+    const viz::StripSize size = viz::episode_strip_size(r.replay.model, poses, picks, so);
+    const auto drawing = [&](draw::Canvas& c) { viz::draw_episode_strip(c, r.replay.model, poses, steps, picks, so); };
     const std::string ext = lowercase_extension(a.out);
     if (ext == ".png") {
-      write_file_atomically(a.out, raster::render_png(size.width, size.height, drawing, kPngScale));
-      what = fmt::format("film strip, PNG {:.0f}x{:.0f}", std::round(size.width * kPngScale),
-                         std::round(size.height * kPngScale));
+      write_file_atomically(a.out, raster::render_png(size.width, size.height, drawing, picture::kPngScale));
+      what = fmt::format("film strip, PNG {:.0f}x{:.0f}", std::round(size.width * picture::kPngScale),
+                         std::round(size.height * picture::kPngScale));
     } else if (ext == ".pdf") {
       write_file_atomically(a.out, raster::render_pdf(size.width, size.height, drawing));
       what = fmt::format("film strip, PDF {:.0f}x{:.0f} pt", size.width, size.height);
@@ -334,42 +175,43 @@ int run_replay(ReplayArgs a) {
       const bool last = i + 1 == steps.size();
       if ((steps[i] % a.every == 0 || last) && (last || steps[i + 1] != steps[i])) shown.push_back(i);
     }
-    const viz::FrameSize size = viz::episode_frame_size(r.model, poses, opt);
+    const viz::FrameSize size = viz::episode_frame_size(r.replay.model, poses, opt);
     const double fps = 1.0 / (static_cast<double>(a.every) * static_cast<double>(config.sim.dt));
     raster::FrameCanvas canvas(size.width, size.height);
     raster::encode_video({a.out, format, size.width, size.height, fps}, static_cast<int>(shown.size()),
                          [&](int i) -> std::span<const std::uint8_t> {
                            return canvas.render([&](draw::Canvas& c) {
-                             viz::draw_episode_frame(c, r.model, poses, steps, shown[static_cast<std::size_t>(i)], opt);
+                             viz::draw_episode_frame(c, r.replay.model, poses, steps, shown[static_cast<std::size_t>(i)], opt);
                            });
                          });
     what = fmt::format("{} video, {}x{}, {} frames at {:.2f} fps", format == raster::VideoFormat::kMp4 ? "MP4" : "GIF",
                        size.width, size.height, shown.size(), fps);
   } else {
-    write_file_atomically(a.out, viz::render_episode_svg(r.model, poses, steps, opt));
+    write_file_atomically(a.out, picture::replay_svg(r));
   }
 
   fmt::print("replayed generation {} individual {}{} from {}: {} episodes, the last recorded every {} steps ({} frames)\n",
-             a.generation, row.individual,
-             controllers > 1 ? fmt::format(" controller {} ({})", task.controller,
-                                           a.controller < 0 ? "its best" : "as asked")
-                             : "",
-             loaded.path, task.episodes, a.strip ? 1 : a.every, r.frames.size());
+             a.generation, r.row.individual,
+             r.controllers > 1 ? fmt::format(" controller {} ({})", r.controller,
+                                             a.controller < 0 ? "its best" : "as asked")
+                               : "",
+             r.snapshot, r.episodes, a.strip ? 1 : a.every, r.replay.frames.size());
   fmt::print("  final x      {} m ({} {})\n  return       {} ({} {})\n"
              "  learner hash {} ({} {})\n",
-             final_x, record, row_fitness, ret, record, row_return, hash, record, row_hash);
-  fmt::print("  gait         {}\n               {}\n", gait_text(last.gait), gait_check);
-  if (!episodes_note.empty()) {
+             r.final_x, r.record, r.record_final_x, r.episode_return, r.record, r.record_return, r.learner_hash,
+             r.record, r.record_hash);
+  fmt::print("  gait         {}\n               {}\n", r.gait, r.gait_check);
+  if (!r.episodes_note.empty()) {
     std::string at;
-    for (const std::size_t i : resets) at += fmt::format("{}{}", at.empty() ? "" : ", ", viz::strip_seconds(steps[i] * config.sim.dt));
-    fmt::print("  resets       {}; reset at t = {} s\n", episodes_note, at.empty() ? "(none: the last step)" : at);
+    for (const std::size_t i : r.resets) at += fmt::format("{}{}", at.empty() ? "" : ", ", viz::strip_seconds(steps[i] * config.sim.dt));
+    fmt::print("  resets       {}; reset at t = {} s\n", r.episodes_note, at.empty() ? "(none: the last step)" : at);
   }
   fmt::print("{}\nwrote {} ({})\n",
-             same ? "bit-identical: the recomputed episode equals the trial's record"
+             r.same() ? "bit-identical: the recomputed episode equals the trial's record"
                   : "MISMATCH: the recomputed episode differs from the trial's record (another build or machine "
                     "that computes other bits? see tools/cross-check)",
              a.out, what);
-  return same ? 0 : 1;
+  return r.same() ? 0 : 1;
 }
 
 }  // namespace

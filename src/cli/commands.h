@@ -30,6 +30,7 @@ Run setup_grade(CLI::App& sub);
 Run setup_replay(CLI::App& sub);
 Run setup_verify(CLI::App& sub);
 Run setup_golden(CLI::App& sub);
+Run setup_serve(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
@@ -46,6 +47,8 @@ inline const std::vector<Command>& command_table() {
        "erl2d run configs/smoke.toml --trials 0-1\n  erl2d run configs/thesis-erl.toml --trials 0-19 --threads 2 --set experiment.population=20"},
       {"report", "Aggregate trials into Table 2.1 (Markdown) and Figure 2.3 (SVG)", setup_report,
        "erl2d report runs/thesis-erl runs/thesis-rl-only -o runs/report\n  erl2d report golden/thesis -o runs/published"},
+      {"serve", "A read-only page over run folders in the browser: states, curves, bodies, replays, live", setup_serve,
+       "erl2d serve runs/course\n  erl2d serve --label baseline=runs/course --label mine=runs/mine --port 8081"},
       {"resume", "Continue interrupted trials from their newest good snapshot, bit-identically", setup_resume,
        "erl2d resume runs/thesis-erl --threads 2\n  mpirun -n 3 erl2d resume runs/thesis-erl --mpi"},
       {"verify", "Compare a run's results with a trial golden exactly; name the first divergence (or write one)", setup_verify,

@@ -1,7 +1,10 @@
 #include "cli/figure_files.h"
 
+#include <fmt/format.h>
+
+#include "core/error.h"
 #include "core/file_io.h"
-#include "raster/cairo_canvas.h"
+#include "picture/figure_bytes.h"
 #include "report/curve_svg.h"
 #include "report/gait_figure.h"
 
@@ -10,18 +13,23 @@ namespace erl2d::cli {
 std::vector<std::string> write_figure_files(const std::filesystem::path& dir, const std::vector<report::Figure>& figures,
                                             bool svg) {
   std::vector<std::string> written;
-  for (const report::Figure& f : figures) {
-    const std::filesystem::path stem = dir / f.name;
-    if (svg) {
-      written.push_back(stem.string() + ".svg");
-      write_file_atomically(written.back(), report::figure_svg(f));
+  for (const report::Figure& f : figures)
+    for (const picture::FigureFormat format : {picture::FigureFormat::kSvg, picture::FigureFormat::kPng,
+                                               picture::FigureFormat::kPdf}) {
+      if (format == picture::FigureFormat::kSvg && !svg) continue;
+      written.push_back((dir / f.name).string() + picture::figure_extension(format));
+      write_file_atomically(written.back(), picture::figure_bytes(f, format));
     }
-    written.push_back(stem.string() + ".png");
-    write_file_atomically(written.back(), raster::render_png(f.width, f.height, f.draw, kPngScale));
-    written.push_back(stem.string() + ".pdf");
-    write_file_atomically(written.back(), raster::render_pdf(f.width, f.height, f.draw));
-  }
   return written;
+}
+
+std::string picture_path(const std::string& out, const std::string& name) {
+  const std::string path = out.empty() ? "out/" + name : out;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw RuntimeError(fmt::format("{}: cannot create the folder {}: {}", path, parent.string(), ec.message()));
+  return path;
 }
 
 std::vector<std::string> write_report_figures(const std::filesystem::path& dir, const report::Summary& summary,

@@ -1,6 +1,6 @@
 #pragma once
-// The report's pictures as files: every figure's drawing code (report/figure.h) rendered to SVG
-// (draw), PNG and PDF (raster's Cairo backend), each written atomically.
+// Pictures as files: the report's figures in every format (picture/figure_bytes.h), each written
+// atomically, and where a picture goes when the command line names none.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,8 +12,9 @@
 
 namespace erl2d::cli {
 
-// PNG pixels per figure pixel: a 900 x 540 figure is an 1800 x 1080 PNG.
-inline constexpr double kPngScale = 2;
+// A picture's path: `out` when given, else out/`name` (out/ is ignored by git); its folder is
+// created. RuntimeError when it cannot be.
+std::string picture_path(const std::string& out, const std::string& name);
 
 // Writes DIR/NAME.png and DIR/NAME.pdf of each figure, and DIR/NAME.svg when `svg`; the paths written.
 std::vector<std::string> write_figure_files(const std::filesystem::path& dir, const std::vector<report::Figure>& figures,

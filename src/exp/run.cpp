@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "exp/liveness_beat.h"
 #include "exp/seed_list.h"
 #include "io/snapshot_file.h"
 #include "morph/mjcf_reader.h"
@@ -328,6 +329,7 @@ RunOutcome execute_run(const RunSchedule& s, EvaluationDispatcher& dispatcher, c
   SerialObserver serial(observer, count);
   std::vector<char> complete(s.trials.size(), 0);
   std::vector<int> failed(s.trials.size(), 0);
+  LivenessBeat liveness;  // trial_KK/liveness.json while a trial runs: a page tells running from killed
   run_concurrently(count, s.parallel, [&](int k) {
     const ScheduledTrial& w = s.trials[static_cast<std::size_t>(k)];
     if (stop.interrupted()) return;  // a signal or the deadline: the trials not started stay so
@@ -335,13 +337,23 @@ RunOutcome execute_run(const RunSchedule& s, EvaluationDispatcher& dispatcher, c
     const auto t0 = Clock::now();
     const TrialProgressFn progress = [&](const TrialProgress& p) { serial.progress(p); };
     TrialSummary summary;
-    if (w.kind == TrialStartKind::kFresh) {
-      summary = run_trial(s.config, w.trial, w.seed, w.dir, dispatcher, progress, stop);
-    } else {
-      std::string warning;
-      summary = resume_trial(w.dir, dispatcher, progress, stop, warning);
-      if (!warning.empty()) serial.warning(warning);
+    liveness.begin(w.dir);
+    try {
+      if (w.kind == TrialStartKind::kFresh) {
+        summary = run_trial(s.config, w.trial, w.seed, w.dir, dispatcher, progress, stop);
+      } else {
+        std::string warning;
+        summary = resume_trial(w.dir, dispatcher, progress, stop, warning);
+        if (!warning.empty()) serial.warning(warning);
+      }
+    } catch (const std::exception& e) {
+      liveness.fail(w.dir, e.what());
+      throw;
+    } catch (...) {
+      liveness.fail(w.dir, "");
+      throw;
     }
+    liveness.end(w.dir);  // complete, or stopped cleanly with its snapshot written
     serial.finished({w.trial, w.dir, summary, seconds_since(t0)});
     complete[static_cast<std::size_t>(k)] = summary.complete;
     failed[static_cast<std::size_t>(k)] = summary.failed;

@@ -14,6 +14,7 @@
 #include "core/build_info.h"
 #include "core/build_stamp.h"
 #include "core/error.h"
+#include "core/utc_time.h"
 #include "core/file_io.h"
 #include "core/hash.h"
 #include "core/json.h"
@@ -349,12 +350,7 @@ class GenerationLoop {
       }
       timing_read_ = true;
     }
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    timing_.push_back({g, std::round(seconds * 1000) / 1000, resumed ? 1 : 0,
-                       fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z", utc.tm_year + 1900, utc.tm_mon + 1,
-                                   utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec)});
+    timing_.push_back({g, std::round(seconds * 1000) / 1000, resumed ? 1 : 0, utc_text(std::time(nullptr))});
     write_file_atomically(file, runfolder::table_text(timing_));
   }
 

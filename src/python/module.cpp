@@ -34,6 +34,7 @@
 #include "python/course.h"
 #include "python/libm_route.h"
 #include "python/run.h"
+#include "python/serve.h"
 #include "python/train.h"
 #include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
@@ -364,6 +365,7 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_read_generations", &read_table<runfolder::GenerationRow>, py::arg("file"));
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
   add_course(m);  // the course's Python track (python/course.h)
+  add_serve(m);   // erl2d.serve (python/serve.h)
   m.def("_libm_routed_calls", &det::routed_libm_calls,
         "Box2D's libm calls routed to SLEEF on this thread (python/libm_route.h).");
 }

@@ -11,6 +11,7 @@
 //   trial_KK/morphologies/ind_NNNN.xml  every individual's body, written when it is created
 //   trial_KK/best/gen_GGG.xml       the best body of each generation
 //   trial_KK/snapshots/gen_GGG.bin  with [snapshots] keep = "all": the state before generation GGG
+//   trial_KK/liveness.json          while a process runs the trial: its host, pid and heartbeat (liveness.h)
 //   trial_KK/selection_override.txt only when the config's selection was a stand-in (Python's
 //                                   erl2d.run(..., selection_override=...)): what it was, in words
 #include <cstdint>

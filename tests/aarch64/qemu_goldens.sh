@@ -12,7 +12,7 @@ command -v qemu-aarch64 >/dev/null || { echo "note: qemu-aarch64 missing (tools/
 if [ ! -f "$arm_build/CMakeCache.txt" ]; then
   echo "note: no aarch64 build in $arm_build: skipped. Make one (tools/install-deps --arm64, then"
   echo "      cmake -S . -B $arm_build -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -DERL2D_BOX2D_FROM_SOURCE=ON"
-  echo "      -DERL2D_BUILD_TESTS=OFF -DERL2D_MPI=OFF -DERL2D_PYTHON=OFF -DERL2D_CAIRO=OFF; docs/building.md)"
+  echo "      -DERL2D_BUILD_TESTS=OFF -DERL2D_MPI=OFF -DERL2D_PYTHON=OFF -DERL2D_CAIRO=OFF -DERL2D_SERVE=OFF; docs/building.md)"
   exit 3
 fi
 ARM64_BUILD=$arm_build ARM64_MACHINES=${ARM64_MACHINES:-a53} ARM64_THREADS=${ARM64_THREADS:-1 2} \

@@ -1,5 +1,7 @@
 #include "fuzz/fuzz_inputs.h"
 
+#include <cctype>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -20,9 +22,13 @@
 #include "runfolder/episode_row.h"
 #include "runfolder/failure_row.h"
 #include "runfolder/generation_row.h"
+#include "runfolder/liveness.h"
 #include "runfolder/manifest.h"
 #include "runfolder/run_plan.h"
 #include "runfolder/timing_row.h"
+#if ERL2D_FUZZ_SERVE
+#include "serve/request_path.h"
+#endif
 #if ERL2D_FUZZ_MPI
 #include "mpi/message.h"
 #endif
@@ -166,7 +172,33 @@ bool run_json(std::string_view bytes) {
         [](const std::string& t) { return runfolder::parse_run_plan(t, "run.json"); },
         [](const runfolder::RunPlan& x) { return runfolder::run_plan_text(x); }, "run plan");
   });
-  return manifest || plan;
+  const bool liveness = accepted([&] {
+    reads_back(
+        runfolder::liveness_json(runfolder::parse_liveness(bytes, "liveness.json")),
+        [](const std::string& t) { return runfolder::parse_liveness(t, "liveness.json"); },
+        [](const runfolder::Liveness& x) { return runfolder::liveness_json(x); }, "liveness record");
+  });
+  return manifest || plan || liveness;
+}
+
+bool request_path(std::string_view bytes) {
+#if ERL2D_FUZZ_SERVE
+  const std::optional<serve::Route> r = serve::route_of(bytes);
+  if (!r) return false;
+  std::string_view rest = bytes.substr(1);
+  while (!rest.empty()) {
+    const std::string_view seg = rest.substr(0, rest.find('/'));
+    check(seg != "." && seg != ".." && !seg.empty(), "a routed path holds an empty, '.' or '..' segment");
+    for (const char c : seg)
+      check(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-',
+            "a routed path holds a byte outside [A-Za-z0-9._-]");
+    rest = seg.size() < rest.size() ? rest.substr(seg.size() + 1) : std::string_view();
+  }
+  return true;
+#else
+  (void)bytes;
+  return false;
+#endif
 }
 
 bool course_rules(std::string_view bytes) {

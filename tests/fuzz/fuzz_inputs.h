@@ -34,14 +34,18 @@ bool trial_golden(std::string_view bytes);
 // through runfolder's reader, each table type on the same bytes; an accepted table's text reads
 // back to itself.
 bool run_tables(std::string_view bytes);
-// manifest.json and run.json (report, resume, replay read folders a user names); each accepted
-// document's text reads back to itself.
+// manifest.json, run.json and liveness.json (report, resume, replay and serve read folders a
+// user names); each accepted document's text reads back to itself.
 bool run_json(std::string_view bytes);
 // The course's rules file and its handout (tools/grade reads them from a kit).
 bool course_rules(std::string_view bytes);
 // What crosses between MPI ranks: evaluation tasks and results (exp/task_codec.h) and, in a build
 // with MPI, the messages around them; each decodes and encodes back to the same bytes.
 bool evaluation(std::string_view bytes);
+
+// erl2d serve's request paths (serve/request_path.h): any path a client sends; a routed one
+// names no file path (no segment "." or "..", nothing but [A-Za-z0-9._-] between the slashes).
+bool request_path(std::string_view bytes);
 
 // Every target, by the name tests/fuzz/targets.txt gives it (the regression test checks that the
 // two lists agree and that each target has a seed corpus).
@@ -53,7 +57,7 @@ inline constexpr Target kTargets[] = {{"morphology", morphology},     {"config",
                                       {"seed_list", seed_list},       {"snapshot", snapshot},
                                       {"trial_golden", trial_golden}, {"run_tables", run_tables},
                                       {"run_json", run_json},         {"course_rules", course_rules},
-                                      {"evaluation", evaluation}};
+                                      {"evaluation", evaluation},     {"request_path", request_path}};
 
 // A broken invariant on input the reader accepted: print it and abort (a finding).
 [[noreturn]] inline void broken(const char* what) {

@@ -19,7 +19,7 @@ from ._erl2d import Body, Individual, InputError, RuntimeError, SelectionStream,
 
 __all__ = ["Body", "Box", "CourseScore", "Individual", "InputError", "RuntimeError", "SelectionStream", "Stopped",
            "WalkerEnv", "load_body", "random_actions", "read_run", "resume", "run", "simulate", "train", "main",
-           "data_dir", "grade"]
+           "data_dir", "grade", "serve", "Server"]
 __version__ = _erl2d.__version__
 build = _erl2d.build
 
@@ -404,3 +404,53 @@ except ImportError:
     _gymnasium = None
 if _gymnasium is not None:
     from . import _gym  # noqa: F401  (registers erl2d/Walker-v0)
+
+
+class Server:
+    """A running `erl2d serve` page (erl2d.serve returns one): `url` (with the token when one
+    is needed), `port`, `token`, and `stop()`. Also a context manager that stops on exit."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @property
+    def url(self):
+        return self._native.url
+
+    @property
+    def port(self):
+        return self._native.port
+
+    @property
+    def token(self):
+        return self._native.token
+
+    @property
+    def running(self):
+        return self._native.running
+
+    def stop(self):
+        """Stops the server (a request being answered finishes first)."""
+        self._native.stop()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.stop()
+
+    def __repr__(self):
+        return f"erl2d.Server({self.url!r})" if self.running else "erl2d.Server(stopped)"
+
+
+def serve(run_dirs, port=8080, host="127.0.0.1", labels=None, token=False):
+    """Starts erl2d serve's read-only page over run folders in the background and returns a
+    Server: open `server.url` in a browser; `server.stop()` ends it. run_dirs: a folder or a
+    list of them; labels: {NAME: DIR} groups for the comparison (erl2d serve --label NAME=DIR);
+    port=0 picks a free port; a host other than 127.0.0.1 (or token=True) makes every request
+    need the random token in `url`. The page only reads the folders (docs/serve.md); a run can
+    go on in the same Python session (erl2d.run) while it is served."""
+    if isinstance(run_dirs, (str, _os.PathLike)):
+        run_dirs = [run_dirs]
+    pairs = [(str(name), _path(d)) for name, d in (labels or {}).items()]
+    return Server(_erl2d._Server([_path(d) for d in run_dirs], pairs, str(host), int(port), bool(token)))

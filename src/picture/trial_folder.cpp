@@ -1,4 +1,4 @@
-#include "cli/trial_folder.h"
+#include "picture/trial_folder.h"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
 
-namespace erl2d::cli {
+namespace erl2d::picture {
 
 namespace fs = std::filesystem;
 
@@ -42,13 +42,4 @@ std::vector<runfolder::GenerationRow> generation_rows(const std::string& trial_d
   return rows;
 }
 
-std::string picture_path(const std::string& out, const std::string& name) {
-  const std::string path = out.empty() ? "out/" + name : out;
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw RuntimeError(fmt::format("{}: cannot create the folder {}: {}", path, parent.string(), ec.message()));
-  return path;
-}
-
-}  // namespace erl2d::cli
+}  // namespace erl2d::picture

@@ -1,5 +1,5 @@
 #pragma once
-// What replay and render read from a trial folder: the folder itself (a run folder with
+// What a trial folder's pictures read (erl2d replay and render, the served page): the folder itself (a run folder with
 // trial_KK/ inside is accepted with a trial index), its config, and one generation's rows of
 // generations.csv (the best of them: runfolder/best_of_generation.h).
 #include <string>
@@ -8,7 +8,7 @@
 #include "exp/config.h"
 #include "runfolder/generation_row.h"
 
-namespace erl2d::cli {
+namespace erl2d::picture {
 
 // DIR when it is a trial folder (runfolder::is_trial_folder), else DIR/trial_KK for `trial`;
 // InputError when neither is.
@@ -20,8 +20,4 @@ exp::Config trial_config(const std::string& trial_dir);
 // The rows of generation g, in population order; InputError naming the file when it has none.
 std::vector<runfolder::GenerationRow> generation_rows(const std::string& trial_dir, int g);
 
-// A picture's path: `out` when given, else out/`name` (out/ is ignored by git); its folder is
-// created. RuntimeError when it cannot be.
-std::string picture_path(const std::string& out, const std::string& name);
-
-}  // namespace erl2d::cli
+}  // namespace erl2d::picture
