@@ -234,9 +234,9 @@ std::string overview_page(const CatalogState& state) {
 
 std::string trial_live(const CatalogState& state, const TrialView& t) {
   std::string out = fmt::format("<h1>Trial {} of {}</h1>", t.trial, h(t.dir));
-  out += fmt::format("<p>{} <span id=\"generations-done\">{}</span> of {} generations{}. {}</p>", state_badge(t.state),
+  out += fmt::format("<p>{} <span id=\"generations-done\">{}</span> of {} generations{}; {}</p>", state_badge(t.state),
                      t.generations_done(), t.planned(),
-                     t.eta_s >= 0 ? fmt::format(", about {} left", duration_text(t.eta_s)) : "", h(t.detail));
+                     t.eta_s >= 0 ? fmt::format(" (about {} left)", duration_text(t.eta_s)) : "", h(t.detail));
   if (!t.resume.empty()) out += fmt::format("<p>Continue it: <code>{}</code></p>", h(t.resume));
   if (!t.table) return out;
   const report::TrialTable& table = *t.table;

@@ -74,6 +74,11 @@ picture::FigureFormat format_of(const std::string& extension) {
                               : picture::FigureFormat::kSvg;
 }
 
+// The calling thread at nice 10 (Linux: per thread); best effort.
+bool lower_priority() {
+  return setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10) == 0;
+}
+
 struct NotFound : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -259,6 +264,9 @@ struct Server::Impl {
   }
 
   void handle(const httplib::Request& req, httplib::Response& res) {
+    // Answering the page is never as urgent as a run on the same machine (nice 10 on this worker).
+    static thread_local const bool lowered = lower_priority();
+    (void)lowered;
     res.set_header("X-Content-Type-Options", "nosniff");
     res.set_header("Referrer-Policy", "no-referrer");
     res.set_header("Content-Security-Policy",
@@ -309,6 +317,12 @@ Server::Server(ServeOptions options) : impl_(std::make_unique<Impl>(std::move(op
   if (i.options.token || !is_loopback(i.options.host)) i.token = random_token();
   const int threads = i.options.threads;
   i.http.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+  // SO_REUSEADDR (a restart finds its port free at once) but not cpp-httplib's default SO_REUSEPORT,
+  // with which a second erl2d serve on the same port would bind too and share the requests.
+  i.http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    (void)setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   i.http.set_payload_max_length(4096);
   i.http.set_keep_alive_max_count(100);
   i.http.set_keep_alive_timeout(5);
@@ -337,7 +351,7 @@ void Server::start() {
                                  i.options.host, i.options.port));
   i.watcher = std::thread([&i] {
     // Looking at the folders is the server's only steady work: at a lower priority than a run.
-    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
+    lower_priority();
     while (!i.stopping) {
       i.catalog.refresh();
       std::unique_lock<std::mutex> lock(i.done_mutex);

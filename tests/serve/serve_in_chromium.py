@@ -93,8 +93,19 @@ class Browser:
         r = self.call("Runtime.evaluate", {"expression": expression, "returnByValue": True}, session=True)
         return r.get("result", {}).get("value")
 
-    def screenshot(self, path):
-        data = self.call("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True}, session=True)
+    def screenshot(self, path, element=None):
+        """The whole page (the viewport made as tall as the document), or the element matching the
+        CSS selector `element`."""
+        height = min(int(self.js("document.documentElement.scrollHeight") or 1000), 12000)
+        self.call("Emulation.setDeviceMetricsOverride",
+                  {"width": 1400, "height": max(height, 400), "deviceScaleFactor": 1, "mobile": False}, session=True)
+        time.sleep(0.3)
+        params = {"format": "png"}
+        if element:
+            box = self.js(f"(function(){{const r = document.querySelector({json.dumps(element)}).getBoundingClientRect();"
+                          "return [r.left, r.top + window.scrollY, r.width, r.height];})()")
+            params["clip"] = {"x": box[0], "y": box[1], "width": max(box[2], 1), "height": max(box[3], 1), "scale": 1}
+        data = self.call("Page.captureScreenshot", params, session=True)
         with open(path, "wb") as f:
             f.write(base64.b64decode(data["data"]))
         return os.path.getsize(path)
@@ -178,9 +189,13 @@ def main():
             time.sleep(0.25)
             replay = browser.js("document.getElementById('replay').innerText") or ""
         check("bit-identical to the trial's record" in replay, f"the replay of generation 2: {replay[:160]!r}")
+        end = time.time() + 20
+        while time.time() < end and not browser.js(
+                "(function(){const i = document.querySelector('#replay img'); return !!i && i.complete && i.naturalWidth > 0;})()"):
+            time.sleep(0.1)
         time.sleep(0.5)
         shot = os.path.join(out, "replay.png")
-        check(browser.screenshot(shot) > 20000, f"screenshot {shot}")
+        check(browser.screenshot(shot, "#replay") > 20000, f"screenshot {shot} (the replay alone)")
 
         browser.open(url + "compare")
         time.sleep(0.5)

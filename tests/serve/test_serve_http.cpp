@@ -256,3 +256,16 @@ TEST_CASE("serve shows a running trial's new generations as they come, and its e
   CHECK(state.find(">killed<") != std::string::npos);
   CHECK(state.find("erl2d resume") != std::string::npos);
 }
+
+TEST_CASE("serve refuses no folder, a bad label and a port in use, with exit code 2", "[serve]") {
+  const auto none = erl2d::test::run_cli("serve");
+  CHECK(none.code == 2);
+  CHECK(none.output.find("name at least one run folder") != std::string::npos);
+  CHECK(erl2d::test::run_cli("serve --label nameonly").code == 2);
+  const fs::path base = erl2d::test::fresh_dir("serve_port_" + std::to_string(::getpid()));
+  erl2d::test::ServeChild first(ERL2D_CLI, "'" + (base / "no-run-yet").string() + "'", base, base);
+  CHECK(http_get(first.port(), "/live/overview").body.find("no such folder") != std::string::npos);
+  const auto second = erl2d::test::run_cli("serve /tmp --port " + std::to_string(first.port()));
+  CHECK(second.code == 2);
+  CHECK(second.output.find("cannot listen there") != std::string::npos);
+}
