@@ -16,15 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string host_name() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
-  return name;
-}
-
 }  // namespace
 
-LivenessBeat::LivenessBeat(double interval_s) : interval_s_(interval_s), host_(host_name()), pid_(::getpid()) {
+LivenessBeat::LivenessBeat(double interval_s) : interval_s_(interval_s), host_(runfolder::this_host()), pid_(::getpid()) {
   thread_ = std::thread([this] {
     std::unique_lock<std::mutex> lock(mutex_);
     while (!stop_) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -37,6 +39,12 @@ std::int64_t integer_field(const JsonDocument& d, const char* key, std::int64_t 
 }
 
 }  // namespace
+
+std::string this_host() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "unknown";
+  return name;
+}
 
 bool heartbeat_stale(const Liveness& l, std::int64_t now_unix_ms) {
   return static_cast<double>(now_unix_ms - l.heartbeat_unix_ms) > kStaleIntervals * l.interval_s * 1000.0;

@@ -33,6 +33,9 @@ struct Liveness {
 // runs the trial (killed, its machine gone, or cut off from the folder).
 inline constexpr double kStaleIntervals = 5;
 
+// This machine's host name as a record names it (gethostname; "unknown" when there is none).
+std::string this_host();
+
 // True when `l`, read at `now_unix_ms`, is older than kStaleIntervals intervals.
 bool heartbeat_stale(const Liveness& l, std::int64_t now_unix_ms);
 

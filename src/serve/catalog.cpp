@@ -21,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string this_host() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0) return "";
-  return name;
-}
-
 // "size:mtime" of each file a trial view is made of; a file being replaced shows a new one.
 std::string fingerprint(const std::string& dir) {
   std::string out;
@@ -154,7 +148,7 @@ TrialView Catalog::read_trial_view(int run, int trial, const std::string& dir) c
 
 void Catalog::refresh() {
   auto next = std::make_shared<CatalogState>();
-  const std::string host = this_host();
+  const std::string host = runfolder::this_host();
   const std::int64_t now = unix_ms_now();
   bool changed = false;
   std::map<std::string, Cached> cache;

@@ -42,9 +42,7 @@ fs::path states_folder() {
     };
     auto live = [&](int k, long pid, std::int64_t age_ms, const std::string& failed) {
       erl2d::runfolder::Liveness l;
-      char host[256] = {};
-      ::gethostname(host, sizeof host - 1);
-      l.host = host;
+      l.host = erl2d::runfolder::this_host();
       l.pid = pid;
       l.started_utc = "2026-12-25T10:00:00Z";
       l.heartbeat_unix_ms = erl2d::unix_ms_now() - age_ms;

@@ -149,16 +149,8 @@ TEST_CASE("serve refuses traversal, oversized and hostile requests, keeps servin
     // Event streams never take the last worker: 6 of 8 open, the 7th is told 503, pages still load.
     std::vector<int> streams;
     for (int i = 0; i < 7; ++i) {
-      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-      sockaddr_in addr{};
-      addr.sin_family = AF_INET;
-      addr.sin_port = htons(static_cast<std::uint16_t>(port));
-      addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-      REQUIRE(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-      const std::string req = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
-      REQUIRE(::send(fd, req.data(), req.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(req.size()));
-      timeval tv{5, 0};
-      ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+      const int fd = erl2d::test::open_event_stream(port, 5);
+      REQUIRE(fd >= 0);
       char buf[512] = {};
       const ssize_t n = ::recv(fd, buf, sizeof buf - 1, 0);
       const std::string got(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
@@ -220,16 +212,8 @@ TEST_CASE("serve shows a running trial's new generations as they come, and its e
   // The event stream says "change" again as generations come (the page's script then fetches its
   // live part), within 2 s.
   {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(static_cast<std::uint16_t>(serve.port()));
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-    const std::string req = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
-    REQUIRE(::send(fd, req.data(), req.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(req.size()));
-    timeval tv{2, 0};
-    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    const int fd = erl2d::test::open_event_stream(serve.port(), 2);
+    REQUIRE(fd >= 0);
     std::string events;
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     char buf[1024];
