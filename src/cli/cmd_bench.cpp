@@ -6,6 +6,8 @@
 //   mpi  (under `mpirun -n N`, not part of all) evaluation throughput on 1..N-1 worker ranks
 //        against rank 0's own threads evaluating the same tasks
 #include <fmt/format.h>
+
+#include <cmath>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -55,7 +57,11 @@ struct Report {
   Json json = Json::object();
   std::string text;
   void num(const char* key, double v, const char* unit, int decimals = 4) {
-    json[key] = std::stod(fmt::format("{:.{}f}", v, decimals));  // rounded as printed for people
+    // Rounded as printed for people; a count (no decimals) is a JSON integer, not 24.0.
+    if (decimals == 0 && std::isfinite(v))
+      json[key] = static_cast<std::int64_t>(std::llround(v));
+    else
+      json[key] = std::stod(fmt::format("{:.{}f}", v, decimals));
     text += fmt::format("  {:<26} {:>14.{}f} {}\n", key, v, decimals, unit);
   }
   void str(const char* key, const std::string& v) {

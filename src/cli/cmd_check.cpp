@@ -20,9 +20,13 @@ int run_check(const CheckArgs& a) {
   // Two masses: the planar one erl2d simulates (slabs of depth sim.planar_depth) and the one a 3D
   // MJCF solver computes from the same file (morph/solid_mass.h), which MuJoCo confirms
   // (tests/mujoco).
-  fmt::print("{}: ok: model '{}', {} bodies, {} hinges, {} motors, {:.3f} kg (planar, depth {} m), "
+  // Counts in the words of every command and doc (docs/morphology-format.md, "Counting a body"):
+  // segments are the file's <body> elements, links the rigid bodies they make (segments joined
+  // without a hinge move as one).
+  fmt::print("{}: ok: model '{}', {} segments in {} links, {} hinges, {} motors, {:.3f} kg (planar, depth {} m), "
              "{:.6f} kg as a 3D solid\n",
-             a.morph, body->morphology.model, morph::count_segments(body->morphology.root), body->model.joints.size(),
+             a.morph, body->morphology.model, morph::count_segments(body->morphology.root), body->model.links.size(),
+             body->model.joints.size(),
              body->model.motors.size(), body->model.total_mass, body->config.sim.planar_depth,
              morph::solid_mass(body->morphology));
   return 0;

@@ -13,6 +13,7 @@
 #include "cli/figure_files.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "morph/morphology.h"
 #include "picture/generation_sheet.h"
 #include "picture/trial_folder.h"
 #include "viz/body_svg.h"
@@ -58,7 +59,8 @@ int run_render(RenderArgs a) {
   opt.labels = !a.no_labels;
   opt.title = body->morphology.model;
   write_file_atomically(a.out, viz::render_rest_svg(body->model, opt));
-  fmt::print("wrote {} ({} links, {} hinges, {} motors)\n", a.out, body->model.links.size(), body->model.joints.size(),
+  fmt::print("wrote {} ({} segments in {} links, {} hinges, {} motors)\n", a.out,
+             morph::count_segments(body->morphology.root), body->model.links.size(), body->model.joints.size(),
              body->model.motors.size());
   return 0;
 }

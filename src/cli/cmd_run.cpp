@@ -27,8 +27,10 @@ int run_run(const RunArgs& a) {
   if (backend.worker()) return backend.serve();
   const exp::RunSchedule schedule = exp::prepare_run(a.request, backend.threads());
   const exp::ExperimentParams& ex = schedule.config.experiment;
-  fmt::print("erl2d run {}: {} x {} generations x {} individuals{} x {} episodes of {} steps, {}, into {}\n",
-             a.request.config, config_name(ex.method), ex.generations, ex.population,
+  fmt::print("erl2d run {}{}: {} x {} generations x {} individuals{} x {} episodes of {} steps, {}, into {}\n",
+             a.request.config,
+             a.request.overrides.empty() ? "" : fmt::format(" --set {}", fmt::join(a.request.overrides, " --set ")),
+             config_name(ex.method), ex.generations, ex.population,
              ex.controllers_per_body > 1 ? fmt::format(" x {} controllers", ex.controllers_per_body) : "",
              ex.episodes_per_generation, schedule.config.env.episode_steps, backend.describe(), schedule.out);
   const std::string resume = resume_command(schedule.out, a.threads, a.threads_option->count() > 0, backend.ranks());

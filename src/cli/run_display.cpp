@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "runfolder/trial_files.h"
 
@@ -31,10 +32,19 @@ void print_trial_summary(int trial, const std::string& dir, const exp::TrialSumm
   std::fflush(stdout);
 }
 
+// Whether a launcher started this process: mpirun (OpenMPI gives its ranks' stdout a pseudo-terminal
+// even when its own goes to a file, such as a Slurm job's log), another MPI's (PMI), or srun. Their
+// output lands in a log, where a line redrawn in place is hundreds of updates on one line.
+bool under_a_launcher() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "SLURM_STEP_ID"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
 }  // namespace
 
 RunDisplay::RunDisplay(bool in_place, bool with_run)
-    : tty_(in_place && isatty(STDOUT_FILENO) == 1), with_run_(with_run) {}
+    : tty_(in_place && isatty(STDOUT_FILENO) == 1 && !under_a_launcher()), with_run_(with_run) {}
 
 void RunDisplay::trial_started(const exp::TrialStarted& e) {
   if (e.planned_only) fmt::print("trial {:2}: planned, not started yet: starting it from generation 0\n", e.trial);

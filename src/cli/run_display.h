@@ -10,8 +10,9 @@ namespace erl2d::cli {
 
 class RunDisplay : public exp::RunObserver {
  public:
-  // in_place: redraw one line when stdout is a terminal (one trial at a time); false prints a
-  // line per generation. with_run: append the whole run's progress (several trials).
+  // in_place: redraw one line when stdout is a terminal (one trial at a time) and no launcher
+  // (mpirun, srun) started the process; otherwise, or false, a line per generation, as into a file
+  // or a pipe. with_run: append the whole run's progress (several trials).
   RunDisplay(bool in_place, bool with_run);
   void trial_started(const exp::TrialStarted& e) override;
   void progress(const exp::RunProgress& p) override;

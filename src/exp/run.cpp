@@ -71,6 +71,13 @@ class RunClock {
   explicit RunClock(int trials) : trials_(trials) {}
 
   void start_trial(int trial) { trials_seen_[trial].start = Clock::now(); }
+  // A trial that ended: one that ended without a finished episode of this invocation (complete
+  // already, or stopped at once) still counts as done or as not to wait for.
+  void finish_trial(int trial, bool complete) {
+    Seen& s = trials_seen_[trial];
+    s.finished = true;
+    s.complete = complete;
+  }
 
   RunProgress update(const TrialProgress& p) {
     Seen& s = trials_seen_[p.trial];
@@ -86,17 +93,25 @@ class RunClock {
     const double rate = static_cast<double>(s.done - s.first) / std::max(r.trial_elapsed_s, 1e-9);
     r.trial_eta_s = static_cast<double>(s.total - std::min(s.done, s.total)) / rate;
     std::size_t done = 0, total = 0, this_run = 0;
-    int heard = 0;
+    int heard = 0, ended_unheard = 0;
     for (const auto& [trial, t] : trials_seen_) {
-      if (!t.heard) continue;
+      if (!t.heard) {
+        if (t.finished) {
+          ++ended_unheard;
+          r.trials_complete += t.complete ? 1 : 0;
+        }
+        continue;
+      }
       ++heard;
       done += t.done;
       total += t.total;
       this_run += t.done - t.first;
       r.trials_complete += t.done == t.total ? 1 : 0;
     }
-    // Trials not heard of yet: as long as the average one heard of (one config for the whole run).
-    total += (total / static_cast<std::size_t>(heard)) * static_cast<std::size_t>(std::max(0, trials_ - heard));
+    // Trials not heard of yet and not ended: as long as the average one heard of (one config for
+    // the whole run).
+    total += (total / static_cast<std::size_t>(heard)) *
+             static_cast<std::size_t>(std::max(0, trials_ - heard - ended_unheard));
     r.trials_total = trials_;
     r.run_eta_s = static_cast<double>(total - std::min(done, total)) * seconds_since(start_) /
                   std::max(static_cast<double>(this_run), 1.0);
@@ -107,6 +122,7 @@ class RunClock {
   struct Seen {
     Clock::time_point start = Clock::now();
     bool heard = false;
+    bool finished = false, complete = false;  // finish_trial
     std::size_t first = 0;  // episodes done when this invocation first heard of the trial
     std::size_t done = 0;
     std::size_t total = 0;
@@ -131,6 +147,7 @@ class SerialObserver {
   }
   void finished(const TrialFinished& e) {
     std::lock_guard<std::mutex> lock(mutex_);
+    clock_.finish_trial(e.trial, e.summary.complete);
     to_.trial_finished(e);
   }
   void warning(const std::string& w) {

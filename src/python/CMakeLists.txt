@@ -7,6 +7,7 @@ pybind11_add_module(erl2d_python MODULE NO_EXTRAS module.cpp run.cpp train.cpp c
 set_target_properties(erl2d_python PROPERTIES OUTPUT_NAME _erl2d
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/erl2d)
 target_link_libraries(erl2d_python PRIVATE erl2d_cli_objects)
+target_compile_definitions(erl2d_python PRIVATE ERL2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ERL2D_SERVE)
   target_compile_definitions(erl2d_python PRIVATE ERL2D_HAVE_SERVE=1)
 endif()

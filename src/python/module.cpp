@@ -366,6 +366,8 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
   add_course(m);  // the course's Python track (python/course.h)
   add_serve(m);   // erl2d.serve (python/serve.h)
+  // The checkout this build was made from: erl2d.data_dir()'s last resort, for a build tree.
+  m.attr("_source_dir") = ERL2D_SOURCE_DIR;
   m.def("_libm_routed_calls", &det::routed_libm_calls,
         "Box2D's libm calls routed to SLEEF on this thread (python/libm_route.h).");
 }

@@ -38,7 +38,7 @@ TEST_CASE("a body of boxes and spheres checks, simulates and renders", "[cli][pa
   const auto check = run_cli("check " + kParts);
   INFO(check.output);
   CHECK(check.code == 0);
-  CHECK_THAT(check.output, Contains("6 bodies, 5 hinges, 5 motors"));
+  CHECK_THAT(check.output, Contains("6 segments in 6 links, 5 hinges, 5 motors"));
   const std::string sim = "simulate " + kParts + " --steps 600 --actions sine --seed 2 --json";
   const auto a = run_cli(sim), b = run_cli(sim);
   INFO(a.output);

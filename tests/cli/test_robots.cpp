@@ -29,9 +29,9 @@ struct Robot {
 };
 
 const Robot kRobots[] = {
-    {"hopper", "hopper.xml", "ok: model 'hopper', 4 bodies, 3 hinges, 3 motors"},
-    {"walker2d", "walker2d.xml", "ok: model 'walker2d', 7 bodies, 6 hinges, 6 motors"},
-    {"half-cheetah", "half_cheetah.xml", "ok: model 'cheetah', 7 bodies, 6 hinges, 6 motors"},
+    {"hopper", "hopper.xml", "ok: model 'hopper', 4 segments in 4 links, 3 hinges, 3 motors"},
+    {"walker2d", "walker2d.xml", "ok: model 'walker2d', 7 segments in 7 links, 6 hinges, 6 motors"},
+    {"half-cheetah", "half_cheetah.xml", "ok: model 'cheetah', 7 segments in 7 links, 6 hinges, 6 motors"},
 };
 
 // The values of one column of a CSV text (header first line), top to bottom.

@@ -9,6 +9,7 @@
 #include "runfolder/csv_table.h"
 #include "runfolder/episode_row.h"
 #include "support/run_cli.h"
+#include "support/skip.h"
 #include "support/files.h"
 
 using erl2d::test::spit;
@@ -280,5 +281,52 @@ TEST_CASE("a multi-trial run's progress lines give the whole run's ETA", "[cli][
   // One trial: its own ETA is the run's, no second one.
   const auto one = run_cli("run configs/smoke.toml --trials 0 --force --out " + out.string());
   CHECK(one.output.find("; run: ") == std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST_CASE("the run's first line shows its --set overrides", "[cli][run][set]") {
+  const fs::path out = fresh_dir("run_header");
+  const auto r = run_cli("run configs/smoke.toml --set experiment.population=6 --set experiment.generations=2 --out " +
+                         out.string());
+  REQUIRE(r.code == 0);
+  CHECK(r.output.rfind("erl2d run configs/smoke.toml --set experiment.population=6 --set experiment.generations=2: "
+                       "erl x 2 generations x 6 individuals x 2 episodes of 200 steps, ",
+                       0) == 0);
+  fs::remove_all(out);
+}
+
+TEST_CASE("resume's run progress counts the trials that were complete before it", "[cli][run][progress]") {
+  const fs::path out = fresh_dir("resume_eta");
+  REQUIRE(run_cli("run configs/smoke.toml --trials 0 --out " + out.string()).code == 0);
+  REQUIRE(run_cli("run configs/smoke.toml --trials 1 --stop-after 1 --out " + out.string()).code == 75);
+  const auto r = run_cli("resume " + out.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(r.output.find("trial  0: complete (generations 0-2)") != std::string::npos);
+  CHECK(std::regex_search(r.output, std::regex(R"(trial 1 generation 1 done \(2 of 3, [0-9.]+ s elapsed, ETA [0-9]+ s; run: 1 of 2 trials done, ETA [0-9]+ s\))")));
+  CHECK(r.output.find("run: 0 of 2 trials done") == std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST_CASE("progress on a terminal is one line redrawn, under mpirun or srun a line per generation",
+          "[cli][run][progress]") {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) ERL2D_SKIP("no script(1) (util-linux) for a terminal");
+  const fs::path out = fresh_dir("run_tty");
+  // script(1) gives erl2d a pseudo-terminal, as a desk or OpenMPI's mpirun does.
+  auto on_a_terminal = [&](const std::string& env) {
+    return run_shell("cd '" ERL2D_SOURCE_DIR "' && script -qec \"" + env + " '" ERL2D_CLI
+                     "' run configs/smoke.toml --force --out " + out.string() + "\" /dev/null");
+  };
+  const auto desk = on_a_terminal("");
+  REQUIRE(desk.code == 0);
+  CHECK(desk.output.find('\r') != std::string::npos);
+  for (const char* launcher : {"OMPI_COMM_WORLD_SIZE=1", "SLURM_STEP_ID=0"}) {
+    const auto logged = on_a_terminal(std::string("env ") + launcher);
+    INFO(launcher << ": " << logged.output);
+    REQUIRE(logged.code == 0);
+    // script(1) turns each line break into \r\n; no \r stands alone.
+    CHECK(std::regex_search(logged.output, std::regex("\r[^\n]")) == false);
+    CHECK(logged.output.find("  trial 0 generation 1 done (2 of 3, ") != std::string::npos);
+  }
   fs::remove_all(out);
 }

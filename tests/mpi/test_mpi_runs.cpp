@@ -177,4 +177,11 @@ TEST_CASE("erl2d bench mpi times 1..N-1 worker ranks against rank 0's threads wi
   CHECK(r.code == 0);
   CHECK_THAT(r.output, Contains("rank0_threads_tasks_per_s") && Contains("workers_2_scaling"));
   CHECK_THAT(r.output, Contains("results_identical                     yes"));
+  // --json: a count is a JSON integer ("tasks": 4, not 4.0), a rate keeps its decimals.
+  const auto j = run_cli("bench mpi --steps 200 --tasks 4 --json", mpirun() + " -n 2");
+  INFO(j.output);
+  CHECK(j.code == 0);
+  CHECK(erl2d::test::json_field(j.output, "tasks") == "4");
+  CHECK(erl2d::test::json_field(j.output, "episode_steps") == "200");
+  CHECK(erl2d::test::json_field(j.output, "threads_per_rank") == "1");
 }

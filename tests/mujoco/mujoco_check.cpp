@@ -15,7 +15,7 @@
 // Agreement: MuJoCo's body count, its joints (3 root joints + erl2d's hinges, each hinge by name),
 // its actuators (joint, gear, ctrlrange, ctrllimited) and every body's mass (relative 1e-9 of
 // morph::solid_body_masses, the 3D masses of the file's solids); for the baseline, the Gymnasium
-// bodies and every 250th mutant, also the figures `erl2d check` prints (bodies, hinges, motors, the
+// bodies and every 250th mutant, also the figures `erl2d check` prints (segments, hinges, motors, the
 // 3D mass to its 6 printed decimals).
 //
 // Usage: erl2d_mujoco_check SOURCE_DIR BODIES_DIR ERL2D SCRATCH_DIR. Exit 0 when every body
@@ -89,8 +89,10 @@ bool run_erl2d_check(const std::string& erl2d, const std::string& file, CheckLin
   if (pclose(p) != 0) return false;
   const auto at = text.find("', ");
   if (at == std::string::npos) return false;
-  return std::sscanf(text.c_str() + at + 3, "%d bodies, %d hinges, %d motors, %lf kg (planar, depth %lf m), %lf kg",
-                     &out.bodies, &out.hinges, &out.motors, &out.planar_kg, &out.depth, &out.solid_kg) == 6;
+  int links = 0;
+  return std::sscanf(text.c_str() + at + 3,
+                     "%d segments in %d links, %d hinges, %d motors, %lf kg (planar, depth %lf m), %lf kg", &out.bodies,
+                     &links, &out.hinges, &out.motors, &out.planar_kg, &out.depth, &out.solid_kg) == 7;
 }
 
 // Loads `file` in MuJoCo, steps it, compares it with `m` (what erl2d read from the same text).

@@ -1,5 +1,6 @@
 """docs/python.md's examples run as written: every ```python block, in order, in one namespace,
-in a fresh folder (the autouse fixture of conftest.py)."""
+in a fresh folder (the autouse fixture of conftest.py), with no ERL2D_SOURCE_DIR set: a build
+tree's module finds the checkout it was built from by itself."""
 import os
 import re
 
@@ -9,7 +10,7 @@ DOC = os.path.join(SOURCE, "docs", "python.md")
 
 
 def test_docs_python_examples_run(monkeypatch):
-    monkeypatch.setenv("ERL2D_SOURCE_DIR", SOURCE)
+    monkeypatch.delenv("ERL2D_SOURCE_DIR", raising=False)
     with open(DOC, encoding="utf-8") as f:
         blocks = re.findall(r"```python\n(.*?)```", f.read(), flags=re.S)
     assert len(blocks) >= 3

@@ -40,16 +40,15 @@ def _path(p):
 
 
 def data_dir():
-    """The folder holding morphologies/, configs/, seeds/ and golden/: share/erl2d of the prefix
-    this package is installed in, or the checkout this build came from; None when neither."""
+    """The folder holding morphologies/, configs/, seeds/ and golden/: the package's own data
+    (pip install), share/erl2d of the prefix it is installed in (cmake --install), $ERL2D_SOURCE_DIR,
+    or the checkout this build was made from; None when none of them holds it."""
     here = _os.path.dirname(_os.path.abspath(__file__))
     # PREFIX/lib/pythonX.Y/dist-packages/erl2d -> PREFIX/share/erl2d
     installed = _os.path.normpath(_os.path.join(here, "..", "..", "..", "..", "share", "erl2d"))
-    if _os.path.isdir(_os.path.join(installed, "morphologies")):
-        return installed
-    source = _os.environ.get("ERL2D_SOURCE_DIR")
-    if source and _os.path.isdir(_os.path.join(source, "morphologies")):
-        return source
+    for d in (_os.path.join(here, "data"), installed, _os.environ.get("ERL2D_SOURCE_DIR"), _erl2d._source_dir):
+        if d and _os.path.isdir(_os.path.join(d, "morphologies")):
+            return d
     return None
 
 
