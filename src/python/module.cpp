@@ -36,6 +36,7 @@
 #include "python/run.h"
 #include "python/serve.h"
 #include "python/train.h"
+#include "python/walker.h"
 #include "runfolder/table_file.h"
 #include "runfolder/trial_files.h"
 #include "runfolder/episode_row.h"
@@ -46,106 +47,6 @@ namespace py = pybind11;
 namespace erl2d::python {
 namespace {
 
-
-// A body: the config (defaults, or a TOML file) and the compiled model, shared by every
-// environment made from it (env::WalkerEnv keeps a reference to the model).
-struct Body {
-  std::string path;
-  std::string config_path;
-  std::unique_ptr<cli::LoadedBody> loaded;
-  int obs_dim = 0, act_dim = 0;
-};
-
-std::shared_ptr<Body> load_body(const std::string& path, const std::string& config_path) {
-  auto b = std::make_shared<Body>();
-  b->path = path;
-  b->config_path = config_path;
-  b->loaded = cli::load_body(path, config_path);
-  const env::WalkerEnv probe(b->loaded->model, b->loaded->config.env);
-  b->obs_dim = probe.obs_dim();
-  b->act_dim = probe.act_dim();
-  return b;
-}
-
-py::array_t<float> copy_floats(std::span<const float> v) {
-  py::array_t<float> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
-// The walker environment with Gymnasium's reset/step shape. reset(seed) uses the stream
-// `erl2d simulate` resets with, (seed, env reset, {episode}), episode counting resets since the
-// last seed; the trajectory hash and return are those of `erl2d simulate` (exp/scripted_run.cpp).
-class Env {
- public:
-  explicit Env(std::shared_ptr<Body> body)
-      : body_(std::move(body)), env_(body_->loaded->model, body_->loaded->config.env), action_(env_.act_dim()) {}
-
-  py::array_t<float> reset(std::optional<std::uint64_t> seed) {
-    require_default_fp_env("erl2d.WalkerEnv.reset");
-    if (seed) {
-      seed_ = *seed;
-      episode_ = 0;
-    }
-    Stream rng(seed_, Purpose::kEnvReset, {episode_});
-    ++episode_;
-    env_.Reset(rng);
-    hash_ = Hasher();
-    return_ = 0;
-    started_ = true;
-    return copy_floats(env_.observation());
-  }
-
-  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
-    if (!started_) throw InputError("WalkerEnv.step: call reset() first");
-    if (action.ndim() > 1 || action.size() != env_.act_dim())
-      throw InputError(fmt::format("WalkerEnv.step: the action has {} values, the body has {} motors "
-                                   "(a flat array of act_dim floats in [-1, 1])",
-                                   action.size(), env_.act_dim()));
-    const float* a = action.data();
-    for (int i = 0; i < env_.act_dim(); ++i) {
-      if (!std::isfinite(a[i]))
-        throw InputError(fmt::format("WalkerEnv.step: action[{}] is {} (finite values in [-1, 1])", i, a[i]));
-      action_[i] = a[i];
-    }
-    env::StepResult s;
-    {
-      py::gil_scoped_release release;
-      s = env_.Step(action_);
-    }
-    return_ += s.reward;
-    hash_.f32(s.reward);
-    const int nl = static_cast<int>(env_.model().links.size());
-    for (int l = 0; l < nl; ++l) {
-      const sim::LinkState ls = env_.world().link_state(l);
-      for (float v : {ls.x, ls.y, ls.angle, ls.vx, ls.vy, ls.omega}) hash_.f32(v);
-    }
-    py::dict info;
-    info["x"] = env_.fitness();
-    info["steps"] = env_.steps();
-    info["healthy"] = s.healthy;
-    return py::make_tuple(copy_floats(env_.observation()), py::float_(s.reward), s.terminated, s.truncated, info);
-  }
-
-  int obs_dim() const { return env_.obs_dim(); }
-  int act_dim() const { return env_.act_dim(); }
-  int episode_steps() const { return body_->loaded->config.env.episode_steps; }
-  int steps() const { return env_.steps(); }
-  float x() const { return env_.fitness(); }
-  std::string trajectory_hash() const { return hex64(hash_.value()); }
-  double episode_return() const { return return_; }
-  const std::shared_ptr<Body>& body() const { return body_; }
-
- private:
-  std::shared_ptr<Body> body_;
-  env::WalkerEnv env_;
-  std::vector<float> action_;
-  std::uint64_t seed_ = 0;
-  std::uint64_t episode_ = 0;
-  bool started_ = false;
-  Hasher hash_;
-  double return_ = 0;
-};
 
 // The actions `erl2d simulate --actions random --seed S` applies, steps x act_dim.
 py::array_t<float> random_actions(std::uint64_t seed, int steps, int act_dim) {
@@ -265,8 +166,9 @@ py::list read_table(const std::string& file) {
     else if constexpr (std::is_same_v<T, double>) columns.emplace_back(c.name, std::vector<double>{});
     else if constexpr (std::is_same_v<T, std::string>) columns.emplace_back(c.name, std::vector<std::string>{});
     else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      // Ids as int64, as `parent` (-1: none) is: one integer type for every id column.
       if (c.format == runfolder::CellFormat::kHex64) columns.emplace_back(c.name, std::vector<std::string>{});
-      else columns.emplace_back(c.name, std::vector<std::uint64_t>{});
+      else columns.emplace_back(c.name, std::vector<std::int64_t>{});
     } else columns.emplace_back(c.name, std::vector<std::int64_t>{});
   });
   for (Row r : rows) {
@@ -279,7 +181,7 @@ py::list read_table(const std::string& file) {
       else if constexpr (std::is_same_v<T, std::string>) std::get<std::vector<std::string>>(cells).push_back(v);
       else if constexpr (std::is_same_v<T, std::uint64_t>) {
         if (c.format == runfolder::CellFormat::kHex64) std::get<std::vector<std::string>>(cells).push_back(hex64(v));
-        else std::get<std::vector<std::uint64_t>>(cells).push_back(v);
+        else std::get<std::vector<std::int64_t>>(cells).push_back(static_cast<std::int64_t>(v));
       } else std::get<std::vector<std::int64_t>>(cells).push_back(static_cast<std::int64_t>(v));
     });
   }
@@ -325,34 +227,7 @@ PYBIND11_MODULE(_erl2d, m) {
                              py::arg("compiler") = build::kCompiler, py::arg("flags") = build::kFlags,
                              py::arg("build_type") = build::kBuildType);
 
-  py::class_<Body, std::shared_ptr<Body>>(m, "Body", "A morphology compiled with a config (erl2d.load_body).")
-      .def_readonly("path", &Body::path)
-      .def_property_readonly("config", [](const Body& b) -> py::object {
-        return b.config_path.empty() ? py::object(py::none()) : py::object(py::str(b.config_path));
-      })
-      .def_readonly("obs_dim", &Body::obs_dim)
-      .def_readonly("act_dim", &Body::act_dim)
-      .def_property_readonly("episode_steps", [](const Body& b) { return b.loaded->config.env.episode_steps; })
-      .def_property_readonly("links", [](const Body& b) { return b.loaded->model.links.size(); })
-      .def_property_readonly("warnings", [](const Body& b) { return b.loaded->warnings; })
-      .def("__repr__", [](const Body& b) {
-        return fmt::format("erl2d.Body('{}', obs_dim={}, act_dim={})", b.path, b.obs_dim, b.act_dim);
-      });
-  m.def("load_body", &load_body, py::arg("path"), py::arg("config") = "",
-        "Reads and compiles a morphology (planar MJCF); config: a TOML file's path or '' for the defaults.");
-
-  py::class_<Env>(m, "_Env")
-      .def(py::init<std::shared_ptr<Body>>(), py::arg("body"))
-      .def("reset", &Env::reset, py::arg("seed") = py::none())
-      .def("step", &Env::step, py::arg("action"))
-      .def_property_readonly("obs_dim", &Env::obs_dim)
-      .def_property_readonly("act_dim", &Env::act_dim)
-      .def_property_readonly("episode_steps", &Env::episode_steps)
-      .def_property_readonly("steps", &Env::steps)
-      .def_property_readonly("x", &Env::x)
-      .def_property_readonly("trajectory_hash", &Env::trajectory_hash)
-      .def_property_readonly("episode_return", &Env::episode_return)
-      .def_property_readonly("body", &Env::body);
+  add_walker(m);  // Body, load_body, _Env, _VectorEnv (python/walker.h)
 
   m.def("random_actions", &random_actions, py::arg("seed"), py::arg("steps"), py::arg("act_dim"));
   m.def("_reference_rollout", &reference_rollout, py::arg("body"), py::arg("seed"), py::arg("actions"));

@@ -31,6 +31,9 @@ def test_run_matches_the_golden_and_read_run_is_exact(tmp_path):
     assert sorted(gens["trial"].unique()) == [0, 1] and len(eps) > 0
     assert gens["fitness"].dtype == np.float32 and gens["last_return"].dtype == np.float64
     assert eps["final_x"].dtype == np.float32 and eps["episode_return"].dtype == np.float64
+    # Every id column one integer type (parent -1: an initial body).
+    assert gens["individual"].dtype == np.int64 and gens["parent"].dtype == np.int64
+    assert eps["individual"].dtype == np.int64
     # Every float has the bits of the text erl2d wrote (its shortest round-trip decimal).
     import csv
     for k in (0, 1):

@@ -18,7 +18,7 @@ from . import _erl2d
 from ._erl2d import Body, Individual, InputError, RuntimeError, SelectionStream, random_actions  # noqa: A004
 
 __all__ = ["Body", "Box", "CourseScore", "Individual", "InputError", "RuntimeError", "SelectionStream", "Stopped",
-           "WalkerEnv", "load_body", "random_actions", "read_run", "resume", "run", "simulate", "train", "main",
+           "VectorWalkerEnv", "WalkerEnv", "load_body", "random_actions", "read_run", "resume", "run", "simulate", "train", "main",
            "data_dir", "grade", "serve", "Server"]
 __version__ = _erl2d.__version__
 build = _erl2d.build
@@ -84,11 +84,30 @@ class Box:
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
-class WalkerEnv:
-    """The walker task on a body, with Gymnasium's API shape (no Gymnasium needed).
+def _box(low, high, shape):
+    """Gymnasium's Box when Gymnasium is importable (Stable-Baselines3 and Gymnasium's wrappers
+    check the space's type), erl2d's own Box otherwise."""
+    try:
+        import gymnasium
+    except ImportError:
+        return Box(low, high, shape, _np.float32)
+    return gymnasium.spaces.Box(low, high, shape, _np.float32)
 
-    WalkerEnv(body, config=None): body is an erl2d.Body or a morphology file's path; config a
-    TOML file ([sim], [env], [morph]) or None for the defaults.
+
+def _baseline():
+    d = data_dir()
+    if d is None:
+        raise InputError("WalkerEnv: no body given, and no erl2d data folder (erl2d.data_dir()) holds the baseline "
+                         "morphologies/antwalker.xml: pass a morphology file's path")
+    return _os.path.join(d, "morphologies", "antwalker.xml")
+
+
+class WalkerEnv:
+    """The walker task on a body, with Gymnasium's API (Gymnasium itself is optional).
+
+    WalkerEnv(body=None, config=None, render_mode=None): body is an erl2d.Body or a morphology
+    file's path (None: the baseline, morphologies/antwalker.xml); config a TOML file ([sim],
+    [env], [morph]) or None for the defaults; render_mode None or "rgb_array".
 
     reset(seed=None, options=None) -> (obs, info). With a seed, the reset noise is the stream
     `erl2d simulate --seed SEED` resets with; without, the next episode of the last seed (0 at first).
@@ -98,21 +117,28 @@ class WalkerEnv:
     without one, the thesis' task), truncated True on the last step of env.episode_steps; info
     holds the torso's x, the steps done and whether the torso is healthy after the step.
     After terminated or truncated, call reset() (Gymnasium's contract).
+    render(): with render_mode="rgb_array", the scene now as an H x W x 3 uint8 array, drawn as
+    `erl2d replay`'s videos are (the camera follows the torso; its path, the time); None otherwise.
     trajectory_hash and episode_return are `erl2d simulate`'s hash and return of the episode so far.
     """
 
-    metadata = {"render_modes": []}
-    render_mode = None
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 60}
 
-    def __init__(self, body, config=None):
+    def __init__(self, body=None, config=None, render_mode=None):
+        if render_mode not in (None, "rgb_array"):
+            raise InputError(f"WalkerEnv: render_mode {render_mode!r}: None or 'rgb_array'")
+        if body is None:
+            body = _baseline()
         if not isinstance(body, Body):
             body = load_body(body, config)
         elif config is not None:
             raise InputError("WalkerEnv: give config to erl2d.load_body, or pass the morphology's path")
         self.body = body
-        self._env = _erl2d._Env(body)
-        self.observation_space = Box(-_np.inf, _np.inf, (self._env.obs_dim,), _np.float32)
-        self.action_space = Box(-1.0, 1.0, (self._env.act_dim,), _np.float32)
+        self.render_mode = render_mode
+        self._env = _erl2d._Env(body, render_mode == "rgb_array")
+        self.metadata = {"render_modes": ["rgb_array"], "render_fps": round(self._env.fps)}
+        self.observation_space = _box(-_np.inf, _np.inf, (self._env.obs_dim,))
+        self.action_space = _box(-1.0, 1.0, (self._env.act_dim,))
         self.spec = None
 
     def reset(self, seed=None, options=None):
@@ -128,7 +154,7 @@ class WalkerEnv:
         return self._env.step(action)
 
     def render(self):
-        return None
+        return self._env.render()
 
     def close(self):
         pass
@@ -145,6 +171,74 @@ class WalkerEnv:
 
     def __repr__(self):
         return f"erl2d.WalkerEnv({self.body.path!r}, obs {self.observation_space.shape}, act {self.action_space.shape})"
+
+
+class VectorWalkerEnv:
+    """n walker environments stepped together in C++ threads, with Gymnasium 1.0's vector API.
+
+    VectorWalkerEnv(body=None, n=None, config=None, threads=None): body an erl2d.Body, a
+    morphology's path (None: the baseline) or a list of them (one env each; n then defaults to
+    its length); threads: how many stepping threads (default: one per env, at most the machine's
+    cores). Every env computes exactly the bits of a single WalkerEnv on its body with its seed.
+
+    reset(seed=None, options=None) -> (obs, infos): obs n x obs_dim float32; env i resets with
+    seed[i] from a list, or seed + i from an int (Gymnasium's rule), or the next episode of its
+    last seed with None. step(actions) -> (obs, rewards, terminated, truncated, infos), actions
+    n x act_dim, rewards float32, the flags bool arrays, infos {"x", "steps", "healthy"} arrays.
+    Autoreset as Gymnasium 1.0's default ("next step"): an env whose episode ended on one call
+    is reset by the next, which ignores its action and returns its first observation with reward
+    0 and both flags False. trajectory_hashes and episode_returns: each env's, as WalkerEnv's.
+    """
+
+    metadata = {"render_modes": [], "autoreset_mode": "NextStep"}
+
+    def __init__(self, body=None, n=None, config=None, threads=None):
+        bodies = list(body) if isinstance(body, (list, tuple)) else [body] * int(1 if n is None else n)
+        if isinstance(body, (list, tuple)) and n is not None and int(n) != len(bodies):
+            raise InputError(f"VectorWalkerEnv: n={n} and {len(bodies)} bodies")
+        loaded, cache = [], {}
+        for b in bodies:
+            if b is None:
+                b = _baseline()
+            if not isinstance(b, Body):
+                key = (_path(b), _path(config))
+                if key not in cache:
+                    cache[key] = load_body(b, config)
+                b = cache[key]
+            loaded.append(b)
+        self.num_envs = len(loaded)
+        t = threads if threads is not None else min(self.num_envs, _os.cpu_count() or 1)
+        self._env = _erl2d._VectorEnv(loaded, int(t))
+        self.single_observation_space = _box(-_np.inf, _np.inf, (self._env.obs_dim,))
+        self.single_action_space = _box(-1.0, 1.0, (self._env.act_dim,))
+        self.observation_space = _box(-_np.inf, _np.inf, (self.num_envs, self._env.obs_dim))
+        self.action_space = _box(-1.0, 1.0, (self.num_envs, self._env.act_dim))
+
+    def reset(self, seed=None, options=None):
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif isinstance(seed, (list, tuple)):
+            if len(seed) != self.num_envs:
+                raise InputError(f"VectorWalkerEnv.reset: {len(seed)} seeds for {self.num_envs} envs")
+            seeds = [None if s is None else int(s) for s in seed]
+        else:
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        if any(s is not None and s < 0 for s in seeds):
+            raise InputError("VectorWalkerEnv.reset: a seed is negative (0 .. 2**64-1)")
+        obs = self._env.reset(seeds)
+        return obs, {"steps": _np.zeros(self.num_envs, _np.int64)}
+
+    def step(self, actions):
+        return self._env.step(_np.asarray(actions, _np.float32))
+
+    def close(self):
+        pass
+
+    trajectory_hashes = property(lambda self: self._env.trajectory_hashes)
+    episode_returns = property(lambda self: self._env.episode_returns)
+
+    def __repr__(self):
+        return f"erl2d.VectorWalkerEnv({self.num_envs} envs, obs {self._env.obs_dim}, act {self._env.act_dim})"
 
 
 def simulate(body_path, steps=3000, actions="random", seed=7, config=None):

@@ -7,10 +7,14 @@ from . import WalkerEnv
 
 
 class GymWalkerEnv(gymnasium.Env):
-    metadata = {"render_modes": []}
+    """gymnasium.make("erl2d/Walker-v0", body=None, config=None, render_mode=None): body None is the
+    baseline (morphologies/antwalker.xml); render_mode "rgb_array" gives frames (RecordVideo)."""
 
-    def __init__(self, body, config=None, render_mode=None):
-        self._walker = WalkerEnv(body, config)
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 60}
+
+    def __init__(self, body=None, config=None, render_mode=None):
+        self._walker = WalkerEnv(body, config, render_mode)
+        self.metadata = self._walker.metadata
         self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, self._walker.observation_space.shape, np.float32)
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, self._walker.action_space.shape, np.float32)
         self.render_mode = render_mode
@@ -21,6 +25,9 @@ class GymWalkerEnv(gymnasium.Env):
 
     def step(self, action):
         return self._walker.step(action)
+
+    def render(self):
+        return self._walker.render()
 
     @property
     def walker(self):
