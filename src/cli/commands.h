@@ -31,6 +31,7 @@ Run setup_replay(CLI::App& sub);
 Run setup_verify(CLI::App& sub);
 Run setup_golden(CLI::App& sub);
 Run setup_serve(CLI::App& sub);
+Run setup_export_policy(CLI::App& sub);
 
 inline const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
@@ -41,6 +42,8 @@ inline const std::vector<Command>& command_table() {
        "erl2d render morphologies/antwalker.xml -o antwalker.svg\n  erl2d render runs/smoke/trial_00 --generation 2 -o gen2.svg"},
       {"replay", "Recompute an individual's last episode of a generation from its snapshot; animated SVG", setup_replay,
        "erl2d replay runs/course/trial_00 --generation 19 -o walk.svg"},
+      {"export-policy", "Write a generation's trained controller to a policy file, checked bit for bit (erl2d.Policy)",
+       setup_export_policy, "erl2d export-policy runs/course/trial_00 --generation 19 -o policy.bin"},
       {"check", "Validate a morphology file (exit 0 if good, 2 with FILE:LINE: message if not)", setup_check,
        "erl2d check morphologies/antwalker.xml"},
       {"run", "Run ERL or RL-only trials from a config; writes generations.csv, bodies, manifest per trial", setup_run,

@@ -8,6 +8,7 @@ add_library(erl2d_io STATIC
   type_formats.cpp
   snapshot_payload.cpp
   value_codec.cpp
+  policy_file.cpp
   snapshot_format.cpp
   snapshot_file.cpp
   snapshot_json.cpp)

@@ -61,9 +61,8 @@ io::LoadedSnapshot snapshot_at_start_of(const std::string& dir, int g) {
 
 }  // namespace
 
-CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(const exp::Config&)>& before_replay) {
+PreparedReplay prepare_replay(const ReplayRequest& q, const std::function<void(const exp::Config&)>& before_replay) {
   const std::string& dir = q.trial_dir;
-  CheckedReplay out;
   const std::vector<runfolder::GenerationRow> rows = generation_rows(dir, q.generation);
   std::size_t which = runfolder::best_of_generation(rows);
   if (q.individual >= 0) {
@@ -73,13 +72,17 @@ CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(co
     if (which == rows.size())
       throw InputError(fmt::format("{}: individual {} is not in generation {}", dir, q.individual, q.generation));
   }
-  const runfolder::GenerationRow& row = rows[which];
-  const io::LoadedSnapshot loaded = snapshot_at_start_of(dir, q.generation);
+  PreparedReplay p;
+  p.row = rows[which];
+  const runfolder::GenerationRow& row = p.row;
+  p.loaded = snapshot_at_start_of(dir, q.generation);
+  const io::LoadedSnapshot& loaded = p.loaded;
   const io::TrialSnapshot& s = loaded.snapshot;
-  const exp::Config config = exp::parse_config(s.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
+  p.config = exp::parse_config(s.config_toml, (fs::path(dir) / runfolder::kConfigFile).string());
+  const exp::Config& config = p.config;
   if (before_replay) before_replay(config);
 
-  exp::EvaluationTask task;
+  exp::EvaluationTask& task = p.task;
   task.trial_seed = s.seed;
   task.individual = row.individual;
   task.episodes = config.experiment.episodes_per_generation;
@@ -97,11 +100,11 @@ CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(co
   if (q.controller >= controllers)
     throw InputError(fmt::format("--controller {}: the trial has {} controller{} per body (0 to {})", q.controller,
                                  controllers, controllers == 1 ? "" : "s", controllers - 1));
-  float expect_x = row.fitness;
-  double expect_return = row.last_return;
-  std::uint64_t expect_hash = row.learner_hash;
+  p.controllers = controllers;
+  p.expect_x = row.fitness;
+  p.expect_return = row.last_return;
+  p.expect_hash = row.learner_hash;
   task.controller = 0;
-  int best_controller = 0;  // the controller generations.csv reports
   if (controllers > 1) {
     const std::string file = (fs::path(dir) / runfolder::kControllersFile).string();
     const auto table = runfolder::read_table<runfolder::ControllerRow>(file);
@@ -111,17 +114,33 @@ CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(co
       if (q.controller < 0 ? c.best == 1 : c.controller == q.controller) last = &c;
     }
     for (const runfolder::ControllerRow& c : table.rows)
-      if (c.generation == q.generation && c.individual == row.individual && c.best == 1) best_controller = c.controller;
+      if (c.generation == q.generation && c.individual == row.individual && c.best == 1) p.best_controller = c.controller;
     if (!last)
       throw InputError(fmt::format("{}: no row of individual {}'s controller{} in generation {}", file, row.individual,
                                    q.controller < 0 ? "s" : fmt::format(" {}", q.controller), q.generation));
     task.controller = last->controller;
-    expect_x = last->final_x;
-    expect_return = last->episode_return;
-    expect_hash = last->learner_hash;
+    p.expect_x = last->final_x;
+    p.expect_return = last->episode_return;
+    p.expect_hash = last->learner_hash;
   }
   if (const rl::LearnerState* learner = io::find_learner(s, row.individual, task.controller)) task.learner = *learner;
 
+  return p;
+}
+
+CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(const exp::Config&)>& before_replay) {
+  const std::string& dir = q.trial_dir;
+  CheckedReplay out;
+  const PreparedReplay p = prepare_replay(q, before_replay);
+  const runfolder::GenerationRow& row = p.row;
+  const io::LoadedSnapshot& loaded = p.loaded;
+  const io::TrialSnapshot& s = loaded.snapshot;
+  const exp::Config& config = p.config;
+  const exp::EvaluationTask& task = p.task;
+  const int controllers = p.controllers, best_controller = p.best_controller;
+  const float expect_x = p.expect_x;
+  const double expect_return = p.expect_return;
+  const std::uint64_t expect_hash = p.expect_hash;
   sim::initialize_box2d_globals();
   exp::Replay r = exp::replay_evaluation(task, config, q.every);
   const exp::EpisodeRecord& last = r.episodes.back();

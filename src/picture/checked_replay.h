@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "exp/config.h"
+#include "exp/evaluation.h"
 #include "exp/replay.h"
+#include "io/snapshot_file.h"
 #include "runfolder/generation_row.h"
 #include "viz/episode_svg.h"
 
@@ -52,6 +54,23 @@ struct CheckedReplay {
 
   bool same() const { return same_record && same_gait; }
 };
+
+// What a replay of generation G's individual starts from: its row of generations.csv, the snapshot
+// of the start of G, the trial's config, the evaluation task (its body, controller and learner
+// before G) and the record that task must reproduce (controllers.csv's row for a controller of
+// several). InputError as checked_replay.
+struct PreparedReplay {
+  io::LoadedSnapshot loaded;
+  exp::Config config;
+  runfolder::GenerationRow row;
+  exp::EvaluationTask task;
+  int controllers = 1, best_controller = 0;
+  float expect_x = 0;
+  double expect_return = 0;
+  std::uint64_t expect_hash = 0;
+};
+PreparedReplay prepare_replay(const ReplayRequest& request,
+                              const std::function<void(const exp::Config&)>& before_replay = {});
 
 // Replays `request` (InputError naming the file for a missing generation, individual, controller
 // or snapshot). `before_replay`, when set, sees the config before the episode's seconds are

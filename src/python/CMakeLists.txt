@@ -3,7 +3,7 @@
 # objects (cli/entry.h: python3 -m erl2d; cli/run_display.h: erl2d.run's progress lines); the package's Python files
 # (erl2d/) lie beside it in BUILD/python/erl2d, so PYTHONPATH=BUILD/python imports the build.
 # On top of the stack: nothing includes it.
-pybind11_add_module(erl2d_python MODULE NO_EXTRAS module.cpp walker.cpp run.cpp train.cpp course.cpp serve.cpp libm_route.cpp)
+pybind11_add_module(erl2d_python MODULE NO_EXTRAS module.cpp walker.cpp policy.cpp run.cpp train.cpp course.cpp serve.cpp libm_route.cpp)
 set_target_properties(erl2d_python PROPERTIES OUTPUT_NAME _erl2d
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/erl2d)
 target_link_libraries(erl2d_python PRIVATE erl2d_cli_objects)

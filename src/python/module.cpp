@@ -33,6 +33,7 @@
 #include "exp/stop_signal.h"
 #include "python/course.h"
 #include "python/libm_route.h"
+#include "python/policy.h"
 #include "python/run.h"
 #include "python/serve.h"
 #include "python/train.h"
@@ -241,6 +242,7 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_read_episodes", &read_table<runfolder::EpisodeRow>, py::arg("file"));
   add_course(m);  // the course's Python track (python/course.h)
   add_serve(m);   // erl2d.serve (python/serve.h)
+  add_policy(m);  // erl2d.Policy (python/policy.h)
   // The checkout this build was made from: erl2d.data_dir()'s last resort, for a build tree.
   m.attr("_source_dir") = ERL2D_SOURCE_DIR;
   m.def("_libm_routed_calls", &det::routed_libm_calls,

@@ -22,6 +22,7 @@
 #include <span>
 #include <string>
 
+#include "core/rng.h"
 #include "rl/learner_state.h"
 
 namespace erl2d::rl {
@@ -57,6 +58,9 @@ class Learner {
   virtual UpdateStats end_episode(std::span<const float> final_obs) = 0;
   // The deterministic action for evaluation and replays; changes no state.
   virtual std::span<const float> act_deterministic(std::span<const float> obs) = 0;
+  // An action drawn as act() draws it, from `rng` instead of the learner's own stream, with the
+  // observation statistics frozen: a trained controller put to use (erl2d.Policy). Changes no state.
+  virtual std::span<const float> act_sampled(std::span<const float> obs, Stream& rng) = 0;
 
   virtual std::uint64_t episodes() const = 0;  // completed episodes
   virtual LearnerState state() const = 0;      // everything the next episode reads

@@ -130,6 +130,12 @@ std::span<const float> PpoLearner::act_deterministic(std::span<const float> obs)
   return action_;
 }
 
+std::span<const float> PpoLearner::act_sampled(std::span<const float> obs, Stream& rng) {
+  normalize(obs, false);
+  policy_.act(norm_obs_, rng, action_, scratch_);
+  return action_;
+}
+
 UpdateStats PpoLearner::end_episode(std::span<const float> final_obs) {
   const int n = buffer_.size;
   // A rollout whose last step was terminal has nothing to bootstrap, and its terminal

@@ -52,6 +52,7 @@ class PpoLearner final : public Learner {
   // The deterministic action (the Gaussian mean) for evaluation and replays; no recording,
   // no normaliser update.
   std::span<const float> act_deterministic(std::span<const float> obs) override;
+  std::span<const float> act_sampled(std::span<const float> obs, Stream& rng) override;
 
   std::uint64_t episodes() const override { return episodes_; }  // completed episodes (updates)
   LearnerState state() const override;

@@ -152,18 +152,27 @@ def main():
         print(f"serving {url}")
         browser = Browser(binary, f"{tmp}/profile")
 
+        def take(name, element=None):
+            """A screenshot, taken again while it is nearly empty (a loaded machine paints late)."""
+            path, size, end = os.path.join(out, name), 0, time.time() + 20
+            while size <= 20000 and time.time() < end:
+                size = browser.screenshot(path, element)
+                if size <= 20000:
+                    time.sleep(0.5)
+            return path, size
+
         browser.open(url)
         time.sleep(0.5)
         text = browser.js("document.body.innerText") or ""
         check("running" in text and "complete" in text, "the runs page shows the running and the complete trial")
-        shot = os.path.join(out, "overview.png")
-        check(browser.screenshot(shot) > 20000, f"screenshot {shot}")
+        shot, size = take("overview.png")
+        check(size > 20000, f"screenshot {shot} ({size} bytes)")
 
         browser.open(url + "trial/0/0")
         browser.js("window.erl2dLoaded = 1")  # a reload would clear it
         first = int(browser.js("document.getElementById('generations-done').textContent"))
-        shot = os.path.join(out, "trial-live-first.png")
-        check(browser.screenshot(shot) > 20000, f"screenshot {shot} (generation {first})")
+        shot, size = take("trial-live-first.png")
+        check(size > 20000, f"screenshot {shot} (generation {first}, {size} bytes)")
         end, later, seen_at = time.time() + 5, first, None
         start = time.time()
         while time.time() < end:
@@ -179,8 +188,8 @@ def main():
         badge = browser.js("document.getElementById('live-state').textContent")
         check(badge == "live", f"the page's event stream is open ({badge!r})")
         time.sleep(1)
-        shot = os.path.join(out, "trial-live-later.png")
-        check(browser.screenshot(shot) > 20000, f"screenshot {shot}")
+        shot, size = take("trial-live-later.png")
+        check(size > 20000, f"screenshot {shot} ({size} bytes)")
 
         browser.open(url + "trial/1/0")
         browser.js("document.querySelector('[data-replay$=\"/replay/2.svg\"]').click()")
@@ -194,15 +203,15 @@ def main():
                 "(function(){const i = document.querySelector('#replay img'); return !!i && i.complete && i.naturalWidth > 0;})()"):
             time.sleep(0.1)
         time.sleep(0.5)
-        shot = os.path.join(out, "replay.png")
-        check(browser.screenshot(shot, "#replay") > 20000, f"screenshot {shot} (the replay alone)")
+        shot, size = take("replay.png", "#replay")
+        check(size > 20000, f"screenshot {shot} (the replay alone, {size} bytes)")
 
         browser.open(url + "compare")
         time.sleep(0.5)
         text = browser.js("document.body.innerText") or ""
         check("Table 2.1" in text and "erl" in text, "the comparison page shows Table 2.1")
-        shot = os.path.join(out, "compare.png")
-        check(browser.screenshot(shot) > 20000, f"screenshot {shot}")
+        shot, size = take("compare.png")
+        check(size > 20000, f"screenshot {shot} ({size} bytes)")
     finally:
         if browser:
             browser.close()

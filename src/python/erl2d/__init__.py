@@ -17,7 +17,7 @@ import numpy as _np
 from . import _erl2d
 from ._erl2d import Body, Individual, InputError, RuntimeError, SelectionStream, random_actions  # noqa: A004
 
-__all__ = ["Body", "Box", "CourseScore", "Individual", "InputError", "RuntimeError", "SelectionStream", "Stopped",
+__all__ = ["ActionStream", "Body", "Box", "Policy", "CourseScore", "Individual", "InputError", "RuntimeError", "SelectionStream", "Stopped",
            "VectorWalkerEnv", "WalkerEnv", "load_body", "random_actions", "read_run", "resume", "run", "simulate", "train", "main",
            "data_dir", "grade", "serve", "Server"]
 __version__ = _erl2d.__version__
@@ -239,6 +239,69 @@ class VectorWalkerEnv:
 
     def __repr__(self):
         return f"erl2d.VectorWalkerEnv({self.num_envs} envs, obs {self._env.obs_dim}, act {self._env.act_dim})"
+
+
+class ActionStream:
+    """The stream Policy.act(..., deterministic=False, rng=...) draws its actions from: erl2d's
+    counter-based stream for action sampling, keyed by `seed` (the same seed, the same draws, on
+    any machine)."""
+
+    def __init__(self, seed):
+        seed = int(seed)
+        if seed < 0:
+            raise InputError(f"ActionStream: seed {seed} is negative (0 .. 2**64-1)")
+        self._native = _erl2d._ActionStream(seed)
+
+
+class Policy:
+    """A trained controller: generation G's individual from a run (Policy.load) or a policy file
+    (Policy.load_file, written by save() or `erl2d export-policy`).
+
+    Policy.load(run_dir, generation, individual=None, controller=None, trial=0): the controller as
+    it stands at the end of generation G's evaluation (the state `erl2d replay` shows), recomputed
+    from the run's snapshot of the start of G and checked: its learner hash equals the trial's
+    record bit for bit (erl2d.RuntimeError if not). individual None: G's best.
+    act(obs, deterministic=True): the mean action for a float32 observation of obs_dim values (the
+    observation normalised with the learner's stored statistics, which stay frozen), bit for bit
+    what the C++ learner computes; deterministic=False samples as the learner does, from
+    rng=erl2d.ActionStream(seed). weights: the actor's and critic's layers as (W, b) arrays (W out
+    x in), log_std, and the normaliser's obs_mean, obs_var and obs_count.
+    """
+
+    def __init__(self, native):
+        self._native = native
+
+    @classmethod
+    def load(cls, run_dir, generation, individual=None, controller=None, trial=0):
+        d = _path(run_dir)
+        if not _os.path.exists(_os.path.join(d, "manifest.json")):
+            d = _os.path.join(d, f"trial_{int(trial):02d}")
+        return cls(_erl2d._Policy.from_run(d, int(generation), -1 if individual is None else int(individual),
+                                           -1 if controller is None else int(controller)))
+
+    @classmethod
+    def load_file(cls, path):
+        return cls(_erl2d._Policy.from_file(_path(path)))
+
+    def save(self, path):
+        """Writes the policy file (crash-safe); Policy.load_file reads it back bit for bit."""
+        self._native.save(_path(path))
+
+    def act(self, obs, deterministic=True, rng=None):
+        return self._native.act(obs, bool(deterministic), None if rng is None else rng._native)
+
+    weights = property(lambda self: self._native.weights)
+    learner_hash = property(lambda self: self._native.learner_hash, doc="the learner hash of the results files")
+    source = property(lambda self: self._native.source)
+    individual = property(lambda self: self._native.individual)
+    controller = property(lambda self: self._native.controller)
+    obs_dim = property(lambda self: self._native.obs_dim)
+    act_dim = property(lambda self: self._native.act_dim)
+    episodes = property(lambda self: self._native.episodes, doc="episodes (PPO updates) it has learned from")
+    config_toml = property(lambda self: self._native.config_toml)
+
+    def __repr__(self):
+        return f"erl2d.Policy({self.source!r}, obs {self.obs_dim}, act {self.act_dim}, hash {self.learner_hash})"
 
 
 def simulate(body_path, steps=3000, actions="random", seed=7, config=None):
