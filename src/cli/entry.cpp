@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include <regex>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +39,24 @@ std::string unknown_subcommand(std::string_view word) {
 }
 
 // A usage error: printed with the erl2d: error: prefix (exit 2).
+// CLI11's messages in erl2d's form, "WHAT: what is wrong": "--generation is required" ->
+// "--generation: required, not given"; "config is required" -> "CONFIG: required, not given" (a
+// positional argument by its name in the help); "--trials: 1 required TEXT missing" -> "--trials:
+// needs a value". Others as CLI11 words them.
+std::string parse_error_text(const CLI::ParseError& e) {
+  const std::string what = e.what();
+  std::smatch m;
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && std::regex_match(what, m, std::regex(R"((\S+) is required)"))) {
+    std::string name = m[1];
+    if (name.rfind("-", 0) != 0) std::transform(name.begin(), name.end(), name.begin(), ::toupper);
+    return name + ": required, not given";
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) &&
+      std::regex_match(what, m, std::regex(R"((-\S+): \d+ required \S+ missing)")))
+    return std::string(m[1]) + ": needs a value";
+  return what;
+}
+
 int usage_error(const std::string& message, const std::string& help_command) {
   std::fprintf(stderr, "erl2d: error: %s\nRun `%s --help` for the options.\n", message.c_str(), help_command.c_str());
   return 2;
@@ -99,7 +119,7 @@ int run_command_line(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     std::string where = "erl2d";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    return usage_error(e.what(), where);
+    return usage_error(parse_error_text(e), where);
   }
   if (!run) {  // bare `erl2d`: what there is to run
     std::fputs(app.help().c_str(), stderr);

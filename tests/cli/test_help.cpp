@@ -55,7 +55,12 @@ TEST_CASE("an unknown subcommand is named, with the closest one when it is close
 TEST_CASE("usage errors carry the erl2d: error: prefix and name the help command", "[cli][help]") {
   const auto missing = run_cli_stderr("run");
   CHECK(missing.code == 2);
-  CHECK(missing.output == "erl2d: error: config is required\nRun `erl2d run --help` for the options.\n");
+  CHECK(missing.output == "erl2d: error: CONFIG: required, not given\nRun `erl2d run --help` for the options.\n");
+  // CLI11's other messages in erl2d's form too: "WHAT: what is wrong".
+  CHECK(run_cli_stderr("replay runs/x").output ==
+        "erl2d: error: --generation: required, not given\nRun `erl2d replay --help` for the options.\n");
+  CHECK(run_cli_stderr("report --trials").output ==
+        "erl2d: error: --trials: needs a value\nRun `erl2d report --help` for the options.\n");
   const auto bad = run_cli_stderr("run configs/smoke.toml --threads 010");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.output, StartsWith("erl2d: error: --threads: '010' is not a decimal integer"));
