@@ -235,6 +235,11 @@ endif()
 if(ERL2D_HAVE_PYTHON)
   add_test(NAME python_pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  # pip install from nothing in a fresh venv (a CMake build of minutes): ctest -L pip, outside
+  # tools/run-tests' default run; tests/python/test_packaging.py is its fast path there.
+  add_test(NAME pip_install_from_scratch
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_from_scratch.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:erl2d>)
+  set_tests_properties(pip_install_from_scratch PROPERTIES LABELS pip TIMEOUT 1800)
   set_tests_properties(python_pytest PROPERTIES LABELS python ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERL2D_CLI=$<TARGET_FILE:erl2d>;ERL2D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

@@ -11,6 +11,7 @@
 #include "exp/task_codec.h"
 #include "golden/golden_text.h"
 #include "golden/trial_golden.h"
+#include "io/policy_file.h"
 #include "io/snapshot_format.h"
 #include "io/snapshot_json.h"
 #include "io/snapshot_payload.h"
@@ -179,6 +180,12 @@ bool run_json(std::string_view bytes) {
         [](const runfolder::Liveness& x) { return runfolder::liveness_json(x); }, "liveness record");
   });
   return manifest || plan || liveness;
+}
+
+bool policy_file(std::string_view bytes) {
+  return accepted([&] {
+    check(io::encode_policy(io::decode_policy(bytes, "policy.bin")) == bytes, "a policy file encodes back to its bytes");
+  });
 }
 
 bool request_path(std::string_view bytes) {

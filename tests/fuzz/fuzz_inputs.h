@@ -47,6 +47,10 @@ bool evaluation(std::string_view bytes);
 // names no file path (no segment "." or "..", nothing but [A-Za-z0-9._-] between the slashes).
 bool request_path(std::string_view bytes);
 
+// Policy files (erl2d.Policy.load_file, any file a user names): decode_policy; an accepted file
+// encodes back to its own bytes.
+bool policy_file(std::string_view bytes);
+
 // Every target, by the name tests/fuzz/targets.txt gives it (the regression test checks that the
 // two lists agree and that each target has a seed corpus).
 struct Target {
@@ -57,7 +61,8 @@ inline constexpr Target kTargets[] = {{"morphology", morphology},     {"config",
                                       {"seed_list", seed_list},       {"snapshot", snapshot},
                                       {"trial_golden", trial_golden}, {"run_tables", run_tables},
                                       {"run_json", run_json},         {"course_rules", course_rules},
-                                      {"evaluation", evaluation},     {"request_path", request_path}};
+                                      {"evaluation", evaluation},     {"request_path", request_path},
+                                      {"policy_file", policy_file}};
 
 // A broken invariant on input the reader accepted: print it and abort (a finding).
 [[noreturn]] inline void broken(const char* what) {
