@@ -6,7 +6,7 @@
 # main() alone is erl2d_cli_main's, which the two executables link.
 add_library(erl2d_cli_objects OBJECT
   entry.cpp body_loading.cpp cmd_simulate.cpp cmd_render.cpp cmd_check.cpp cmd_bench.cpp cmd_train.cpp cmd_run.cpp
-  cmd_resume.cpp cmd_inspect.cpp run_display.cpp run_options.cpp cmd_report.cpp torch_anchor.cpp cmd_mutate.cpp
+  cmd_resume.cpp train_output.cpp cmd_inspect.cpp run_display.cpp run_options.cpp cmd_report.cpp torch_anchor.cpp cmd_mutate.cpp
   cmd_grade.cpp cmd_replay.cpp cmd_export_policy.cpp cmd_serve.cpp cmd_verify.cpp cmd_golden.cpp evaluation_backend.cpp figure_files.cpp)
 target_link_libraries(erl2d_cli_objects PUBLIC erl2d_course erl2d_picture erl2d_golden erl2d_report erl2d_exp erl2d_rl erl2d_viz erl2d_raster erl2d_env erl2d_sim
                       erl2d_morph erl2d_core CLI11::CLI11)

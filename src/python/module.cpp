@@ -234,7 +234,8 @@ PYBIND11_MODULE(_erl2d, m) {
   m.def("_reference_rollout", &reference_rollout, py::arg("body"), py::arg("seed"), py::arg("actions"));
   m.def("_simulate_json", &simulate_json, py::arg("morphology"), py::arg("steps"), py::arg("actions"),
         py::arg("seed"), py::arg("config"));
-  m.def("_train_json", &train_json, py::arg("morphology"), py::arg("episodes"), py::arg("seed"), py::arg("config"));
+  m.def("_train_json", &train_json, py::arg("morphology"), py::arg("episodes"), py::arg("seed"), py::arg("config"),
+        py::arg("out"));
   add_run(m);  // erl2d.run and erl2d.resume, through the library's run (python/run.h)
   m.def("_main", &main_command, py::arg("args"));
   m.def("_trial_folders", &trial_folders, py::arg("dir"));

@@ -7,6 +7,8 @@ namespace erl2d::python {
 
 // `erl2d train MORPH --episodes N --seed S --json [--config FILE]`'s JSON text. Ctrl-C between
 // episodes raises KeyboardInterrupt.
-std::string train_json(const std::string& morph, int episodes, std::uint64_t seed, const std::string& config);
+// out_dir non-empty: also train.csv and policy.bin there, as erl2d train --out (cli/train_output.h).
+std::string train_json(const std::string& morph, int episodes, std::uint64_t seed, const std::string& config,
+                       const std::string& out_dir);
 
 }  // namespace erl2d::python

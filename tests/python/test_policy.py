@@ -75,3 +75,14 @@ def test_policy_samples_from_the_callers_stream_and_shows_its_weights(course):
 def test_policy_of_a_generation_not_run_is_refused(course):
     with pytest.raises(erl2d.InputError, match=r"no generation 9 \(the trial has generations 0-1\)"):
         erl2d.Policy.load(course, generation=9)
+
+
+def test_train_keeps_its_learner_as_a_policy(tmp_path):
+    body = os.path.join(SOURCE, "morphologies", "antwalker.xml")
+    r = erl2d.train(body, episodes=2, seed=1, out=tmp_path / "t")
+    policy = erl2d.Policy.load_file(tmp_path / "t" / "policy.bin")
+    assert policy.learner_hash == r["final_learner_hash"] and policy.episodes == 2
+    assert (tmp_path / "t" / "train.csv").read_text().count("\n") == 3
+    # The command writes the same policy file.
+    assert erl2d.main(["train", body, "--episodes", "2", "--seed", "1", "--out", str(tmp_path / "c")]) == 0
+    assert erl2d.Policy.load_file(tmp_path / "c" / "policy.bin").learner_hash == policy.learner_hash

@@ -310,10 +310,12 @@ def simulate(body_path, steps=3000, actions="random", seed=7, config=None):
     return _json.loads(_erl2d._simulate_json(_path(body_path), int(steps), str(actions), int(seed), _path(config)))
 
 
-def train(body_path, episodes=10, seed=1, config=None):
+def train(body_path, episodes=10, seed=1, config=None, out=None):
     """`erl2d train BODY --episodes EPISODES --seed SEED --json`: the same dictionary (per episode
-    the return, final_x and learner_hash; final_learner_hash)."""
-    return _json.loads(_erl2d._train_json(_path(body_path), int(episodes), int(seed), _path(config)))
+    the return, final_x and learner_hash; final_learner_hash). out=DIR keeps, as `--out DIR`
+    does, DIR/train.csv and DIR/policy.bin, the learner (erl2d.Policy.load_file(DIR/policy.bin)
+    acts with it), both rewritten after every episode."""
+    return _json.loads(_erl2d._train_json(_path(body_path), int(episodes), int(seed), _path(config), _path(out)))
 
 
 def _label(fn):
