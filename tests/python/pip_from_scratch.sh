@@ -26,6 +26,7 @@ for i, code in enumerate(re.findall(r"```python\n(.*?)```", doc, flags=re.S)):
 print(erl2d.simulate(os.path.join(d, "morphologies", "antwalker.xml"), steps=3000, actions="random", seed=7)["hash"])
 PY
 )
+hash=$(printf '%s\n' "$hash" | tail -n1)  # the examples print too; the hash is the last line
 want=$("$cli" simulate "$src/morphologies/antwalker.xml" --steps 3000 --actions random --seed 7 --json |
        sed -n 's/.*"hash": "\([0-9a-f]*\)".*/\1/p')
 echo "pip_from_scratch: package hash $hash, command hash $want"
