@@ -9,8 +9,6 @@
 
 #include <fmt/format.h>
 
-#include <regex>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -45,15 +43,19 @@ std::string unknown_subcommand(std::string_view word) {
 // needs a value". Others as CLI11 words them.
 std::string parse_error_text(const CLI::ParseError& e) {
   const std::string what = e.what();
-  std::smatch m;
-  if (dynamic_cast<const CLI::RequiredError*>(&e) && std::regex_match(what, m, std::regex(R"((\S+) is required)"))) {
-    std::string name = m[1];
-    if (name.rfind("-", 0) != 0) std::transform(name.begin(), name.end(), name.begin(), ::toupper);
+  const std::string required = " is required";
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && what.size() > required.size() &&
+      what.compare(what.size() - required.size(), required.size(), required) == 0 &&
+      what.find(' ') == what.size() - required.size()) {
+    std::string name = what.substr(0, what.size() - required.size());
+    if (name.rfind('-', 0) != 0) std::transform(name.begin(), name.end(), name.begin(), ::toupper);
     return name + ": required, not given";
   }
-  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) &&
-      std::regex_match(what, m, std::regex(R"((-\S+): \d+ required \S+ missing)")))
-    return std::string(m[1]) + ": needs a value";
+  const std::size_t colon = what.find(": ");
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && what.rfind('-', 0) == 0 && colon != std::string::npos &&
+      what.find(" required ", colon) != std::string::npos && what.size() > 8 &&
+      what.compare(what.size() - 8, 8, " missing") == 0)
+    return what.substr(0, colon) + ": needs a value";
   return what;
 }
 
