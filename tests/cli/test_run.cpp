@@ -310,7 +310,9 @@ TEST_CASE("resume's run progress counts the trials that were complete before it"
 
 TEST_CASE("progress on a terminal is one line redrawn, under mpirun or srun a line per generation",
           "[cli][run][progress]") {
-  if (std::system("command -v script >/dev/null 2>&1") != 0) ERL2D_SKIP("no script(1) (util-linux) for a terminal");
+  // script(1) needs a pseudo-terminal to give (a chroot or container may have no /dev/pts).
+  if (run_shell("script -qec 'test -t 1' /dev/null").code != 0)
+    ERL2D_SKIP("no pseudo-terminal here (script(1) of util-linux could not give one)");
   const fs::path out = fresh_dir("run_tty");
   // script(1) gives erl2d a pseudo-terminal, as a desk or OpenMPI's mpirun does.
   auto on_a_terminal = [&](const std::string& env) {
