@@ -5,7 +5,7 @@
 
 namespace erl2d::exp {
 
-Replay replay_evaluation(const EvaluationTask& task, const Config& config, int every) {
+Replay replay_evaluation(const EvaluationTask& task, const Config& config, int every, const PauseFlag* cancel) {
   if (task.episodes < 1) throw InputError("replay: the evaluation has no episode to replay");
   if (every < 1) throw InputError("replay: record every k >= 1 steps");
   Replay out;
@@ -14,7 +14,8 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
   first.episodes = task.episodes - 1;
   std::optional<rl::LearnerState> state = task.learner;
   if (first.episodes > 0) {
-    EvaluationResult r = evaluate(first, config, 0, {});
+    EvaluationResult r = evaluate(first, config, 0, {}, cancel);
+    if (cancel && *cancel) throw RuntimeError("replay: cancelled");
     out.episodes = std::move(r.episodes);
     state = std::move(r.learner);
   }

@@ -33,7 +33,10 @@ struct Replay {
   std::vector<ReplayFrame> frames;
 };
 
-// Runs task (as evaluate() does) and records the last episode every `every` >= 1 steps.
-Replay replay_evaluation(const EvaluationTask& task, const Config& config, int every);
+// Runs task (as evaluate() does) and records the last episode every `every` >= 1 steps. `cancel`,
+// when set by another thread, ends the replay at the next episode boundary with a RuntimeError
+// (a page's server stopping).
+Replay replay_evaluation(const EvaluationTask& task, const Config& config, int every,
+                         const PauseFlag* cancel = nullptr);
 
 }  // namespace erl2d::exp

@@ -128,7 +128,8 @@ PreparedReplay prepare_replay(const ReplayRequest& q, const std::function<void(c
   return p;
 }
 
-CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(const exp::Config&)>& before_replay) {
+CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(const exp::Config&)>& before_replay,
+                             const exp::PauseFlag* cancel) {
   const std::string& dir = q.trial_dir;
   CheckedReplay out;
   const PreparedReplay p = prepare_replay(q, before_replay);
@@ -142,7 +143,7 @@ CheckedReplay checked_replay(const ReplayRequest& q, const std::function<void(co
   const double expect_return = p.expect_return;
   const std::uint64_t expect_hash = p.expect_hash;
   sim::initialize_box2d_globals();
-  exp::Replay r = exp::replay_evaluation(task, config, q.every);
+  exp::Replay r = exp::replay_evaluation(task, config, q.every, cancel);
   const exp::EpisodeRecord& last = r.episodes.back();
   const std::string final_x = fmt::format("{}", last.final_x), ret = fmt::format("{}", last.episode_return),
                     hash = hex64(last.learner_hash);

@@ -74,9 +74,10 @@ PreparedReplay prepare_replay(const ReplayRequest& request,
 
 // Replays `request` (InputError naming the file for a missing generation, individual, controller
 // or snapshot). `before_replay`, when set, sees the config before the episode's seconds are
-// spent (a caller checks its own options against it).
+// spent (a caller checks its own options against it); `cancel`: exp/replay.h's.
 CheckedReplay checked_replay(const ReplayRequest& request,
-                             const std::function<void(const exp::Config&)>& before_replay = {});
+                             const std::function<void(const exp::Config&)>& before_replay = {},
+                             const exp::PauseFlag* cancel = nullptr);
 
 // The pictures' options for the episode: its clock, resets, final x and caption.
 viz::EpisodeSvgOptions episode_options(const CheckedReplay& r);

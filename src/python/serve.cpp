@@ -35,10 +35,11 @@ class PyServer {
   }
   ~PyServer() { stop(); }
   void stop() {
-    if (!server_) return;
+    std::unique_ptr<serve::Server> s = std::move(server_);  // under the GIL: one caller takes it
+    if (!s) return;
     py::gil_scoped_release release;
-    server_->stop();
-    server_.reset();
+    s->stop();
+    s.reset();
   }
   std::string url() const { return server_ ? server_->url() : ""; }
   int port() const { return server_ ? server_->port() : 0; }

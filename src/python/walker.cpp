@@ -106,39 +106,54 @@ class Env {
  public:
   Env(std::shared_ptr<Body> body, bool rgb_array) : core_(std::move(body)), rgb_array_(rgb_array) {}
 
+  // Each call takes the env's mutex once the GIL is released: two Python threads calling one env
+  // take turns (its state is never stepped twice at once).
   py::array_t<float> reset(std::optional<std::uint64_t> seed) {
     require_default_fp_env("erl2d.WalkerEnv.reset");
-    core_.reset(seed);
-    if (rgb_array_) {
-      poses_.assign(1, pose_of(core_.env()));
-      steps_.assign(1, 0);
+    std::vector<float> obs;
+    {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(mutex_);
+      core_.reset(seed);
+      if (rgb_array_) {
+        poses_.assign(1, pose_of(core_.env()));
+        steps_.assign(1, 0);
+      }
+      obs.assign(core_.env().observation().begin(), core_.env().observation().end());
     }
-    return copy_floats(core_.env().observation());
+    return copy_floats(obs);
   }
 
   py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
-    if (!core_.started()) throw InputError("WalkerEnv.step: call reset() first");
     core_.check_action(action.data(), static_cast<std::size_t>(action.size()), static_cast<int>(action.ndim()),
                        "WalkerEnv.step");
     env::StepResult s;
+    std::vector<float> obs;
+    float x = 0;
+    int steps = 0;
     {
       py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!core_.started()) throw InputError("WalkerEnv.step: call reset() first");
       s = core_.step(std::span<const float>(action.data(), static_cast<std::size_t>(action.size())));
       if (rgb_array_) {
         poses_.push_back(pose_of(core_.env()));
         steps_.push_back(core_.env().steps());
       }
+      obs.assign(core_.env().observation().begin(), core_.env().observation().end());
+      x = core_.env().fitness();
+      steps = core_.env().steps();
     }
     py::dict info;
-    info["x"] = core_.env().fitness();
-    info["steps"] = core_.env().steps();
+    info["x"] = x;
+    info["steps"] = steps;
     info["healthy"] = s.healthy;
-    return py::make_tuple(copy_floats(core_.env().observation()), py::float_(s.reward), s.terminated, s.truncated,
-                          info);
+    return py::make_tuple(copy_floats(obs), py::float_(s.reward), s.terminated, s.truncated, info);
   }
 
   py::object render() {
     if (!rgb_array_) return py::none();
+    std::lock_guard<std::mutex> lock(mutex_);  // with the GIL held: a step holds this lock without it
     if (poses_.empty()) throw InputError("WalkerEnv.render: call reset() first");
     const sim::Model& model = core_.env().model();
     viz::EpisodeSvgOptions opt;
@@ -176,6 +191,7 @@ class Env {
  private:
   WalkerCore core_;
   bool rgb_array_;
+  std::mutex mutex_;
   std::vector<std::vector<sim::LinkState>> poses_;
   std::vector<int> steps_;
   std::unique_ptr<raster::FrameCanvas> canvas_;
@@ -267,17 +283,18 @@ class VectorEnv {
     require_default_fp_env("erl2d.VectorWalkerEnv.reset");
     if (seeds.size() != envs_.size())
       throw InputError(fmt::format("VectorWalkerEnv.reset: {} seeds for {} envs", seeds.size(), envs_.size()));
+    std::vector<float> obs;
     {
       py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(mutex_);  // one call at a time (the pool runs one round)
       pool_->run(n(), [&](int i) { envs_[static_cast<std::size_t>(i)]->reset(seeds[static_cast<std::size_t>(i)]); });
+      std::fill(ended_.begin(), ended_.end(), 0);
+      obs = observations();
     }
-    std::fill(ended_.begin(), ended_.end(), 0);
-    return observations();
+    return batch(obs);
   }
 
   py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& actions) {
-    for (const auto& e : envs_)
-      if (!e->started()) throw InputError("VectorWalkerEnv.step: call reset() first");
     if (actions.ndim() != 2 || actions.shape(0) != n() || actions.shape(1) != act_dim_)
       throw InputError(fmt::format("VectorWalkerEnv.step: actions must be {} x {} (one row per env)", n(), act_dim_));
     for (int i = 0; i < n(); ++i)
@@ -289,8 +306,12 @@ class VectorEnv {
     float* r = rewards.mutable_data();
     bool *te = terminated.mutable_data(), *tr = truncated.mutable_data(), *he = healthy.mutable_data();
     std::int64_t* st = steps.mutable_data();
+    std::vector<float> obs, xs(static_cast<std::size_t>(n()));
     {
       py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& e : envs_)
+        if (!e->started()) throw InputError("VectorWalkerEnv.step: call reset() first");
       pool_->run(n(), [&](int i) {
         const std::size_t k = static_cast<std::size_t>(i);
         WalkerCore& e = *envs_[k];
@@ -309,23 +330,27 @@ class VectorEnv {
           ended_[k] = s.terminated || s.truncated;
         }
         st[k] = e.env().steps();
+        xs[k] = e.env().fitness();
       });
+      obs = observations();
     }
     py::dict info;
     info["steps"] = steps;
     info["healthy"] = healthy;
     py::array_t<float> x(n());
-    for (int i = 0; i < n(); ++i) x.mutable_data()[i] = envs_[static_cast<std::size_t>(i)]->env().fitness();
+    std::copy(xs.begin(), xs.end(), x.mutable_data());
     info["x"] = x;
-    return py::make_tuple(observations(), rewards, terminated, truncated, info);
+    return py::make_tuple(batch(obs), rewards, terminated, truncated, info);
   }
 
   std::vector<std::string> trajectory_hashes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::string> out;
     for (const auto& e : envs_) out.push_back(e->trajectory_hash());
     return out;
   }
   std::vector<double> episode_returns() const {
+    std::lock_guard<std::mutex> lock(mutex_);
     std::vector<double> out;
     for (const auto& e : envs_) out.push_back(e->episode_return());
     return out;
@@ -335,12 +360,17 @@ class VectorEnv {
   int act_dim() const { return act_dim_; }
 
  private:
-  py::array_t<float> observations() const {
-    py::array_t<float> obs({n(), obs_dim_});
-    float* o = obs.mutable_data();
-    for (const auto& e : envs_) o = std::copy(e->env().observation().begin(), e->env().observation().end(), o);
+  std::vector<float> observations() const {  // every env's, row after row (mutex_ held)
+    std::vector<float> obs;
+    for (const auto& e : envs_) obs.insert(obs.end(), e->env().observation().begin(), e->env().observation().end());
     return obs;
   }
+  py::array_t<float> batch(const std::vector<float>& obs) const {
+    py::array_t<float> a({n(), obs_dim_});
+    std::copy(obs.begin(), obs.end(), a.mutable_data());
+    return a;
+  }
+  mutable std::mutex mutex_;
   std::vector<std::unique_ptr<WalkerCore>> envs_;  // each env stays where it was made (it holds its World)
   std::vector<char> ended_;  // the env's last step ended its episode: the next step resets it
   int obs_dim_ = 0, act_dim_ = 0;

@@ -24,8 +24,9 @@ namespace fs = std::filesystem;
 // "size:mtime" of each file a trial view is made of; a file being replaced shows a new one.
 std::string fingerprint(const std::string& dir) {
   std::string out;
+  // Not liveness.json: its heartbeat is rewritten every 2 s; it is read on its own every refresh.
   for (const char* f : {runfolder::kManifestFile, runfolder::kGenerationsFile, runfolder::kTimingFile,
-                        runfolder::kLivenessFile, "snapshot.bin"}) {
+                        "snapshot.bin"}) {
     std::error_code ec;
     const fs::path p = fs::path(dir) / f;
     const auto size = fs::file_size(p, ec);
@@ -126,7 +127,12 @@ TrialView Catalog::read_trial_view(int run, int trial, const std::string& dir) c
   try {
     v.table = report::read_trial(dir);
     if (v.trial < 0) v.trial = v.table->manifest.trial;  // a trial folder not named trial_KK
-    v.liveness = runfolder::read_liveness(dir);
+    try {
+      v.liveness = runfolder::read_liveness(dir);
+    } catch (const InputError& e) {  // a damaged record says nothing of the process: shown, not trusted
+      v.liveness.reset();
+      v.detail = e.what();
+    }
     std::error_code ec;
     v.snapshot = fs::exists(io::snapshot_path(dir), ec);
     const std::string timing = (fs::path(dir) / runfolder::kTimingFile).string();
@@ -206,6 +212,13 @@ void Catalog::refresh() {
         const auto old = cache_.find(dir);
         if (old != cache_.end() && old->second.fingerprint == print) {
           v = old->second.view;
+          if (v.table) {  // the heartbeat (or a failure) since: the state may have changed
+            try {
+              v.liveness = runfolder::read_liveness(dir);
+            } catch (const std::exception&) {
+              v.liveness.reset();  // being replaced this instant, or damaged: as if absent until the next look
+            }
+          }
         } else {
           v = read_trial_view(run.index, index, dir);
           changed = true;

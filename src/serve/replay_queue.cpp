@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "picture/checked_replay.h"
 
@@ -29,6 +30,7 @@ ReplayQueue::ReplayQueue(std::size_t max_kept, std::size_t max_waiting)
     : max_kept_(max_kept), max_waiting_(max_waiting), thread_([this] { work(); }) {}
 
 ReplayQueue::~ReplayQueue() {
+  cancel_ = true;  // a replay in progress ends at its next episode
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
@@ -38,7 +40,13 @@ ReplayQueue::~ReplayQueue() {
 }
 
 ReplayAnswer ReplayQueue::ask(const std::string& trial_dir, int g) {
-  const auto key = std::make_pair(trial_dir, g);
+  // Keyed by generations.csv's size and time too: a trial run anew in the same folder (--force)
+  // is not answered with the old trial's replay.
+  std::error_code ec;
+  const std::filesystem::path table = std::filesystem::path(trial_dir) / "generations.csv";
+  const auto size = std::filesystem::file_size(table, ec);
+  const auto time = std::filesystem::last_write_time(table, ec);
+  const Key key{trial_dir, g, fmt::format("{}:{}", ec ? 0 : size, ec ? 0 : time.time_since_epoch().count())};
   std::lock_guard<std::mutex> lock(mutex_);
   if (const auto it = kept_.find(key); it != kept_.end()) {
     const bool expired = it->second.first.kind == ReplayAnswer::kRefused &&
@@ -73,7 +81,7 @@ void ReplayQueue::work() {
     lock.unlock();
     ReplayAnswer a;
     try {
-      const picture::CheckedReplay r = picture::checked_replay({key.first, key.second});
+      const picture::CheckedReplay r = picture::checked_replay({std::get<0>(key), std::get<1>(key)}, {}, &cancel_);
       a.kind = ReplayAnswer::kReady;
       a.svg = picture::replay_svg(r);
       a.same = r.same();

@@ -4,6 +4,7 @@
 // the lowest priority (SCHED_IDLE, nice 19), so that a run beside the page loses no time to
 // them, and kept: the same request is answered from memory. A request the folder cannot answer
 // (the snapshot it needs was not kept, say) is refused with the reason.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <tuple>
 
 namespace erl2d::serve {
 
@@ -36,14 +38,19 @@ class ReplayQueue {
   // refused when the queue is full).
   ReplayAnswer ask(const std::string& trial_dir, int g);
 
+  // Ends a replay in progress at its next episode, and every later one at once (stopping).
+  void cancel() { cancel_ = true; }
+
  private:
+  using Key = std::tuple<std::string, int, std::string>;  // trial folder, generation, generations.csv's stamp
   void work();
   std::size_t max_kept_, max_waiting_;
+  std::atomic<bool> cancel_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
-  std::deque<std::pair<std::string, int>> waiting_;
-  std::map<std::pair<std::string, int>, std::pair<ReplayAnswer, std::chrono::steady_clock::time_point>> kept_;
+  std::deque<Key> waiting_;
+  std::map<Key, std::pair<ReplayAnswer, std::chrono::steady_clock::time_point>> kept_;
   std::thread thread_;
 };
 

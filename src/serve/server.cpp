@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 #include <httplib.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -86,7 +88,11 @@ struct NotFound : std::runtime_error {
 }  // namespace
 
 bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  if (host == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;  // 127.0.0.0/8
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
 struct Server::Impl {
@@ -100,8 +106,10 @@ struct Server::Impl {
   std::atomic<bool> stopping{false};
   std::thread listener, watcher;
   std::mutex done_mutex;
-  std::condition_variable done_cv;  // the listener ended, or stop() began
+  std::condition_variable done_cv;  // the listener ended, or stop() began or ended
   bool listening_done = false;
+  bool started = false, stopped = false;  // under done_mutex
+  std::mutex stop_mutex;
   std::mutex cache_mutex;
   std::map<std::string, std::pair<std::uint64_t, std::string>> cache;  // path -> (catalogue version, bytes)
 
@@ -291,6 +299,7 @@ struct Server::Impl {
   httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res) {
     auto refuse = [&](int status, const std::string& why) {
       res.status = status;
+      res.set_header("Connection", "close");  // an unread body must not be taken for the next request
       res.set_content(error_page(status, why), "text/html; charset=utf-8");
       return httplib::Server::HandlerResponse::Handled;
     };
@@ -300,7 +309,18 @@ struct Server::Impl {
     const std::string length = req.get_header_value("Content-Length");
     if (!req.body.empty() || (!length.empty() && length != "0") || req.has_header("Transfer-Encoding"))
       return refuse(413, "a request has no body here");
-    if (token.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    if (token.empty()) {
+      // Without a token only this machine's own names: a web page elsewhere that rebinds its DNS
+      // name to 127.0.0.1 sends its own name as Host, and is refused.
+      std::string host = req.get_header_value("Host");
+      if (!host.empty() && host.front() == '[') host = host.substr(1, host.find(']') - 1);
+      else host = host.substr(0, host.rfind(':') == std::string::npos ? host.size() : host.rfind(':'));
+      if (!is_loopback(host))
+        return refuse(403, fmt::format("Host {}: without a token this page answers only to this machine's own "
+                                       "addresses (127.0.0.1, localhost, [::1])",
+                                       req.get_header_value("Host")));
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     if (req.has_param("token") && same_token(req.get_param_value("token"), token)) {
       res.set_header("Set-Cookie", fmt::format("erl2d_token={}; HttpOnly; SameSite=Strict; Path=/", token));
       return httplib::Server::HandlerResponse::Unhandled;
@@ -324,8 +344,9 @@ Server::Server(ServeOptions options) : impl_(std::make_unique<Impl>(std::move(op
     (void)setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
   i.http.set_payload_max_length(4096);
-  i.http.set_keep_alive_max_count(100);
-  i.http.set_keep_alive_timeout(5);
+  // An idle keep-alive connection holds a worker: let it go after 2 s and 20 requests.
+  i.http.set_keep_alive_max_count(20);
+  i.http.set_keep_alive_timeout(2);
   i.http.set_read_timeout(5, 0);
   i.http.set_write_timeout(5, 0);
   i.http.set_pre_routing_handler([&i](const httplib::Request& q, httplib::Response& r) { return i.screen(q, r); });
@@ -340,7 +361,11 @@ Server::~Server() { stop(); }
 
 void Server::start() {
   Impl& i = *impl_;
-  i.catalog.refresh();  // the first page shows the folders as they are
+  i.catalog.refresh();
+  {
+    std::lock_guard<std::mutex> lock(i.done_mutex);
+    i.started = true;
+  }  // the first page shows the folders as they are
   if (i.options.port == 0) {
     i.port = i.http.bind_to_any_port(i.options.host);
   } else {
@@ -364,25 +389,39 @@ void Server::start() {
     i.listening_done = true;
     i.done_cv.notify_all();
   });
+  // cpp-httplib's stop() does nothing until its loop runs: return only once it does (or ended).
+  while (!i.http.is_running()) {
+    {
+      std::lock_guard<std::mutex> lock(i.done_mutex);
+      if (i.listening_done) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 void Server::wait() {
   Impl& i = *impl_;
   std::unique_lock<std::mutex> lock(i.done_mutex);
-  i.done_cv.wait(lock, [&i] { return i.listening_done || !i.listener.joinable(); });
+  i.done_cv.wait(lock, [&i] { return i.listening_done || i.stopped || !i.started; });
 }
 
 void Server::stop() {
   Impl& i = *impl_;
-  if (i.stopping.exchange(true)) return;
+  std::lock_guard<std::mutex> once(i.stop_mutex);  // a second caller waits until the first is done
+  if (i.stopped) return;
+  i.stopping = true;
   {
     std::lock_guard<std::mutex> lock(i.done_mutex);
     i.done_cv.notify_all();
   }
   i.catalog.wake_all();
+  i.replays.cancel();
   i.http.stop();
   if (i.listener.joinable()) i.listener.join();
   if (i.watcher.joinable()) i.watcher.join();
+  std::lock_guard<std::mutex> lock(i.done_mutex);
+  i.stopped = true;
+  i.done_cv.notify_all();
 }
 
 int Server::port() const { return impl_->port; }

@@ -14,7 +14,10 @@
 //   a stream never takes the last worker. Requests have at most 64 headers of at most 8 kB each
 //   (431 otherwise), no body (413), and only GET and HEAD (405).
 // - A host other than loopback (or `token`) needs the random token printed with the URL on every
-//   request (a ?token= in the URL sets a cookie for the rest); loopback needs none by default.
+//   request (a ?token= in the URL sets a cookie for the rest); loopback needs none by default, and
+//   then answers only requests whose Host is this machine's own (no DNS rebinding).
+// - stop() may be called from any thread, more than once; every call returns when the server has
+//   stopped (a replay being computed is cancelled at its next episode).
 // - Only what request_path.h routes is served: anything else is 404.
 #include <memory>
 #include <string>
@@ -33,7 +36,8 @@ struct ServeOptions {
   bool token = false;                 // need the token on loopback too (a machine others log in to)
 };
 
-// True for 127.0.0.0/8, ::1 and "localhost".
+// True for a literal address of 127.0.0.0/8, ::1, and "localhost" (a name that merely starts with
+// "127." is no loopback).
 bool is_loopback(const std::string& host);
 
 class Server {

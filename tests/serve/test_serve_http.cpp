@@ -93,7 +93,7 @@ TEST_CASE("serve refuses traversal, oversized and hostile requests, keeps servin
       CHECK(a.body.find("the secret") == std::string::npos);
       CHECK(a.body.find("root:") == std::string::npos);
     }
-    CHECK(http_raw(port, "GET http://127.0.0.1/etc/passwd HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n").status == 404);
+    CHECK(http_raw(port, "GET http://127.0.0.1/etc/passwd HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n").status == 404);
     // The trial folder that leads out is listed as such, its files never read.
     const auto overview = http_get(port, "/live/overview");
     CHECK(overview.body.find("a link that leads out of the run folder") != std::string::npos);
@@ -108,14 +108,21 @@ TEST_CASE("serve refuses traversal, oversized and hostile requests, keeps servin
     std::string many;
     for (int i = 0; i < 100; ++i) many += "X-H" + std::to_string(i) + ": 1\r\n";
     CHECK(http_get(port, "/", many).status == 431);
-    CHECK(http_raw(port, "GET / HTTP/1.1\r\nHost: x\r\nConnection: close\r\nContent-Length: 100000\r\n\r\n" +
+    CHECK(http_raw(port, "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nContent-Length: 100000\r\n\r\n" +
                              std::string(100000, 'b'))
               .status == 413);
-    CHECK(http_raw(port, "POST / HTTP/1.1\r\nHost: x\r\nConnection: close\r\nContent-Length: 2\r\n\r\nhi").status == 405);
-    CHECK(http_raw(port, "DELETE /trial/0/0 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n").status == 405);
+    CHECK(http_raw(port, "POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nContent-Length: 2\r\n\r\nhi").status == 405);
+    CHECK(http_raw(port, "DELETE /trial/0/0 HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n").status == 405);
     const int cut = http_raw(port, "GET / HTTP/1.1\r\nHost", 1).status;  // cut short: refused or dropped, no harm
     CHECK((cut == 400 || cut == 0));
     CHECK(http_raw(port, "\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03", 1).status == 0);  // a TLS hello
+
+    // DNS rebinding: a page elsewhere whose name now points at 127.0.0.1 sends its own Host.
+    CHECK(http_get(port, "/live/overview", "").status == 200);  // Host: 127.0.0.1
+    CHECK(http_raw(port, "GET /live/overview HTTP/1.1\r\nHost: evil.example:80\r\nConnection: close\r\n\r\n")
+              .status == 403);
+    CHECK(http_raw(port, "GET / HTTP/1.1\r\nHost: localhost:8080\r\nConnection: close\r\n\r\n").status == 200);
+    CHECK(http_raw(port, "GET / HTTP/1.1\r\nHost: 127.evil.example\r\nConnection: close\r\n\r\n").status == 403);
 
     // Markup in names shows as text.
     const auto names = http_get(port, "/live/overview");
