@@ -1,10 +1,14 @@
 #include "serve/comparison.h"
 
+#include <cmath>
+#include <limits>
 #include <filesystem>
+#include <span>
 #include <map>
 #include <set>
 
 #include "report/curve_svg.h"
+#include "runfolder/best_of_generation.h"
 #include "report/gait_figure.h"
 
 namespace erl2d::serve {
@@ -75,6 +79,26 @@ std::optional<report::Figure> figure_of(const Figures& f, std::string_view name)
   if (name == "report_lineage") return report::lineage_figure(f.population);
   if (name == "report_gait" && !f.gait.methods.empty()) return report::gait_figure(f.gait);
   return std::nullopt;
+}
+
+std::vector<GenerationBest> generation_bests(const report::TrialTable& table) {
+  std::vector<GenerationBest> out;
+  const std::vector<runfolder::GenerationRow>& rows = table.rows;
+  for (std::size_t begin = 0; begin < rows.size();) {
+    std::size_t end = begin;
+    while (end < rows.size() && rows[end].generation == rows[begin].generation) ++end;
+    const std::span<const runfolder::GenerationRow> gen(rows.data() + begin, end - begin);
+    double sum = 0;
+    int finite = 0;
+    for (const runfolder::GenerationRow& r : gen)
+      if (std::isfinite(r.fitness)) {
+        sum += r.fitness;
+        ++finite;
+      }
+    out.push_back({gen[runfolder::best_of_generation(gen)], finite ? sum / finite : std::numeric_limits<double>::quiet_NaN()});
+    begin = end;
+  }
+  return out;
 }
 
 std::vector<std::string> figure_names(const Figures& f) {

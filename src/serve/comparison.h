@@ -33,6 +33,15 @@ Figures trial_figures(const TrialView& trial);
 // measures, no summary).
 std::optional<report::Figure> figure_of(const Figures& f, std::string_view name);
 
+// Per generation of a trial (index = generation): its best row (runfolder/best_of_generation.h)
+// and the mean of its finite fitnesses (NaN when none is). One pass over the rows, which a trial
+// table holds generation by generation.
+struct GenerationBest {
+  runfolder::GenerationRow best;
+  double mean_fitness = 0;
+};
+std::vector<GenerationBest> generation_bests(const report::TrialTable& table);
+
 // Which figures `f` has, in the order a page shows them.
 std::vector<std::string> figure_names(const Figures& f);
 

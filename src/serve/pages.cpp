@@ -8,7 +8,6 @@
 
 #include "core/xml_text.h"
 #include "report/markdown_table.h"
-#include "runfolder/best_of_generation.h"
 
 namespace erl2d::serve {
 namespace {
@@ -258,23 +257,13 @@ std::string trial_live(const CatalogState& state, const TrialView& t) {
                      last, base, last, state.version, last, base, state.version);
   out += "<h2>Generations</h2><table><tr><th>generation</th><th>best</th><th>fitness (m)</th><th>return</th>"
          "<th>segments</th><th>population mean fitness (m)</th><th></th></tr>";
-  for (int g = last; g >= 0; --g) {
-    std::vector<runfolder::GenerationRow> rows;
-    for (const auto& r : table.rows)
-      if (r.generation == g) rows.push_back(r);
-    if (rows.empty()) continue;
-    const runfolder::GenerationRow& b = rows[runfolder::best_of_generation(rows)];
-    double sum = 0;
-    int n = 0;
-    for (const auto& r : rows)
-      if (std::isfinite(r.fitness)) {
-        sum += r.fitness;
-        ++n;
-      }
+  const std::vector<GenerationBest> bests = generation_bests(table);
+  for (auto it = bests.rbegin(); it != bests.rend(); ++it) {
+    const runfolder::GenerationRow& b = it->best;
     out += fmt::format("<tr><td>{}</td><td>#{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td><button "
                        "data-replay=\"{}/replay/{}.svg\" data-label=\"generation {} best #{}\">replay</button></td></tr>",
-                       g, b.individual, number(b.fitness, 3), number(b.last_return, 1), b.segments,
-                       n ? number(sum / n, 3) : "-", base, g, g, b.individual);
+                       b.generation, b.individual, number(b.fitness, 3), number(b.last_return, 1), b.segments,
+                       number(it->mean_fitness, 3), base, b.generation, b.generation, b.individual);
   }
   out += "</table>";
   out += fmt::format("<p>Files: <a href=\"{0}/file/generations.csv\">generations.csv</a> "

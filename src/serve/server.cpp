@@ -195,12 +195,7 @@ struct Server::Impl {
                                [&] {
                                  // The best of all generations so far: the best of each generation's bests.
                                  std::vector<runfolder::GenerationRow> bests;
-                                 for (int g = 0; g < table.generations; ++g) {
-                                   std::vector<runfolder::GenerationRow> rows;
-                                   for (const auto& row : table.rows)
-                                     if (row.generation == g) rows.push_back(row);
-                                   if (!rows.empty()) bests.push_back(rows[runfolder::best_of_generation(rows)]);
-                                 }
+                                 for (const GenerationBest& g : generation_bests(table)) bests.push_back(g.best);
                                  const runfolder::GenerationRow& b = bests[runfolder::best_of_generation(bests)];
                                  return picture::individual_body_svg(
                                      t.dir, b,
