@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "core/det_math.h"
 #include "core/error.h"
 #include "env/reward_registry.h"
@@ -107,6 +109,22 @@ void WalkerEnv::observe() {
     o[4] = torso.vy;
     o[5] = torso.omega;
   }
+}
+
+SignalNames signal_names(const sim::Model& model, const EnvParams& params) {
+  SignalNames n;
+  for (const char* what : {"q ", "dq "})
+    for (const sim::JointModel& j : model.joints) n.observation.push_back(what + j.name);
+  std::vector<int> on_joint(model.joints.size(), 0);
+  for (const sim::MotorModel& m : model.motors) {
+    const int k = ++on_joint[static_cast<std::size_t>(m.joint)];
+    n.action.push_back("on " + model.joints[static_cast<std::size_t>(m.joint)].name + (k > 1 ? fmt::format(" #{}", k) : ""));
+  }
+  for (const std::string& a : n.action) n.observation.push_back("last action " + a);
+  if (params.observe_torso)
+    for (const char* t : {"height", "sin", "cos", "vx", "vz", "omega"}) n.observation.push_back(std::string("torso ") + t);
+  static_assert(kTorsoObs == 6);
+  return n;
 }
 
 }  // namespace erl2d::env

@@ -14,6 +14,7 @@
 //   fitness     torso x at the end of the episode
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/rng.h"
@@ -69,5 +70,17 @@ class WalkerEnv {
   int steps_ = 0;
   float start_angle_ = 0;  // the torso's angle at the reset
 };
+
+// What each entry of the observation and action vectors is, named by the body (the order
+// WalkerEnv writes them): "q <hinge>", "dq <hinge>", "last action <motor>", then with
+// env.observe_torso "torso height", "torso sin", "torso cos", "torso vx", "torso vz",
+// "torso omega"; an action is "<motor>". A motor is named by its hinge ("on <hinge>", a second
+// one on the same hinge "on <hinge> #2"), so it stays the same motor when its gear changes.
+// Lamarckian inheritance moves weights by these names (exp/inheritance.h).
+struct SignalNames {
+  std::vector<std::string> observation;  // obs_dim names
+  std::vector<std::string> action;       // act_dim names
+};
+SignalNames signal_names(const sim::Model& model, const EnvParams& params);
 
 }  // namespace erl2d::env

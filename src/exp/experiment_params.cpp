@@ -25,6 +25,8 @@ void validate(const ExperimentParams& p) {
                  "experiment.episodes_per_generation", "must be in [1, 100000]; thesis 10");
   require_config(p.controllers_per_body >= 1 && p.controllers_per_body <= 16, "experiment.controllers_per_body",
                  "must be in [1, 16]; 1 (the default) is the thesis' one controller per body");
+  require_config(p.inheritance == Inheritance::kDarwinian || p.method == Method::kErl, "experiment.inheritance",
+                 "\"lamarckian\" needs experiment.method = \"erl\" (an rl-only trial makes no mutants)");
   require_config(!p.morphology.empty(), "experiment.morphology", "must name a morphology file");
   require_config(!p.seeds.empty(), "experiment.seeds", "must name a seed list file");
 }

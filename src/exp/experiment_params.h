@@ -13,12 +13,24 @@ enum class Method {
   kRlOnly,  // "rl-only": PPO on the fixed starting body (the thesis' control)
 };
 
+// Where a mutant's controller starts (docs/evolution.md, "Inheritance").
+enum class Inheritance {
+  kDarwinian,   // "darwinian": a fresh controller (the thesis' rule)
+  kLamarckian,  // "lamarckian": its parent's trained controller, moved onto the child's body (exp/inheritance.h)
+};
+
 }  // namespace erl2d::exp
 
 template <>
 struct erl2d::ConfigNames<erl2d::exp::Method> {
   static constexpr std::array<std::pair<exp::Method, const char*>, 2> values{
       {{exp::Method::kErl, "erl"}, {exp::Method::kRlOnly, "rl-only"}}};
+};
+
+template <>
+struct erl2d::ConfigNames<erl2d::exp::Inheritance> {
+  static constexpr std::array<std::pair<exp::Inheritance, const char*>, 2> values{
+      {{exp::Inheritance::kDarwinian, "darwinian"}, {exp::Inheritance::kLamarckian, "lamarckian"}}};
 };
 
 namespace erl2d::exp {
@@ -33,6 +45,7 @@ struct ExperimentParams {
   std::string selection = "afpo";         // selection operator by name (evo registry)
   std::string mutation = "add-remove-segment";  // mutation operator by name (evo registry)
   std::string learner = "ppo";            // controller algorithm by name (exp/learner_registry.h)
+  Inheritance inheritance = Inheritance::kDarwinian;  // experiment.inheritance: where a mutant's controller starts
   int controllers_per_body = 1;           // K learners trained side by side per individual, fitness from the best; 1..16, typical 1-4
   std::string base_dir;                   // folder of the config file: where relative paths start (not a key)
 
@@ -54,6 +67,7 @@ void visit_fields(P& p, V&& v) {
   v(FieldInfo{"mutation"}, p.mutation);
   v(FieldInfo{"learner", "", true}, p.learner);  // came after published configs: written when not "ppo"
   v(FieldInfo{"controllers_per_body", "controllers", true}, p.controllers_per_body);  // written when not 1
+  v(FieldInfo{"inheritance", "", true}, p.inheritance);  // written when not "darwinian"
 }
 
 // Throws InputError naming the config key of the first value out of range.

@@ -22,6 +22,7 @@
 #include "evo/registry.h"
 #include "exp/controller_choice.h"
 #include "exp/controller_streams.h"
+#include "exp/inheritance.h"
 #include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
 #include "morph/mjcf_reader.h"
@@ -305,12 +306,28 @@ class GenerationLoop {
                       o.child.id, state_.trial, state_.seed, g, o.child.parent_id, ex_.mutation, o.mutation);
       save_morphology(o.child.morphology, path(runfolder::morphology_file(o.child.id)));
     }
+    if (ex_.inheritance == Inheritance::kLamarckian) inherit_controllers(step);
     pop = evo::apply(pop, step);
     std::erase_if(learners_, [&](const auto& kv) {
       for (const evo::Individual& ind : pop)
         if (ind.id == kv.first.first) return false;
       return true;
     });
+  }
+
+  // Lamarckian inheritance (exp/inheritance.h): every controller of each mutant starts from its
+  // parent's trained one (slot 0: the parent's only, or with K controllers its best, which
+  // carry_best_controllers has put there), moved onto the child's body over the fresh learner of
+  // that slot. A parent whose learner was dropped (it failed) leaves its child fresh learners.
+  void inherit_controllers(const evo::GenerationStep& step) {
+    for (const evo::Offspring& o : step.offspring) {
+      const evo::Individual& parent = state_.population.at(o.parent_index);
+      const auto it = learners_.find({parent.id, 0});
+      if (it == learners_.end()) continue;
+      for (int k = 0; k < controllers_; ++k)
+        learners_[{o.child.id, k}] =
+            inherited_learner(config_, parent.morphology, o.child.morphology, it->second, state_.seed, o.child.id, k);
+    }
   }
 
   // Several controllers per body, after generation g: every individual goes on with its best

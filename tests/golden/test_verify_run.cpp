@@ -24,6 +24,7 @@ const std::string kGoldenHopper = "golden/trial-smoke-hopper.csv";
 const std::string kGoldenBodyEdit = "golden/trial-smoke-body-edit.csv";
 const std::string kGoldenControllers = "golden/trial-smoke-controllers.csv";
 const std::string kGoldenHealth = "golden/trial-smoke-health.csv";
+const std::string kGoldenLamarckian = "golden/trial-smoke-lamarckian.csv";
 
 // TMPDIR/erl2d_test_golden_NAME, with nothing there (the run creates it).
 fs::path removed_dir(const std::string& name) {
@@ -93,6 +94,21 @@ TEST_CASE("the Hopper's smoke ERL trials (standing-height reward) equal their go
   CHECK(b.code == 1);
   CHECK(b.output.find("note: config_hash differs for trial 0") != std::string::npos);
   fs::remove_all(hopper);
+}
+
+TEST_CASE("the Lamarckian smoke trials (mutants start from their parents' controllers) equal their golden",
+          "[golden][trials][inheritance]") {
+  const fs::path run = smoke_run("configs/smoke-lamarckian.toml", "lamarckian");
+  const auto a = run_cli("verify " + run.string() + " --golden " + kGoldenLamarckian);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);
+  // The Darwinian golden of the same bodies and ground is not this run's.
+  const auto b = run_cli("verify " + run.string() + " --golden " + kGoldenBodyEdit);
+  INFO(b.output);
+  CHECK(b.code == 1);
+  CHECK(b.output.find("note: config_hash differs for trial 0") != std::string::npos);
+  fs::remove_all(run);
 }
 
 TEST_CASE("the smoke trials with two controllers per body equal their golden, every controller compared",
