@@ -1,5 +1,5 @@
 // erl2d golden DIR [--write] [--layer NAME]... [--root DIR]: recomputes the layer goldens
-// (det_math, rng, physics, terrain-slope, terrain-steps, terrain-rough, ppo_update, train) and
+// (det_math, rng, physics, terrain-slope, terrain-steps, terrain-rough, ppo_update, train, es_update) and
 // compares each with DIR/NAME.csv exactly, or writes them (tools/update-golden). One line per
 // layer; exit 1 when any diverges.
 #include <fmt/format.h>
@@ -67,7 +67,7 @@ Run setup_golden(CLI::App& sub) {
   auto a = std::make_shared<GoldenArgs>();
   sub.add_option("dir", a->dir, "Folder of the layer goldens (golden/)")->required();
   sub.add_flag("--write", a->write, "Recompute and write the goldens instead of comparing (tools/update-golden)");
-  sub.add_option("--layer", a->layers, "Only this layer (repeatable): det_math, rng, physics, terrain-slope, terrain-steps, terrain-rough, ppo_update, train");
+  sub.add_option("--layer", a->layers, "Only this layer (repeatable): det_math, rng, physics, terrain-slope, terrain-steps, terrain-rough, ppo_update, train, es_update");
   sub.add_option("--root", a->root, "Folder holding morphologies/ (default: DIR/.. when it holds them, else the current folder)");
   return [a] { return run_golden(*a); };
 }

@@ -14,6 +14,7 @@
 #include "exp/experiment_params.h"
 #include "exp/snapshot_params.h"
 #include "morph/morphology.h"
+#include "rl/es_params.h"
 #include "rl/ppo_params.h"
 #include "sim/sim_params.h"
 
@@ -24,6 +25,7 @@ struct Config {
   sim::SimParams sim;        // [sim]
   env::EnvParams env;        // [env]
   rl::PpoParams ppo;         // [ppo]
+  rl::EsParams es;           // [es] (experiment.learner = "es"; left out of the text while all default)
   morph::MorphLimits morph;  // [morph]
   evo::MutationParams mutation;  // [mutation] (the shape operators' settings; left out of the text while all default)
   SnapshotParams snapshots;  // [snapshots] (not in config_hash: it never changes results)
@@ -38,6 +40,7 @@ void visit_sections(C& c, V&& v) {
   v("sim", c.sim);
   v("env", c.env);
   v("ppo", c.ppo);
+  v("es", c.es);
   v("morph", c.morph);
   v("mutation", c.mutation);
   v("snapshots", c.snapshots);

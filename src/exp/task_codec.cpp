@@ -32,7 +32,10 @@ std::string encode_task(const EvaluationTask& task) {
   w.u64(task.individual);
   w.morphology(task.morphology);
   w.boolean(task.learner.has_value());
-  if (task.learner) w.learner(*task.learner);
+  if (task.learner) {
+    w.learner(*task.learner);
+    w.learner_parts(*task.learner);
+  }
   w.i32(task.episodes);
   if (task.controller != 0) w.i32(task.controller);
   return w.bytes();
@@ -45,7 +48,10 @@ EvaluationTask decode_task(std::string_view bytes, const std::string& source, bo
   t.trial_seed = r.u64();
   t.individual = r.u64();
   t.morphology = r.morphology();
-  if (r.boolean("a task's has-learner flag")) t.learner = r.learner();
+  if (r.boolean("a task's has-learner flag")) {
+    t.learner = r.learner();
+    r.learner_parts(*t.learner);
+  }
   t.episodes = r.i32();
   if (version >= 2) {
     t.controller = r.i32();
@@ -62,7 +68,10 @@ std::string encode_result(const EvaluationResult& result) {
   w.u64(kResultVersion);
   const bool has_learner = result.learner.obs_dim > 0;  // unset when no episode ran or the last failed
   w.boolean(has_learner);
-  if (has_learner) w.learner(result.learner);
+  if (has_learner) {
+    w.learner(result.learner);
+    w.learner_parts(result.learner);
+  }
   w.u64(result.episodes.size());
   for (const EpisodeRecord& e : result.episodes) {
     w.u64(e.episode);
@@ -87,7 +96,10 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
   io::ValueReader r(bytes, source);
   const std::uint64_t version = check_version(r, kResultVersion, "an evaluation result", source);
   EvaluationResult res;
-  if (r.boolean("a result's has-learner flag")) res.learner = r.learner();
+  if (r.boolean("a result's has-learner flag")) {
+    res.learner = r.learner();
+    r.learner_parts(res.learner);
+  }
   const std::uint64_t n = r.count("a result's episode list", kMinEpisodeRecordBytes);
   res.episodes.resize(static_cast<std::size_t>(n));
   for (EpisodeRecord& e : res.episodes) {

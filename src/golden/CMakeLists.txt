@@ -12,6 +12,7 @@ add_library(erl2d_golden STATIC
   rng_golden.cpp
   physics_golden.cpp
   ppo_update_golden.cpp
+  es_update_golden.cpp
   train_golden.cpp
   layers.cpp
   trial_golden.cpp

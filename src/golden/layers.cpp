@@ -7,6 +7,7 @@
 #include "golden/det_math_golden.h"
 #include "golden/golden_text.h"
 #include "golden/physics_golden.h"
+#include "golden/es_update_golden.h"
 #include "golden/ppo_update_golden.h"
 #include "golden/rng_golden.h"
 #include "golden/train_golden.h"
@@ -27,6 +28,7 @@ const std::vector<Layer>& layers() {
        [](const std::string& root) { return make_terrain_golden(root, sim::Terrain::kRough); }},
       {"ppo_update", "two PPO updates on a fixed synthetic batch", [](const std::string&) { return make_ppo_update_golden(); }},
       {"train", "erl2d train antwalker --episodes 3 --seed 1", make_train_golden},
+      {"es_update", "two OpenAI-ES iterations on fixed synthetic rollouts", [](const std::string&) { return make_es_update_golden(); }},
   };
   return l;
 }

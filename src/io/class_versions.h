@@ -14,8 +14,10 @@ inline constexpr std::uint32_t kPayloadClassVersion = 1;
 // still read: their CSV text is parsed into rows (the rows write back to the same text). 4
 // appends several controllers per body (their count, learners and controllers.csv rows); a
 // trial with one controller per body is still written as version 3, byte for byte what builds
-// before version 4 wrote, so they read it too.
-inline constexpr std::uint32_t kTrialSnapshotClassVersion = 4;
+// before version 4 wrote, so they read it too. 5 appends every learner's parts
+// (rl::LearnerState::parts, io/type_formats.h), with the version 4 section for any controller
+// count; it is written only when a learner has parts, so PPO trials are written as before.
+inline constexpr std::uint32_t kTrialSnapshotClassVersion = 5;
 // LearnerState's version: 2 added the algorithm's name (version 1 states are PPO's).
 inline constexpr std::uint32_t kLearnerStateClassVersion = 2;
 

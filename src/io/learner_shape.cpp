@@ -29,8 +29,12 @@ std::string learner_shape_problem(const rl::LearnerState& s) {
   if (s.obs_dim < 1 || s.act_dim < 1)
     return fmt::format("a learner has observation width {} and action width {}", s.obs_dim, s.act_dim);
   if (std::string p = mlp_problem(s.policy.actor, s.obs_dim, s.act_dim, "a learner's actor"); !p.empty()) return p;
-  if (std::string p = mlp_problem(s.policy.critic, s.obs_dim, 1, "a learner's critic"); !p.empty()) return p;
-  if (s.policy.log_std.size() != s.act_dim) return "a learner's log_std does not match its action width";
+  // An algorithm without a critic or a state-independent log_std (evolution strategies) leaves
+  // them empty; whether it may is its own constructor's check.
+  if (!s.policy.critic.layers.empty())
+    if (std::string p = mlp_problem(s.policy.critic, s.obs_dim, 1, "a learner's critic"); !p.empty()) return p;
+  if (s.policy.log_std.size() != s.act_dim && s.policy.log_std.size() != 0)
+    return "a learner's log_std does not match its action width";
   try {
     nn::for_each_tensor([](auto...) {}, s.policy, s.adam.m, s.adam.v);
   } catch (const std::invalid_argument&) {

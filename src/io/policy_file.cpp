@@ -11,14 +11,17 @@ namespace erl2d::io {
 namespace {
 
 constexpr const char* kMagic = "erl2d policy";
-constexpr int kVersion = 1;
+// 1: the learner without parts (every PPO policy, byte for byte as before parts existed);
+// 2: the learner's parts follow it (an algorithm that has them: rl::LearnerState::parts).
+constexpr int kVersion = 2;
 
 }  // namespace
 
 std::string encode_policy(const PolicyFile& p) {
   ValueWriter w;
   w.text(kMagic);
-  w.i32(kVersion);
+  const int version = p.learner.parts.empty() ? 1 : kVersion;
+  w.i32(version);
   w.text(p.config_toml);
   w.text(p.source);
   w.u64(p.trial_seed);
@@ -26,6 +29,7 @@ std::string encode_policy(const PolicyFile& p) {
   w.i32(p.controller);
   w.morphology(p.body);
   w.learner(p.learner);
+  if (version >= 2) w.learner_parts(p.learner);
   w.u64(rl::hash_learner_state(p.learner));
   return w.bytes();
 }
@@ -34,7 +38,7 @@ PolicyFile decode_policy(std::string_view bytes, const std::string& source) {
   ValueReader r(bytes, source);
   if (r.text("magic") != kMagic) throw InputError(fmt::format("{}: not an erl2d policy file", source));
   const int version = r.i32();
-  if (version != kVersion)
+  if (version < 1 || version > kVersion)
     throw InputError(fmt::format("{}: policy file version {} (this erl2d reads version {})", source, version, kVersion));
   PolicyFile p;
   p.config_toml = r.text("config");
@@ -45,6 +49,7 @@ PolicyFile decode_policy(std::string_view bytes, const std::string& source) {
   if (p.controller < 0) throw InputError(fmt::format("{}: corrupt policy: controller {}", source, p.controller));
   p.body = r.morphology();
   p.learner = r.learner();
+  if (version >= 2) r.learner_parts(p.learner);
   const std::uint64_t hash = r.u64();
   r.finish();
   if (hash != rl::hash_learner_state(p.learner))

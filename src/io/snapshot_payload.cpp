@@ -48,6 +48,9 @@ void save_trial_snapshot(OutArchive& ar, const TrialSnapshot& s, std::uint32_t v
     ar(c.learner);
   }
   io::put_vector(ar, s.controller_rows);
+  if (version < 5) return;
+  // Version 5: every learner's parts (rl::LearnerState::parts), in the learner order of the state.
+  for (const io::ControllerLearner& c : s.learners) io::put_learner_parts(ar, c.learner.parts);
 }
 void load_trial_snapshot(InArchive& ar, TrialSnapshot& s, std::uint32_t version) {
   // Version 3 is still written (one controller per body), 4 for several: older ones migrate.
@@ -92,9 +95,10 @@ void load_trial_snapshot(InArchive& ar, TrialSnapshot& s, std::uint32_t version)
   s.controller_rows.clear();
   if (version >= 4) {
     s.controllers = io::get_int(ar);
-    if (s.controllers < 2 || s.controllers > 16)
-      io::corrupt(ar, fmt::format("{} controllers per body, not in [2, 16] (a version 4 snapshot has several)",
-                              s.controllers));
+    const int fewest = version >= 5 ? 1 : 2;  // version 4 was written for several only; 5 for any count
+    if (s.controllers < fewest || s.controllers > 16)
+      io::corrupt(ar, fmt::format("{} controllers per body, not in [{}, 16] (version {})", s.controllers, fewest,
+                                  version));
     const std::uint64_t n =
         io::get_count(ar, "the controller learner list", io::kMaxVectorCount, io::kMinControllerLearnerBytes);
     std::vector<io::ControllerLearner> others;  // controllers 1..K-1
@@ -122,7 +126,11 @@ void load_trial_snapshot(InArchive& ar, TrialSnapshot& s, std::uint32_t version)
                std::back_inserter(all), io::by_individual_and_controller);
     s.learners = std::move(all);
     io::get_vector(ar, s.controller_rows, "the controllers rows", io::kMaxVectorCount, io::kMinControllerRowBytes);
+    if (s.controllers == 1 && !s.controller_rows.empty())  // (other controllers were refused above)
+      io::corrupt(ar, "a snapshot with one controller per body holds controllers.csv rows");
   }
+  if (version >= 5)
+    for (io::ControllerLearner& c : s.learners) io::get_learner_parts(ar, c.learner);
   const std::uint64_t evaluations = s.population.size() * static_cast<std::uint64_t>(s.controllers);
   if (listed != 0 && listed != evaluations)
     io::corrupt(ar, fmt::format("the generation in progress lists {} evaluations, but the population has {} x {} "
@@ -143,8 +151,11 @@ std::string encode_payload(const TrialSnapshot& s) {
       throw std::invalid_argument("io: a snapshot learner's controller is outside 0 .. controllers - 1");
   if (s.controllers == 1 && !s.controller_rows.empty())
     throw std::invalid_argument("io: a snapshot with one controller per body holds no controllers.csv rows");
-  // One controller per body: version 3, the bytes every earlier build wrote; several: version 4.
-  const std::uint32_t version = s.controllers > 1 ? kTrialSnapshotClassVersion : 3;
+  // One controller per body: version 3, the bytes every earlier build wrote; several: version 4;
+  // learners with parts of their own (an algorithm other than PPO): version 5.
+  const bool parts = std::any_of(s.learners.begin(), s.learners.end(),
+                                 [](const ControllerLearner& c) { return !c.learner.parts.empty(); });
+  const std::uint32_t version = parts ? kTrialSnapshotClassVersion : s.controllers > 1 ? 4 : 3;
   std::ostringstream out(std::ios::binary);
   {
     OutArchive ar(out, OutArchive::Options::LittleEndian());

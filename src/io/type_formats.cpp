@@ -272,3 +272,31 @@ void load(InArchive& ar, rf::ControllerRow& r, std::uint32_t version) {
 }
 
 }  // namespace cereal
+
+namespace erl2d::io {
+
+void put_learner_parts(OutArchive& ar, const std::vector<rl::LearnerPart>& parts) {
+  ar(static_cast<std::uint64_t>(parts.size()));
+  for (const rl::LearnerPart& p : parts) {
+    put_string(ar, p.name);
+    put_doubles(ar, p.values);
+  }
+}
+
+void get_learner_parts(InArchive& ar, rl::LearnerState& s) {
+  const std::uint64_t n = get_count(ar, "a learner's part list", kMaxLearnerParts, 16);
+  s.parts.clear();
+  s.parts.reserve(static_cast<std::size_t>(n));
+  for (std::uint64_t i = 0; i < n; ++i) {
+    rl::LearnerPart& p = s.parts.emplace_back();
+    p.name = get_string(ar, "a learner part's name");
+    if (p.name.empty() || p.name.size() > kMaxPartNameBytes ||
+        p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      corrupt(ar, "a learner part's name is not 1-64 lower-case letters, digits and '_'");
+    for (std::uint64_t j = 0; j < i; ++j)
+      if (s.parts[j].name == p.name) corrupt(ar, fmt::format("a learner has two parts called '{}'", p.name));
+    p.values = get_doubles(ar, "a learner part's values");
+  }
+}
+
+}  // namespace erl2d::io

@@ -94,3 +94,15 @@ void save(OutArchive& ar, const rf::ControllerRow& r, std::uint32_t version);
 void load(InArchive& ar, rf::ControllerRow& r, std::uint32_t version);
 
 }  // namespace cereal
+
+namespace erl2d::io {
+
+// A learner's parts (rl::LearnerState::parts), which its cereal layout (version 2, above) leaves
+// out so that a PPO learner's bytes stay what they were: a count, then per part its name and its
+// values. Written after the learner by the formats that hold one: the snapshot from version 5,
+// the evaluation task codec, policy files from version 2. The reader checks the limits of
+// io/snapshot_limits.h (kMaxLearnerParts, names of kMaxPartNameBytes of [a-z0-9_]).
+void put_learner_parts(OutArchive& ar, const std::vector<rl::LearnerPart>& parts);
+void get_learner_parts(InArchive& ar, rl::LearnerState& s);
+
+}  // namespace erl2d::io

@@ -39,6 +39,7 @@ void ValueWriter::f64(double v) { open_archive(impl_->ar)(v); }
 void ValueWriter::text(const std::string& v) { put_string(open_archive(impl_->ar), v); }
 void ValueWriter::morphology(const morph::Morphology& v) { open_archive(impl_->ar)(v); }
 void ValueWriter::learner(const rl::LearnerState& v) { open_archive(impl_->ar)(v); }
+void ValueWriter::learner_parts(const rl::LearnerState& v) { put_learner_parts(open_archive(impl_->ar), v.parts); }
 void ValueWriter::individual(const evo::Individual& v) { open_archive(impl_->ar)(v); }
 void ValueWriter::episode(const EpisodeDone& v) { open_archive(impl_->ar)(v); }
 std::string ValueWriter::bytes() {
@@ -99,6 +100,12 @@ morph::Morphology ValueReader::morphology() {
 }
 rl::LearnerState ValueReader::learner() {
   return reading(*impl_, [](InArchive& ar) { return get<rl::LearnerState>(ar); });
+}
+void ValueReader::learner_parts(rl::LearnerState& v) {
+  reading(*impl_, [&](InArchive& ar) {
+    get_learner_parts(ar, v);
+    return 0;
+  });
 }
 evo::Individual ValueReader::individual() {
   return reading(*impl_, [](InArchive& ar) { return get<evo::Individual>(ar); });

@@ -34,7 +34,8 @@ class ValueWriter {
   void f64(double v);                   // raw bits
   void text(const std::string& v);      // u64 length + bytes
   void morphology(const morph::Morphology& v);
-  void learner(const rl::LearnerState& v);
+  void learner(const rl::LearnerState& v);        // without its parts (the cereal layout)
+  void learner_parts(const rl::LearnerState& v);  // its parts (io/type_formats.h), after learner()
   void individual(const evo::Individual& v);
   void episode(const EpisodeDone& v);
 
@@ -66,6 +67,7 @@ class ValueReader {
   std::string text(const char* what);
   morph::Morphology morphology();
   rl::LearnerState learner();
+  void learner_parts(rl::LearnerState& v);        // reads what learner_parts(v) wrote into v
   evo::Individual individual();
   EpisodeDone episode();
   // A count of elements that each take at least min_bytes: checked against the vector cap and

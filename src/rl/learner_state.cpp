@@ -36,7 +36,23 @@ bool same_bits(const nn::PolicyParams& a, const nn::PolicyParams& b) {
   return same;
 }
 
+bool same_parts(const std::vector<LearnerPart>& a, const std::vector<LearnerPart>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].name != b[i].name || a[i].values.size() != b[i].values.size() ||
+        (!a[i].values.empty() &&
+         std::memcmp(a[i].values.data(), b[i].values.data(), a[i].values.size() * sizeof(double)) != 0))
+      return false;
+  return true;
+}
+
 }  // namespace
+
+const LearnerPart* find_part(const LearnerState& s, const std::string& name) {
+  for (const LearnerPart& p : s.parts)
+    if (p.name == name) return &p;
+  return nullptr;
+}
 
 bool operator==(const LearnerState& a, const LearnerState& b) {
   return a.algorithm == b.algorithm && a.obs_dim == b.obs_dim && a.act_dim == b.act_dim && same_bits(a.policy, b.policy) &&
@@ -44,7 +60,8 @@ bool operator==(const LearnerState& a, const LearnerState& b) {
          a.adam.beta1_power == b.adam.beta1_power && a.adam.beta2_power == b.adam.beta2_power &&
          a.obs_stats == b.obs_stats && a.return_stats == b.return_stats &&
          std::memcmp(&a.discounted_return, &b.discounted_return, sizeof(double)) == 0 &&
-         a.action_stream == b.action_stream && a.minibatch_stream == b.minibatch_stream && a.episodes == b.episodes;
+         a.action_stream == b.action_stream && a.minibatch_stream == b.minibatch_stream && a.episodes == b.episodes &&
+         same_parts(a.parts, b.parts);
 }
 
 std::uint64_t hash_learner_state(const LearnerState& s) {
@@ -63,6 +80,14 @@ std::uint64_t hash_learner_state(const LearnerState& s) {
   hash_stream(h, s.action_stream);
   hash_stream(h, s.minibatch_stream);
   h.u64(s.episodes);
+  if (!s.parts.empty()) {
+    h.u64(s.parts.size());
+    for (const LearnerPart& p : s.parts) {
+      h.str(p.name);
+      h.u64(p.values.size());
+      h.doubles(p.values);
+    }
+  }
   return h.value();
 }
 

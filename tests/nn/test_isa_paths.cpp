@@ -77,7 +77,7 @@ TEST_CASE("the layer goldens and both smoke trials verify under every forced vec
     const auto layers = run_cli("golden golden", force(isa));
     INFO(layers.output);
     CHECK(layers.code == 0);
-    for (const char* layer : {"det_math", "rng", "physics", "ppo_update", "train"})
+    for (const char* layer : {"det_math", "rng", "physics", "ppo_update", "train", "es_update"})
       CHECK(layers.output.find(std::string(layer) + std::string(12 - std::string(layer).size(), ' ') +
                                "identical") != std::string::npos);
     for (const auto& [config, golden] : {std::pair{"configs/smoke.toml", "golden/trial-smoke-erl.csv"},
