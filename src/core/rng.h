@@ -25,6 +25,7 @@ enum class Purpose : std::uint32_t {
   kSelection = 7,       // parent choice and selection tie-breaks
   kTerrain = 8,         // the rough terrain of a trial (sim/terrain.cpp), keyed by the trial seed alone
   kController = 9,      // every stream of an individual's controllers 1..K-1 (exp/controller_streams.h); controller 0 keeps today's
+  kDesign = 10,         // design learning's body samples (exp/design_learning.h), keyed (individual, controller, episode)
 };
 
 // The complete, serialisable state of a stream.

@@ -7,6 +7,7 @@ add_library(erl2d_evo STATIC
   body_names.cpp
   weighted_pick.cpp
   finish_mutant.cpp
+  design_scale.cpp
   geom_overlaps.cpp
   part_shapes.cpp
   mutation_params.cpp

@@ -322,6 +322,7 @@ Config parse_config(std::string_view text, const std::string& source, const std:
     env::validate(c.env);
     rl::validate(c.ppo);
     rl::validate(c.es);
+    validate(c.design);
     validate(c.snapshots);
     evo::validate(c.mutation);
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.

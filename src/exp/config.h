@@ -12,6 +12,7 @@
 #include "env/env_params.h"
 #include "evo/mutation_params.h"
 #include "exp/experiment_params.h"
+#include "exp/design_params.h"
 #include "exp/snapshot_params.h"
 #include "morph/morphology.h"
 #include "rl/es_params.h"
@@ -26,6 +27,7 @@ struct Config {
   env::EnvParams env;        // [env]
   rl::PpoParams ppo;         // [ppo]
   rl::EsParams es;           // [es] (experiment.learner = "es"; left out of the text while all default)
+  DesignParams design;       // [design] (experiment.design_learning; left out of the text while all default)
   morph::MorphLimits morph;  // [morph]
   evo::MutationParams mutation;  // [mutation] (the shape operators' settings; left out of the text while all default)
   SnapshotParams snapshots;  // [snapshots] (not in config_hash: it never changes results)
@@ -41,6 +43,7 @@ void visit_sections(C& c, V&& v) {
   v("env", c.env);
   v("ppo", c.ppo);
   v("es", c.es);
+  v("design", c.design);
   v("morph", c.morph);
   v("mutation", c.mutation);
   v("snapshots", c.snapshots);

@@ -16,7 +16,7 @@ EvaluationResult evaluate(const EvaluationTask& task, const Config& config, std:
                           const EpisodeProgress& progress, const PauseFlag* pause) {
   EvaluationResult r;
   if (task.episodes < 1 || (pause && pause->load())) return r;
-  EpisodeRunner ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, task.learner,
+  EpisodeRunner ev(task.morphology, config, task.trial_seed, task.individual, task.learner,
                task.controller);
   r.episodes.reserve(task.episodes);
   for (int e = 0; e < task.episodes; ++e) {

@@ -27,6 +27,9 @@ void validate(const ExperimentParams& p) {
                  "must be in [1, 16]; 1 (the default) is the thesis' one controller per body");
   require_config(p.inheritance == Inheritance::kDarwinian || p.method == Method::kErl, "experiment.inheritance",
                  "\"lamarckian\" needs experiment.method = \"erl\" (an rl-only trial makes no mutants)");
+  require_config(p.design_learning == DesignLearning::kNone || p.episodes_per_generation >= 2,
+                 "experiment.design_learning", "needs experiment.episodes_per_generation >= 2 (an evaluation's last "
+                 "episode runs on the learned mean body and teaches nothing; the others sample bodies)");
   require_config(!p.morphology.empty(), "experiment.morphology", "must name a morphology file");
   require_config(!p.seeds.empty(), "experiment.seeds", "must name a seed list file");
 }

@@ -19,7 +19,19 @@ enum class Inheritance {
   kLamarckian,  // "lamarckian": its parent's trained controller, moved onto the child's body (exp/inheritance.h)
 };
 
+// Whether an individual also learns its segments' sizes (docs/design-learning.md).
+enum class DesignLearning {
+  kNone,       // "none": the body is the genome's (the thesis)
+  kReinforce,  // "reinforce": a distribution over size factors learned by REINFORCE (exp/design_learning.h, after Ha 2018)
+};
+
 }  // namespace erl2d::exp
+
+template <>
+struct erl2d::ConfigNames<erl2d::exp::DesignLearning> {
+  static constexpr std::array<std::pair<exp::DesignLearning, const char*>, 2> values{
+      {{exp::DesignLearning::kNone, "none"}, {exp::DesignLearning::kReinforce, "reinforce"}}};
+};
 
 template <>
 struct erl2d::ConfigNames<erl2d::exp::Method> {
@@ -46,6 +58,7 @@ struct ExperimentParams {
   std::string mutation = "add-remove-segment";  // mutation operator by name (evo registry)
   std::string learner = "ppo";            // controller algorithm by name (exp/learner_registry.h)
   Inheritance inheritance = Inheritance::kDarwinian;  // experiment.inheritance: where a mutant's controller starts
+  DesignLearning design_learning = DesignLearning::kNone;  // experiment.design_learning: whether segment sizes are learned
   int controllers_per_body = 1;           // K learners trained side by side per individual, fitness from the best; 1..16, typical 1-4
   std::string base_dir;                   // folder of the config file: where relative paths start (not a key)
 
@@ -68,6 +81,7 @@ void visit_fields(P& p, V&& v) {
   v(FieldInfo{"learner", "", true}, p.learner);  // came after published configs: written when not "ppo"
   v(FieldInfo{"controllers_per_body", "controllers", true}, p.controllers_per_body);  // written when not 1
   v(FieldInfo{"inheritance", "", true}, p.inheritance);  // written when not "darwinian"
+  v(FieldInfo{"design_learning", "", true}, p.design_learning);  // written when not "none"
 }
 
 // Throws InputError naming the config key of the first value out of range.

@@ -21,11 +21,10 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
   }
   // The last one as evaluate() runs an episode, from the learner state it had reached (the
   // state is the whole learner: snapshots and resumes rely on that).
-  EpisodeRunner ev(sim::compile(task.morphology, config.sim, task.trial_seed), config, task.trial_seed, task.individual, state,
+  EpisodeRunner ev(task.morphology, config, task.trial_seed, task.individual, state,
                task.controller);
-  out.model = ev.model();
   const int steps = config.env.episode_steps;
-  const int links = static_cast<int>(out.model.links.size());
+  const int links = static_cast<int>(ev.model().links.size());  // design learning scales sizes, never the links
   // The observer sees the env after its first reset, after every step, and after each reset that
   // follows a termination (env.steps() back at 0). It keeps the latest pose, so that the pose a
   // termination ended an episode at is recorded even off the `every` grid.
@@ -57,6 +56,7 @@ Replay replay_evaluation(const EvaluationTask& task, const Config& config, int e
       latest_recorded = false;
     }
   }));
+  out.model = ev.model();  // the body the last episode ran on (with design learning, the mean body)
   // A termination on the rollout's last step has no reset after it: the gait's count says so.
   int seen = 0;
   for (const ReplayFrame& f : out.frames) seen += f.terminated ? 1 : 0;

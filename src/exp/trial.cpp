@@ -22,6 +22,7 @@
 #include "evo/registry.h"
 #include "exp/controller_choice.h"
 #include "exp/controller_streams.h"
+#include "exp/design_learning.h"
 #include "exp/inheritance.h"
 #include "io/snapshot_file.h"
 #include "io/snapshot_format.h"
@@ -279,11 +280,20 @@ class GenerationLoop {
     }
     const std::size_t b = runfolder::best_of_generation(
         std::span<const runfolder::GenerationRow>(state_.generation_rows).subspan(first_row));
-    save_morphology(pop[b].morphology, path(runfolder::best_body_file(g)));
+    save_morphology(body_of_fitness(pop[b], best_controller_[b]), path(runfolder::best_body_file(g)));
     summary_.best_fitness = pop[b].fitness;
     summary_.best_return = state_.generation_rows[first_row + b].last_return;
     summary_.best_segments = morph::count_segments(pop[b].morphology.root);
     state_.generation_episodes.clear();
+  }
+
+  // The body an individual's fitness episode ran on: its genome, or with design learning the mean
+  // body of its (best controller's) learned distribution.
+  morph::Morphology body_of_fitness(const evo::Individual& ind, int controller) const {
+    if (ex_.design_learning == DesignLearning::kNone) return ind.morphology;
+    const auto it = learners_.find({ind.id, controller});
+    if (it == learners_.end()) return ind.morphology;  // it failed: no distribution
+    return learned_body(ind.morphology, it->second, config_.design, config_.mutation, config_.morph);
   }
 
   // After generation g: ERL selects survivors and refills with mutants (their bodies written,
