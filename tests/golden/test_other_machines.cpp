@@ -40,9 +40,10 @@ TEST_CASE("the layer goldens hold under the glibc hwcaps mask", "[golden][other_
 }
 
 TEST_CASE("smoke trials under the glibc hwcaps mask equal their goldens", "[golden][other_machine]") {
-  // The thesis' ERL, Lamarckian inheritance and the ES learner.
+  // The thesis' ERL, Lamarckian inheritance, the ES learner and design learning.
   for (const auto& [config, golden] : {std::pair{"smoke", "smoke-erl"}, std::pair{"smoke-lamarckian", "smoke-lamarckian"},
-                                       std::pair{"smoke-es", "smoke-es"}}) {
+                                       std::pair{"smoke-es", "smoke-es"},
+                                       std::pair{"smoke-design", "smoke-design"}}) {
     INFO(config);
     const fs::path dir = fs::temp_directory_path() / "erl2d_test_golden_mask";
     fs::remove_all(dir);

@@ -26,6 +26,7 @@ const std::string kGoldenControllers = "golden/trial-smoke-controllers.csv";
 const std::string kGoldenHealth = "golden/trial-smoke-health.csv";
 const std::string kGoldenLamarckian = "golden/trial-smoke-lamarckian.csv";
 const std::string kGoldenEs = "golden/trial-smoke-es.csv";
+const std::string kGoldenDesign = "golden/trial-smoke-design.csv";
 
 // TMPDIR/erl2d_test_golden_NAME, with nothing there (the run creates it).
 fs::path removed_dir(const std::string& name) {
@@ -109,6 +110,16 @@ TEST_CASE("the Lamarckian smoke trials (mutants start from their parents' contro
   INFO(b.output);
   CHECK(b.code == 1);
   CHECK(b.output.find("note: config_hash differs for trial 0") != std::string::npos);
+  fs::remove_all(run);
+}
+
+TEST_CASE("the design-learning smoke trials (experiment.design_learning = \"reinforce\") equal their golden",
+          "[golden][trials][design]") {
+  const fs::path run = smoke_run("configs/smoke-design.toml", "design");
+  const auto a = run_cli("verify " + run.string() + " --golden " + kGoldenDesign);
+  INFO(a.output);
+  CHECK(a.code == 0);
+  CHECK(a.output.find("identical: ") != std::string::npos);
   fs::remove_all(run);
 }
 

@@ -5,6 +5,7 @@
 //   - every other body of BODIES_DIR (morphologies/: Gymnasium's Hopper, Walker2d and
 //     HalfCheetah), as they are and as erl2d rewrites them;
 //   - tests/data/bodies/parts.xml (boxes, spheres and capsules), as it is and as erl2d rewrites it;
+//   - 500 learned bodies design learning can write (evo::scale_segments, log factors within 0.7);
 //   - every body of 1,000 seeded random mutation sequences of each operator that changes shapes
 //     (experiment.mutation's default, add-remove-segment, applied kSteps times to the baseline;
 //     kRobotSequences more from each Gymnasium robot; and reshape, grow-limb and body-edit with
@@ -37,6 +38,8 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/det_math.h"
+#include "evo/design_scale.h"
 #include "evo/registry.h"
 #include "morph/mjcf_reader.h"
 #include "morph/mjcf_writer.h"
@@ -52,6 +55,7 @@ namespace {
 constexpr int kSequences = 1000;    // seeded mutation sequences
 constexpr int kRobotSequences = 400;  // add-remove-segment sequences from each Gymnasium robot
 constexpr int kSteps = 5;           // mutations per sequence (every intermediate body is checked)
+constexpr int kDesignSamples = 500; // bodies of evo::scale_segments (design learning), from every starting body
 constexpr int kSimSteps = 200;      // MuJoCo steps per body
 constexpr double kMassRel = 1e-9;   // relative mass agreement with MuJoCo
 constexpr int kCliEvery = 250;      // every k-th mutant is also checked through `erl2d check`
@@ -316,6 +320,25 @@ int main(int argc, char** argv) {
       fmt::print("{}: {} sequences x {} mutations ({} changed the body; {} bodies with a box, {} with a sphere)\n",
                  thesis ? std::string(name) : run.label, run.sequences, kSteps, changed, boxes, spheres);
     }
+    // Learned designs (experiment.design_learning): the bodies it writes (best/gen_GGG.xml, the mean
+    // body) are evo::scale_segments of a genome with log factors within design.max_log_factor's
+    // default, 0.7: here from every starting body with log factors uniform in [-0.7, 0.7]. (A
+    // training episode's sample can go further, but is never written.)
+    int designs = 0, scaled = 0;
+    for (int seq = 0; seq < kDesignSamples; ++seq) {
+      const morph::Morphology& start = shape_start(seq);
+      Stream rng(static_cast<std::uint64_t>(seq), Purpose::kDesign, {0});
+      const double reach = 0.7;
+      std::vector<double> factors(2 * static_cast<std::size_t>(morph::count_segments(start.root)));
+      for (double& f : factors) f = det::exp(rng.uniform(-reach, reach));
+      const evo::ScaledBody s = evo::scale_segments(start, factors, every_shape, morph::MorphLimits{});
+      scaled += static_cast<int>(std::count(s.applied.begin(), s.applied.end(), true));
+      write_text(file, morph::write_morphology(s.body));
+      check_file(fmt::format("design sample {}", seq), file, morph::read_morphology(file), true,
+                 designs % kCliEvery == 0, erl2d, t);
+      ++designs;
+    }
+    fmt::print("learned designs: {} scaled bodies ({} sizes changed)\n", designs, scaled);
     fmt::print("{} mutants in all\n", mutants);
   } catch (const std::exception& e) {
     t.fail(fmt::format("error: {}", e.what()));
