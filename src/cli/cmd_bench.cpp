@@ -2,6 +2,7 @@
 // run (these machines are noisy; absolute times are for context only):
 //   env  WalkerEnv::Step against raw b2World::Step on the same world
 //   ppo  the PPO learner's rollout inference and update against the PyTorch anchor
+//   es   the OpenAI-ES learner's rollout inference and update against its PyTorch anchor
 //   e2e  a shortened thesis-erl trial on 1 and 2 threads, and the size of a thesis snapshot
 //   mpi  (under `mpirun -n N`, not part of all) evaluation throughput on 1..N-1 worker ranks
 //        against rank 0's own threads evaluating the same tasks
@@ -24,6 +25,7 @@
 #include "core/error.h"
 #include "exp/env_benchmark.h"
 #include "exp/evaluation.h"
+#include "exp/es_benchmark.h"
 #include "exp/ppo_benchmark.h"
 #include "exp/seed_list.h"
 #include "exp/train_episode.h"
@@ -43,6 +45,7 @@ struct BenchArgs {
   std::string morph = "morphologies/antwalker.xml";
   std::string config;
   std::string anchor = default_anchor_path();
+  std::string es_anchor = default_es_anchor_path();
   int steps = 3000;
   int repetitions = 5;
   int e2e_generations = 1;
@@ -178,6 +181,27 @@ int run_bench(const BenchArgs& a) {
       }
     }
   }
+  if (a.what == "all" || a.what == "es") {
+    const env::WalkerEnv env(body->model, body->config.env);
+    const rl::EsParams& p = body->config.es;
+    const exp::EsBenchmark b = exp::benchmark_es(env.obs_dim(), env.act_dim(), p, a.repetitions);
+    r.num("es_parameters", b.parameters, "weights of the ES policy", 0);
+    r.num("es_updates_per_s", b.updates_per_s, fmt::format("ES updates/s ({} pairs: noise, ranks, sum, Adam)", p.pairs).c_str(), 1);
+    r.num("es_infer_steps_per_s", b.infer_steps_per_s, "rollout steps/s (normalise, forward)", 0);
+    if (!a.no_torch) {
+      std::string why;
+      const auto t = run_torch_es_anchor(a.es_anchor, b.obs_dim, b.act_dim, p.hidden.front(), p.pairs, why);
+      if (t) {
+        r.str("torch_es_version", t->torch_version);
+        r.num("torch_es_updates_per_s", t->updates_per_s, "", 1);
+        r.num("torch_es_infer_steps_per_s", t->infer_steps_per_s, "", 0);
+        r.num("torch_es_update_ratio", b.updates_per_s / t->updates_per_s, "", 2);
+        r.num("torch_es_infer_ratio", b.infer_steps_per_s / t->infer_steps_per_s, "", 2);
+      } else {
+        r.str("torch_es_skipped", why);
+      }
+    }
+  }
   if (a.what == "all" || a.what == "e2e") {
     // A shortened thesis-erl trial (the thesis sizes, fewer generations) on 1 and 2 threads.
     namespace fs = std::filesystem;
@@ -250,8 +274,8 @@ int run_bench(const BenchArgs& a) {
 
 Run setup_bench(CLI::App& sub) {
   auto a = std::make_shared<BenchArgs>();
-  sub.add_option("what", a->what, "all (default), env, ppo, e2e, or mpi (under `mpirun -n N`: 1..N-1 worker ranks)")
-      ->check(CLI::IsMember({"all", "env", "ppo", "e2e", "mpi"}));
+  sub.add_option("what", a->what, "all (default), env, ppo, es, e2e, or mpi (under `mpirun -n N`: 1..N-1 worker ranks)")
+      ->check(CLI::IsMember({"all", "env", "ppo", "es", "e2e", "mpi"}));
   add_decimal_option(sub, "--threads", a->threads, "mpi: evaluation threads of each rank", 1, 1024);
   add_decimal_option(sub, "--tasks", a->tasks,
                      "mpi: one-episode evaluations per timed batch (default 4 per worker thread)", 0, 100000);
@@ -261,7 +285,8 @@ Run setup_bench(CLI::App& sub) {
   add_decimal_option(sub, "--steps", a->steps, "Steps per timed repetition (an episode)", 100, 1000000);
   add_decimal_option(sub, "--repetitions", a->repetitions, "Timed repetitions; the best is reported", 1, 100);
   sub.add_option("--anchor", a->anchor, "The PyTorch anchor script (default: $ERL2D_TORCH_ANCHOR, else ../shared/anchors/torch_ppo_anchor.py beside the checkout)");
-  sub.add_flag("--no-torch", a->no_torch, "Do not run the PyTorch anchor");
+  sub.add_option("--es-anchor", a->es_anchor, "The PyTorch OpenAI-ES anchor script (default: $ERL2D_TORCH_ES_ANCHOR, else tools/anchors/torch_es_anchor.py of the checkout)");
+  sub.add_flag("--no-torch", a->no_torch, "Do not run the PyTorch anchors");
   sub.add_flag("--json", a->json, "Print one JSON object");
   add_config_option(sub, a->config);
   return [a] { return run_bench(*a); };

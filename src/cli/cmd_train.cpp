@@ -31,14 +31,15 @@ struct TrainArgs {
 
 int run_train(const TrainArgs& a) {
   auto body = load_body(a.morph, a.config, a.seed);
+  require_fixed_body(*body, a.config, a.morph);
   // Individual 0 of "trial" a.seed: the streams a trial's individual 0 would use.
   exp::EpisodeRunner ev(body->model, body->config, a.seed, 0, std::nullopt);
   const env::WalkerEnv& env = ev.env();
   std::optional<TrainOutput> out;
   if (!a.out.empty()) out.emplace(a.out, fmt::format("erl2d train {} --seed {}", a.morph, a.seed));
   if (!a.json)
-    fmt::print("{}: PPO, {} episodes of {} steps, seed {} (obs {}, act {})\n{:>7} {:>12} {:>10}  {}\n", a.morph,
-               a.episodes, body->config.env.episode_steps, a.seed, env.obs_dim(), env.act_dim(), "episode", "return",
+    fmt::print("{}: {}, {} episodes of {} steps, seed {} (obs {}, act {})\n{:>7} {:>12} {:>10}  {}\n", a.morph,
+               body->config.experiment.learner == "ppo" ? "PPO" : body->config.experiment.learner, a.episodes, body->config.env.episode_steps, a.seed, env.obs_dim(), env.act_dim(), "episode", "return",
                "final_x", "learner hash");
   Json json_rows = Json::array();
   for (int e = 0; e < a.episodes; ++e) {

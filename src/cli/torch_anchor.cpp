@@ -53,8 +53,11 @@ std::string default_anchor_path() {
   return std::filesystem::exists(beside_checkout, ec) ? beside_checkout : std::string();
 }
 
-std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_dim, int act_dim, int hidden,
-                                            int steps, int epochs, int minibatch, std::string& why) {
+namespace {
+
+// Runs `script` under /usr/bin/python3 with `args` (and --json); its JSON object, or nullopt with
+// `why` set when the script is missing, python3 lacks torch, or it fails.
+std::optional<Json> run_anchor_script(const std::string& script, const std::string& args, std::string& why) {
   if (script.empty()) {
     why = "no PyTorch anchor script (bench --anchor FILE, or ERL2D_TORCH_ANCHOR)";
     return std::nullopt;
@@ -67,9 +70,7 @@ std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_d
     why = "/usr/bin/python3 has no torch (Debian: apt-get install python3-torch)";
     return std::nullopt;
   }
-  const std::string cmd =
-      fmt::format("/usr/bin/python3 '{}' --json --obs {} --act {} --hidden {} --steps {} --epochs {} --minibatch {} 2>&1",
-                  script, obs_dim, act_dim, hidden, steps, epochs, minibatch);
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}' --json {} 2>&1", script, args);
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) {
     why = "cannot start /usr/bin/python3";
@@ -80,17 +81,53 @@ std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_d
   std::size_t n;
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
   const int status = pclose(p);
-  const Json j = anchor_json(out);
-  const auto upd = number(j, "update_samples_per_s"), inf = number(j, "infer_steps_per_s");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !upd || !inf) {
+  Json j = anchor_json(out);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !j.is_object()) {
     why = "the anchor failed: " + out;
     return std::nullopt;
   }
-  TorchAnchor a;
-  a.update_samples_per_s = *upd;
-  a.infer_steps_per_s = *inf;
-  if (j.contains("torch") && j["torch"].is_string()) a.torch_version = j["torch"].get<std::string>();
-  return a;
+  return j;
+}
+
+std::string torch_version(const Json& j) {
+  return j.contains("torch") && j["torch"].is_string() ? j["torch"].get<std::string>() : std::string();
+}
+
+}  // namespace
+
+std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_dim, int act_dim, int hidden,
+                                            int steps, int epochs, int minibatch, std::string& why) {
+  const auto j = run_anchor_script(script,
+                                   fmt::format("--obs {} --act {} --hidden {} --steps {} --epochs {} --minibatch {}",
+                                               obs_dim, act_dim, hidden, steps, epochs, minibatch),
+                                   why);
+  if (!j) return std::nullopt;
+  const auto upd = number(*j, "update_samples_per_s"), inf = number(*j, "infer_steps_per_s");
+  if (!upd || !inf) {
+    why = "the anchor printed no update_samples_per_s and infer_steps_per_s";
+    return std::nullopt;
+  }
+  return TorchAnchor{torch_version(*j), *upd, *inf};
+}
+
+std::string default_es_anchor_path() {
+  if (const char* env = std::getenv("ERL2D_TORCH_ES_ANCHOR"); env != nullptr && *env != '\0') return env;
+  const std::string in_checkout = ERL2D_SOURCE_DIR "/tools/anchors/torch_es_anchor.py";
+  std::error_code ec;
+  return std::filesystem::exists(in_checkout, ec) ? in_checkout : std::string();
+}
+
+std::optional<TorchEsAnchor> run_torch_es_anchor(const std::string& script, int obs_dim, int act_dim, int hidden,
+                                                 int pairs, std::string& why) {
+  const auto j = run_anchor_script(
+      script, fmt::format("--obs {} --act {} --hidden {} --pairs {}", obs_dim, act_dim, hidden, pairs), why);
+  if (!j) return std::nullopt;
+  const auto upd = number(*j, "updates_per_s"), inf = number(*j, "infer_steps_per_s");
+  if (!upd || !inf) {
+    why = "the ES anchor printed no updates_per_s and infer_steps_per_s";
+    return std::nullopt;
+  }
+  return TorchEsAnchor{torch_version(*j), *upd, *inf};
 }
 
 }  // namespace erl2d::cli

@@ -11,6 +11,13 @@
 
 namespace erl2d::cli {
 
+void require_fixed_body(const LoadedBody& body, const std::string& config_path, const std::string& morph_path) {
+  if (body.config.experiment.design_learning != exp::DesignLearning::kNone)
+    throw InputError(fmt::format("{}: experiment.design_learning is read by erl2d run (an evaluation's episodes sample "
+                                 "bodies, its last runs on the mean); training keeps {} as it is",
+                                 config_path, morph_path));
+}
+
 TrainOutput::TrainOutput(std::string dir, std::string command)
     : dir_(std::move(dir)),
       command_(std::move(command)),

@@ -10,6 +10,11 @@
 
 namespace erl2d::cli {
 
+// Training (erl2d train, erl2d.train) keeps its body as it is: InputError naming the config when
+// it asks for design learning, which only a trial's evaluations run (an evaluation's episodes
+// sample bodies, its last runs on the mean).
+void require_fixed_body(const LoadedBody& body, const std::string& config_path, const std::string& morph_path);
+
 class TrainOutput {
  public:
   // Creates DIR (RuntimeError when it cannot be). `command` says how the training was started.

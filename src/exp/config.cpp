@@ -261,12 +261,13 @@ class Section {
 // between its hidden layers, and Adam's two moments of them, all floats: a lower bound of what a
 // snapshot holds.
 void check_snapshot_fits(const Config& c) {
-  const std::vector<int>& h = c.ppo.hidden;
+  const bool es = c.experiment.learner == "es";
+  const std::vector<int>& h = es ? c.es.hidden : c.ppo.hidden;  // the learner's networks
   std::uint64_t hidden = 0;  // parameters between hidden layers, of one network
   for (std::size_t i = 1; i < h.size(); ++i)
     hidden += static_cast<std::uint64_t>(h[i - 1]) * static_cast<std::uint64_t>(h[i]) + static_cast<std::uint64_t>(h[i]);
   const std::uint64_t bytes = static_cast<std::uint64_t>(c.experiment.population) * hidden * 2 * 3 * sizeof(float);
-  require_config(bytes <= io::kMaxSnapshotFileBytes, "ppo.hidden",
+  require_config(bytes <= io::kMaxSnapshotFileBytes, es ? "es.hidden" : "ppo.hidden",
                  fmt::format("with experiment.population = {} the hidden layers [{}] need at least {} MiB of snapshot, "
                              "over the fixed limit of {} MiB a snapshot may have; use narrower or fewer hidden layers "
                              "or a smaller population",
@@ -323,6 +324,23 @@ Config parse_config(std::string_view text, const std::string& source, const std:
     rl::validate(c.ppo);
     rl::validate(c.es);
     validate(c.design);
+    // A section that only one choice reads is refused when set without it: it would do nothing.
+    if (!(c.es == rl::EsParams{}) && c.experiment.learner != "es")
+      throw InputError(fmt::format("config section [es] sets keys, but experiment.learner is '{}'; [es] is read only "
+                                   "with learner = \"es\"",
+                                   c.experiment.learner));
+    if (!(c.design == DesignParams{}) && c.experiment.design_learning == DesignLearning::kNone)
+      throw InputError("config section [design] sets keys, but experiment.design_learning is \"none\"; [design] is "
+                       "read only with design_learning = \"reinforce\"");
+    if (c.experiment.learner == "es" && c.experiment.controllers_per_body > 1) {
+      // A survivor's K copies get noise keys of their own after each generation (controller_copy):
+      // only at an iteration's boundary, or a copy's iteration would mix two keys' returns.
+      const int per_iteration = 2 * c.es.pairs + (c.es.evaluate_mean ? 1 : 0);
+      require_config(c.experiment.episodes_per_generation % per_iteration == 0, "experiment.controllers_per_body",
+                     fmt::format("several ES controllers per body need experiment.episodes_per_generation to be a "
+                                 "multiple of an ES iteration's {} rollouts (2 x es.pairs{})",
+                                 per_iteration, c.es.evaluate_mean ? " + 1" : ""));
+    }
     validate(c.snapshots);
     evo::validate(c.mutation);
     // The policy's Gaussian handles up to 256 action dimensions; a body has fewer motors than segments.

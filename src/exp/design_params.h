@@ -18,6 +18,7 @@ struct DesignParams {
   double max_std = 0.3;             // (design.max_std)
   double max_log_factor = 0.7;      // |mean log factor| at most this: factors within e^-0.7..e^0.7, 0.5-2 (design.max_log_factor)
   double baseline_decay = 0.8;      // the return baseline and its spread are running averages with this decay (design.baseline_decay)
+  bool operator==(const DesignParams&) const = default;
 };
 
 // The keys of [design], in file order (core/config_field.h); all came after published configs.

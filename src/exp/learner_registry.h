@@ -1,6 +1,6 @@
 #pragma once
 // Controllers by name: config key experiment.learner picks the algorithm every evaluation,
-// replay and `erl2d train` uses ("ppo", the thesis' PPO, is the only one today). A learner is a
+// replay and `erl2d train` uses ("ppo", the thesis' PPO; "es", OpenAI-ES, rl/es_learner.h). A learner is a
 // plug-in: its factory in a file of exp/learners/ and one line in exp/learners/plugins.def
 // (exp/learner_spec.h says what the factory gets); the algorithm implements rl::Learner.
 #include <cstdint>

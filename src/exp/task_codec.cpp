@@ -10,9 +10,14 @@
 namespace erl2d::exp {
 namespace {
 
-constexpr std::uint32_t kTaskVersion = 2;    // layout of a task's bytes; bump on any change. 2 appended the
-                                             // controller (written only when not 0: such tasks keep version 1's bytes)
-constexpr std::uint32_t kResultVersion = 2;  // layout of a result's bytes; 2 appended each episode's gait measures
+constexpr std::uint32_t kTaskVersion = 3;    // layout of a task's bytes; bump on any change. 2 appended the
+                                             // controller (written only when not 0: such tasks keep version 1's bytes);
+                                             // 3 the learner's parts after it (written only when it has any, with
+                                             // the controller always: PPO tasks keep version 1's or 2's bytes)
+constexpr std::uint32_t kResultVersion = 3;  // layout of a result's bytes; 2 appended each episode's gait measures;
+                                             // 3 the learner's parts after it (only when it has any)
+
+bool has_parts(const std::optional<rl::LearnerState>& l) { return l && !l->parts.empty(); }
 constexpr std::uint64_t kMinEpisodeRecordBytes = 80;  // smaller than any encoded EpisodeRecord
 
 std::uint64_t check_version(io::ValueReader& r, std::uint32_t newest, const char* what, const std::string& source) {
@@ -27,17 +32,18 @@ std::uint64_t check_version(io::ValueReader& r, std::uint32_t newest, const char
 
 std::string encode_task(const EvaluationTask& task) {
   io::ValueWriter w;
-  w.u64(task.controller == 0 ? 1 : kTaskVersion);
+  const std::uint64_t version = has_parts(task.learner) ? 3 : task.controller == 0 ? 1 : 2;
+  w.u64(version);
   w.u64(task.trial_seed);
   w.u64(task.individual);
   w.morphology(task.morphology);
   w.boolean(task.learner.has_value());
   if (task.learner) {
     w.learner(*task.learner);
-    w.learner_parts(*task.learner);
+    if (version >= 3) w.learner_parts(*task.learner);
   }
   w.i32(task.episodes);
-  if (task.controller != 0) w.i32(task.controller);
+  if (version >= 2) w.i32(task.controller);
   return w.bytes();
 }
 
@@ -50,12 +56,12 @@ EvaluationTask decode_task(std::string_view bytes, const std::string& source, bo
   t.morphology = r.morphology();
   if (r.boolean("a task's has-learner flag")) {
     t.learner = r.learner();
-    r.learner_parts(*t.learner);
+    if (version >= 3) r.learner_parts(*t.learner);
   }
   t.episodes = r.i32();
   if (version >= 2) {
     t.controller = r.i32();
-    if (t.controller < 1 || t.controller > 255)
+    if (t.controller < (version >= 3 ? 0 : 1) || t.controller > 255)
       throw InputError(fmt::format("{}: corrupt value: a task's controller is {}, not in [1, 255]", source, t.controller));
   }
   r.finish();
@@ -65,12 +71,13 @@ EvaluationTask decode_task(std::string_view bytes, const std::string& source, bo
 
 std::string encode_result(const EvaluationResult& result) {
   io::ValueWriter w;
-  w.u64(kResultVersion);
   const bool has_learner = result.learner.obs_dim > 0;  // unset when no episode ran or the last failed
+  const std::uint64_t version = has_learner && !result.learner.parts.empty() ? 3 : 2;
+  w.u64(version);
   w.boolean(has_learner);
   if (has_learner) {
     w.learner(result.learner);
-    w.learner_parts(result.learner);
+    if (version >= 3) w.learner_parts(result.learner);
   }
   w.u64(result.episodes.size());
   for (const EpisodeRecord& e : result.episodes) {
@@ -98,7 +105,7 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
   EvaluationResult res;
   if (r.boolean("a result's has-learner flag")) {
     res.learner = r.learner();
-    r.learner_parts(res.learner);
+    if (version >= 3) r.learner_parts(res.learner);
   }
   const std::uint64_t n = r.count("a result's episode list", kMinEpisodeRecordBytes);
   res.episodes.resize(static_cast<std::size_t>(n));
@@ -126,7 +133,7 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
   }
   res.failed = r.boolean("a result's failed flag");
   r.finish();
-  if (migrated) *migrated = version < kResultVersion || r.migrated();
+  if (migrated) *migrated = version < 2 || r.migrated();  // 2 and 3 are both written today
   return res;
 }
 

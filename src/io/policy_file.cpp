@@ -39,7 +39,7 @@ PolicyFile decode_policy(std::string_view bytes, const std::string& source) {
   if (r.text("magic") != kMagic) throw InputError(fmt::format("{}: not an erl2d policy file", source));
   const int version = r.i32();
   if (version < 1 || version > kVersion)
-    throw InputError(fmt::format("{}: policy file version {} (this erl2d reads version {})", source, version, kVersion));
+    throw InputError(fmt::format("{}: policy file version {} (this erl2d reads versions 1 to {})", source, version, kVersion));
   PolicyFile p;
   p.config_toml = r.text("config");
   p.source = r.text("source");

@@ -4,9 +4,10 @@
 // inspect it or load it back bit for bit, with no run folder.
 //
 // Layout: the value codec's encoding (value_codec.h: every length checked, every class versioned)
-// of, in order: the text "erl2d policy", the format version (1), the config (TOML text), where it
-// came from (text, for people), the trial seed, the individual, the controller, the body
-// (morphology) and the learner state, then the learner's hash (hash_learner_state) as a check.
+// of, in order: the text "erl2d policy", the format version (1, or 2 when the learner has parts),
+// the config (TOML text), where it came from (text, for people), the trial seed, the individual,
+// the controller, the body (morphology) and the learner state (version 2: then its parts,
+// io/type_formats.h), then the learner's hash (hash_learner_state) as a check.
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -23,7 +23,7 @@ std::size_t parameter_count(const nn::PolicyParams& p) {
   return n;
 }
 
-Json learner_json(const rl::LearnerState& l) {
+Json learner_fields(const rl::LearnerState& l) {
   return {{"algorithm", l.algorithm},
           {"hash", hex64(rl::hash_learner_state(l))},
           {"episodes", l.episodes},
@@ -36,6 +36,16 @@ Json learner_json(const rl::LearnerState& l) {
           {"obs_stats_count", l.obs_stats.count},
           {"action_stream_counter", l.action_stream.counter},
           {"minibatch_stream_counter", l.minibatch_stream.counter}};
+}
+
+Json learner_json(const rl::LearnerState& l) {
+  Json j = learner_fields(l);
+  if (!l.parts.empty()) {  // an algorithm's own parts (PPO has none: its JSON is as before they existed)
+    Json parts = Json::object();
+    for (const rl::LearnerPart& p : l.parts) parts[p.name] = p.values.size();
+    j["parts"] = parts;
+  }
+  return j;
 }
 
 // How much of a results file the snapshot holds: its rows, and the bytes they write to.

@@ -15,10 +15,10 @@ inline constexpr std::uint64_t kMaxMatrixDim = 1ull << 16;            // rows or
 // AddressSanitizer, which 4096 levels overflow.
 inline constexpr int kMaxTreeDepth = 1024;
 inline constexpr std::uint64_t kMaxBodies = 1ull << 16;               // bodies in one morphology
-inline constexpr std::uint32_t kMaxHeaderStringBytes = 4096;
+inline constexpr std::uint32_t kMaxHeaderStringBytes = 4096;          // erl2d version, fingerprint
 // A learner's own parts (rl::LearnerState::parts): at most this many arrays, each named in at
 // most kMaxPartNameBytes; each array's length is bounded by kMaxVectorCount and the file's size.
 inline constexpr std::uint64_t kMaxLearnerParts = 64;
-inline constexpr std::size_t kMaxPartNameBytes = 64;          // erl2d version, fingerprint
+inline constexpr std::size_t kMaxPartNameBytes = 64;
 
 }  // namespace erl2d::io

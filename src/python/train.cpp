@@ -28,6 +28,7 @@ std::string train_json(const std::string& morph, int episodes, std::uint64_t see
   {
     py::gil_scoped_release release;
     body = cli::load_body(morph, config, seed);  // the seed keys a rough terrain, as erl2d train's
+    cli::require_fixed_body(*body, config, morph);
     ev = std::make_unique<exp::EpisodeRunner>(body->model, body->config, seed, 0, std::nullopt);
   }
   std::optional<cli::TrainOutput> out;

@@ -21,6 +21,7 @@ struct EsParams {
   bool evaluate_mean = true;           // a rollout of the unperturbed policy ends every iteration (es.evaluate_mean)
   bool normalize_observation = true;   // observation normalisation, fixed within an iteration (es.normalize_observation)
   float obs_clip = 10.0f;              // clip of normalised observations (es.obs_clip)
+  bool operator==(const EsParams&) const = default;
 };
 
 // The keys of [es], in file order (core/config_field.h); all came after published configs.

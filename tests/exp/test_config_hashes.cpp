@@ -39,6 +39,10 @@ TEST_CASE("every config of configs/ keeps its pinned hash", "[exp][config]") {
       {"course-upright.toml", "c6fa36f3ea9de1b2"},    {"course-rl-only-upright.toml", "05329ce286133fe0"},
       {"thesis-erl-upright.toml", "8add2286a3b52979"},  {"thesis-rl-only-upright.toml", "064f5c29fd2e034f"},
       {"smoke-health.toml", "fc4a3a391deb9fbe"},
+      {"smoke-lamarckian.toml", "fa2adaf351b9705e"},  {"course-lamarckian.toml", "eeead801fcee0ee0"},
+      {"smoke-es.toml", "78c146b24fc9c3a5"},          {"course-es.toml", "42921a8bbc64ede8"},
+      {"course-es-rl-only.toml", "86e92bf43748ca4e"}, {"smoke-design.toml", "9a0df100c790d8e5"},
+      {"course-design.toml", "af9742c00e09a63a"},     {"course-reshape.toml", "8a0948331256a676"},
   };
   int seen = 0;
   for (const auto& e : fs::directory_iterator(ERL2D_SOURCE_DIR "/configs")) {

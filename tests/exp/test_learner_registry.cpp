@@ -11,7 +11,7 @@ using namespace erl2d;
 using Catch::Contains;
 
 TEST_CASE("experiment.learner names the algorithm, ppo is the default and changes no hash", "[exp][learner]") {
-  CHECK(exp::learner_names() == std::vector<std::string>{"ppo"});
+  CHECK(exp::learner_names() == std::vector<std::string>{"ppo", "es"});
   const exp::Config plain = exp::parse_config("[experiment]\nmethod = \"erl\"\n", "a.toml");
   const exp::Config stated = exp::parse_config("[experiment]\nmethod = \"erl\"\nlearner = \"ppo\"\n", "b.toml");
   CHECK(plain.experiment.learner == "ppo");

@@ -121,9 +121,9 @@ TEST_CASE("damaged task and result bytes are refused naming the source", "[exp][
              Contains("rank 3: corrupt value: 2 bytes left after the last value"));
   CHECK_THAT(input_error([&] { exp::decode_task("", "rank 3"); }), Contains("rank 3: corrupt value"));
   std::string newer = bytes;
-  newer[1] = 3;  // the layout version (u64 after the endianness flag)
+  newer[1] = 4;  // the layout version (u64 after the endianness flag)
   CHECK_THAT(input_error([&] { exp::decode_task(newer, "rank 3"); }),
-             Contains("rank 3: an evaluation task of layout version 3, this build reads versions 1 to 2"));
+             Contains("rank 3: an evaluation task of layout version 4, this build reads versions 1 to 3"));
   // Version 2 (a controller other than 0) with a controller out of range.
   exp::EvaluationTask other = baseline_task(c, 2);
   other.controller = 3;

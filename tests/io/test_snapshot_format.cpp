@@ -158,10 +158,10 @@ TEST_CASE("a class version newer than this build knows is refused", "[io][snapsh
   std::string payload = io::encode_payload(s);
   // TrialSnapshot's class version: 3 for one controller per body (4 only for several).
   REQUIRE(payload.substr(1, 4) == std::string("\x03\x00\x00\x00", 4));
-  payload[1] = 5;
+  payload[1] = 6;
   CHECK_THAT(decode_error(io::frame_payload(payload, s.config_hash)),
-             Contains(kSnapshotName + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 5, this "
-                                "build reads up to version 4)"));
+             Contains(kSnapshotName + ": this snapshot was written by a newer erl2d (TrialSnapshot is at version 6, this "
+                                "build reads up to version 5)"));
 }
 
 namespace {

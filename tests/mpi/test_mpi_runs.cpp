@@ -101,6 +101,24 @@ TEST_CASE("run --mpi with two controllers per body gives the thread run's bits a
   for (const fs::path& d : {threads, ranks}) fs::remove_all(d);
 }
 
+TEST_CASE("run --mpi with learner parts (OpenAI-ES, design learning, Lamarckian) gives its golden",
+          "[mpi][cli][determinism][es][design][whole-run]") {
+  if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");
+  // ES's and the design's state travel between ranks as learner parts (task codec version 3).
+  for (const char* name : {"smoke-es", "smoke-design", "smoke-lamarckian"}) {
+    INFO(name);
+    const fs::path ranks = fresh_dir(std::string("mpi_parts_") + name);
+    const auto a = run_cli(std::string("run configs/") + name + ".toml --trials 0-1 --mpi --out " + ranks.string(),
+                           mpirun() + " -n 3");
+    INFO(a.output);
+    REQUIRE(a.code == 0);
+    const auto v = run_cli("verify " + ranks.string() + " --golden golden/trial-" + name + ".csv");
+    INFO(v.output);
+    CHECK(v.code == 0);
+    fs::remove_all(ranks);
+  }
+}
+
 TEST_CASE("a killed worker rank ends the MPI job naming it with the snapshot written and resume continues exactly",
           "[mpi][cli][faults][determinism][slow]") {
   if (!have_mpirun()) ERL2D_SKIP("mpirun not installed (tools/install-deps installs openmpi-bin)");

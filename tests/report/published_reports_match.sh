@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# ctest: the published reports of docs/results/robots/, docs/results/future-work/ and
-# docs/results/upright/ are exactly what `erl2d report` makes from the published runs of
-# golden/robots/, golden/future-work/ and golden/thesis-upright/ (tools/same-report: the page, CSVs
+# ctest: the published reports of docs/results/robots/, docs/results/future-work/,
+# docs/results/upright/ and docs/results/research/ are exactly what `erl2d report` makes from the
+# published runs of golden/robots/, golden/future-work/, golden/thesis-upright/ and golden/research/ (tools/same-report: the page, CSVs
 # and SVGs byte for byte, PNG and PDF too or by their SVG where this machine's Cairo differs)
 # (reading the goldens only: a few seconds). A report that no longer matches its runs fails here.
 # Usage: published_reports_match.sh SOURCE_DIR ERL2D WORK_DIR
@@ -23,4 +23,11 @@ check docs/results/robots/hopper golden/robots/hopper.csv golden/robots/hopper-r
 check docs/results/robots/walker2d golden/robots/walker2d.csv golden/robots/walker2d-rl-only.csv
 check docs/results/future-work/course-body-edit golden/future-work/course-body-edit.csv
 check docs/results/upright golden/thesis-upright
+G=golden/research
+check docs/results/research/inheritance --label darwinian=$G/course.csv --label lamarckian=$G/course-lamarckian.csv \
+  --label rl-only=$G/course-rl-only.csv
+check docs/results/research/learner --label ppo-erl=$G/course.csv --label es-erl=$G/course-es.csv \
+  --label ppo-rl-only=$G/course-rl-only.csv --label es-rl-only=$G/course-es-rl-only.csv
+check docs/results/research/design --label thesis-erl=$G/course.csv --label reshape=$G/course-reshape.csv \
+  --label design=$G/course-design.csv
 exit $failed

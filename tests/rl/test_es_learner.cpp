@@ -128,7 +128,7 @@ TEST_CASE("an ES learner continues exactly from a state saved inside an iteratio
   CHECK_THROWS_AS(exp::make_learner(ppo, env.obs_dim(), env.act_dim(), 7, 1, mid), InputError);
 }
 
-TEST_CASE("ES parts travel through snapshots, the task codec and policy files; PPO's bytes stay", "[rl][es][io]") {
+TEST_CASE("ES parts travel through snapshots, the task codec and policy files, and PPO's bytes stay", "[rl][es][io]") {
   const exp::Config c = es_config();
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(0);
   const fs::path dir = fresh_dir("rl_es_formats");
@@ -180,7 +180,7 @@ TEST_CASE("ES parts travel through snapshots, the task codec and policy files; P
   fs::remove_all(dir);
 }
 
-TEST_CASE("an ES trial: the same files on 1 and 2 threads and across a stop; [es] left out while default",
+TEST_CASE("an ES trial: the same files on 1 and 2 threads and across a stop, the es section left out while default",
           "[rl][es][trial]") {
   const exp::Config c = es_config();
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(1);
