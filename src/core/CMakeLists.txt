@@ -17,7 +17,7 @@ add_custom_target(erl2d_build_stamp BYPRODUCTS ${ERL2D_BUILD_STAMP_CPP}
                   COMMENT "" VERBATIM)
 set_source_files_properties(${ERL2D_BUILD_STAMP_CPP} PROPERTIES GENERATED ON SKIP_UNITY_BUILD_INCLUSION ON)
 
-add_library(erl2d_core STATIC det_math.cpp rng.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp closest_word.cpp utc_time.cpp
+add_library(erl2d_core STATIC det_math.cpp rng.cpp normal_fill.cpp hash.cpp fp_env.cpp error.cpp file_io.cpp json.cpp xml_text.cpp closest_word.cpp utc_time.cpp
                               ${ERL2D_BUILD_STAMP_CPP})
 add_dependencies(erl2d_core erl2d_build_stamp)
 # Its own headers (core/...) come from cmake/Layering.cmake, like every module's; build_info.h here.

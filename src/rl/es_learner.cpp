@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/normal_fill.h"
 #include "nn/gaussian_policy.h"
 #include "nn/zeros_like.h"
 
@@ -54,12 +55,10 @@ const LearnerPart& part(const LearnerState& s, const char* name, std::size_t siz
 void es_noise(const StreamState& key, std::uint64_t update, std::uint64_t pair, const nn::PolicyParams& shape,
               std::vector<float>& out) {
   Stream rng = Stream(key).split(update).split(pair);
-  out.clear();
-  nn::for_each_tensor(
-      [&](auto t) {
-        for (std::size_t k = 0; k < t.size(); ++k) out.push_back(static_cast<float>(rng.normal()));
-      },
-      shape);
+  std::size_t n = 0;
+  nn::for_each_tensor([&](auto t) { n += t.size(); }, shape);
+  out.resize(n);
+  fill_normals(rng, out);
 }
 
 double es_update(nn::PolicyParams& theta, nn::AdamState<nn::PolicyParams>& adam, const nn::AdamDef& def,

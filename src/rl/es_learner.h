@@ -11,7 +11,8 @@
 //     F_j = rank_j / (n - 1) - 1/2 over the n = 2 x es.pairs perturbed returns (ties: lower index first)
 //     g = sum_i (F_{+i} - F_{-i}) eps_i / n               (summed over i in order, in double)
 //     Adam step on -g + weight_decay * theta              (it minimises: ascent on g)
-//   eps_i of update t is the stream Stream(noise key).split(t).split(i), one standard normal per
+//   eps_i of update t is the stream Stream(noise key).split(t).split(i): fill_normals
+//   (core/normal_fill.h: Box-Muller, both values of each pair of uniforms), one standard normal per
 //   weight in the tensor order of nn::for_each_tensor (the actor's layers, weights before biases).
 //
 // A rollout's return is the sum of its rewards, every environment episode inside it (with a
@@ -46,8 +47,8 @@ namespace erl2d::rl {
 double es_update(nn::PolicyParams& theta, nn::AdamState<nn::PolicyParams>& adam, const nn::AdamDef& def,
                  double weight_decay, std::span<const std::vector<float>> noise, std::span<const double> returns);
 
-// eps of pair `pair` of update `update`: one standard normal (as float) per weight of `shape`, in
-// for_each_tensor order.
+// eps of pair `pair` of update `update`: one standard normal (as float, fill_normals) per weight
+// of `shape`, in for_each_tensor order.
 void es_noise(const StreamState& key, std::uint64_t update, std::uint64_t pair, const nn::PolicyParams& shape,
               std::vector<float>& out);
 

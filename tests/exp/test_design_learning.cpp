@@ -24,6 +24,7 @@
 #include "morph/mjcf_writer.h"
 #include "morph/without_locations.h"
 #include "support/files.h"
+#include "support/trial_three_ways.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -154,21 +155,8 @@ TEST_CASE("a design-learning trial: 1 and 2 threads, a stop inside a generation,
   const exp::Config c = design_config({"snapshots.keep=\"all\""});
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(0);
   const fs::path root = fresh_dir("exp_design_trial");
-  exp::ThreadDispatcher one(1), two(2);
-  exp::run_trial(c, 0, seed, (root / "one").string(), one, {});
-  exp::run_trial(c, 0, seed, (root / "two").string(), two, {});
-  exp::StopRule inside;
-  inside.after_episodes = 17;
-  CHECK(exp::run_trial(c, 0, seed, (root / "resumed").string(), two, {}, inside).stopped);
-  std::string warning;
-  CHECK(exp::resume_trial((root / "resumed").string(), one, {}, {}, warning).complete);
-  for (const char* f : {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_002.xml"}) {
-    INFO(f);
-    const std::string ref = slurp(root / "one" / f);
-    REQUIRE(!ref.empty());
-    CHECK(slurp(root / "two" / f) == ref);
-    CHECK(slurp(root / "resumed" / f) == ref);
-  }
+  erl2d::test::require_same_trial_three_ways(c, 0, seed, root, 17,
+                                             {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_002.xml"});
   // The best body of generation 1 is its learned mean body, not its genome, and it is valid.
   const io::TrialSnapshot at2 = io::read_snapshot_file((root / "one" / "snapshots" / "gen_002.bin").string()).snapshot;
   const morph::Morphology best = morph::read_morphology((root / "one" / "best" / "gen_001.xml").string(), c.morph);

@@ -29,6 +29,7 @@
 #include "nn/param_hash.h"
 #include "sim/model.h"
 #include "support/files.h"
+#include "support/trial_three_ways.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -207,23 +208,11 @@ TEST_CASE("a Lamarckian trial gives the same files on 1 and 2 threads and across
   const exp::Config c = smoke_config();
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(1);
   const fs::path root = fresh_dir("exp_inheritance_threads");
-  exp::ThreadDispatcher one(1), two(2);
-  exp::run_trial(c, 1, seed, (root / "one").string(), one, {});
-  exp::run_trial(c, 1, seed, (root / "two").string(), two, {});
-  exp::StopRule inside;
-  inside.after_episodes = 21;  // inside generation 1
-  CHECK(exp::run_trial(c, 1, seed, (root / "resumed").string(), two, {}, inside).stopped);
-  std::string warning;
-  CHECK(exp::resume_trial((root / "resumed").string(), one, {}, {}, warning).complete);
-  for (const char* f : {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_005.xml"}) {
-    INFO(f);
-    const std::string ref = slurp(root / "one" / f);
-    REQUIRE(!ref.empty());
-    CHECK(slurp(root / "two" / f) == ref);
-    CHECK(slurp(root / "resumed" / f) == ref);
-  }
+  erl2d::test::require_same_trial_three_ways(c, 1, seed, root, 21,  // the stop: inside generation 1
+                                             {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_005.xml"});
   // Inheritance changes the results: the Darwinian trial of the same config differs from generation 1 on.
   const exp::Config darwin = smoke_config({"experiment.inheritance=\"darwinian\""});
+  exp::ThreadDispatcher two(2);
   exp::run_trial(darwin, 1, seed, (root / "darwin").string(), two, {});
   CHECK(slurp(root / "darwin" / "generations.csv") != slurp(root / "one" / "generations.csv"));
   fs::remove_all(root);

@@ -26,6 +26,7 @@
 #include "rl/es_learner.h"
 #include "sim/model.h"
 #include "support/files.h"
+#include "support/trial_three_ways.h"
 
 namespace fs = std::filesystem;
 using namespace erl2d;
@@ -185,21 +186,8 @@ TEST_CASE("an ES trial: the same files on 1 and 2 threads and across a stop, the
   const exp::Config c = es_config();
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(1);
   const fs::path root = fresh_dir("rl_es_trial");
-  exp::ThreadDispatcher one(1), two(2);
-  exp::run_trial(c, 1, seed, (root / "one").string(), one, {});
-  exp::run_trial(c, 1, seed, (root / "two").string(), two, {});
-  exp::StopRule inside;
-  inside.after_episodes = 23;
-  CHECK(exp::run_trial(c, 1, seed, (root / "resumed").string(), two, {}, inside).stopped);
-  std::string warning;
-  CHECK(exp::resume_trial((root / "resumed").string(), one, {}, {}, warning).complete);
-  for (const char* f : {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_002.xml"}) {
-    INFO(f);
-    const std::string ref = slurp(root / "one" / f);
-    REQUIRE(!ref.empty());
-    CHECK(slurp(root / "two" / f) == ref);
-    CHECK(slurp(root / "resumed" / f) == ref);
-  }
+  erl2d::test::require_same_trial_three_ways(c, 1, seed, root, 23,
+                                             {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_002.xml"});
   fs::remove_all(root);
   CHECK(exp::to_toml(c).find("[es]") == std::string::npos);
   const exp::Config three = es_config({"es.pairs=3"});
