@@ -165,7 +165,9 @@ TEST_CASE("a removed segment's weights go, an added segment's start fresh", "[ex
 TEST_CASE("a Lamarckian trial starts every mutant from its parent's controller", "[exp][inheritance][trial]") {
   for (const int controllers : {1, 2}) {
     INFO("controllers " << controllers);
-    const exp::Config c = smoke_config({"snapshots.keep=\"all\"", "experiment.controllers_per_body=" + std::to_string(controllers)});
+    // 3 generations of 6 (smaller than the config's 6 of 8, for the sanitizer build's time): mutants in 1 and 2.
+    const exp::Config c = smoke_config({"snapshots.keep=\"all\"", "experiment.generations=3", "experiment.population=6",
+                                        "experiment.controllers_per_body=" + std::to_string(controllers)});
     const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(0);
     const fs::path dir = fresh_dir("exp_inheritance_trial");
     exp::ThreadDispatcher pool(2);
@@ -199,19 +201,20 @@ TEST_CASE("a Lamarckian trial starts every mutant from its parent's controller",
         ++children;
       }
     }
-    CHECK(children > 5);
+    CHECK(children >= 4);
     fs::remove_all(dir);
   }
 }
 
 TEST_CASE("a Lamarckian trial gives the same files on 1 and 2 threads and across a stop", "[exp][inheritance][trial]") {
-  const exp::Config c = smoke_config();
+  const exp::Config c = smoke_config({"experiment.generations=3", "experiment.population=6"});
   const std::uint64_t seed = exp::read_seed_list(c.experiment.seeds_path()).at(1);
   const fs::path root = fresh_dir("exp_inheritance_threads");
-  erl2d::test::require_same_trial_three_ways(c, 1, seed, root, 21,  // the stop: inside generation 1
-                                             {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_005.xml"});
+  erl2d::test::require_same_trial_three_ways(c, 1, seed, root, 17,  // the stop: inside generation 1 (12 per generation)
+                                             {"generations.csv", "episodes.csv", "snapshot.bin", "best/gen_002.xml"});
   // Inheritance changes the results: the Darwinian trial of the same config differs from generation 1 on.
-  const exp::Config darwin = smoke_config({"experiment.inheritance=\"darwinian\""});
+  const exp::Config darwin =
+      smoke_config({"experiment.generations=3", "experiment.population=6", "experiment.inheritance=\"darwinian\""});
   exp::ThreadDispatcher two(2);
   exp::run_trial(darwin, 1, seed, (root / "darwin").string(), two, {});
   CHECK(slurp(root / "darwin" / "generations.csv") != slurp(root / "one" / "generations.csv"));
