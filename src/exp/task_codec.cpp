@@ -58,6 +58,8 @@ EvaluationTask decode_task(std::string_view bytes, const std::string& source, bo
     t.learner = r.learner();
     if (version >= 3) r.learner_parts(*t.learner);
   }
+  if (version >= 3 && !has_parts(t.learner))  // one task, one encoding: without parts it is version 1 or 2
+    throw InputError(fmt::format("{}: corrupt value: a version 3 task whose learner has no parts", source));
   t.episodes = r.i32();
   if (version >= 2) {
     t.controller = r.i32();
@@ -107,6 +109,8 @@ EvaluationResult decode_result(std::string_view bytes, const std::string& source
     res.learner = r.learner();
     if (version >= 3) r.learner_parts(res.learner);
   }
+  if (version >= 3 && res.learner.parts.empty())  // one result, one encoding: without parts it is version 2
+    throw InputError(fmt::format("{}: corrupt value: a version 3 result without a learner that has parts", source));
   const std::uint64_t n = r.count("a result's episode list", kMinEpisodeRecordBytes);
   res.episodes.resize(static_cast<std::size_t>(n));
   for (EpisodeRecord& e : res.episodes) {

@@ -49,7 +49,11 @@ PolicyFile decode_policy(std::string_view bytes, const std::string& source) {
   if (p.controller < 0) throw InputError(fmt::format("{}: corrupt policy: controller {}", source, p.controller));
   p.body = r.morphology();
   p.learner = r.learner();
-  if (version >= 2) r.learner_parts(p.learner);
+  if (version >= 2) {
+    r.learner_parts(p.learner);
+    if (p.learner.parts.empty())  // one policy, one file: without parts it is version 1
+      throw InputError(fmt::format("{}: corrupt policy: version 2 with a learner that has no parts", source));
+  }
   const std::uint64_t hash = r.u64();
   r.finish();
   if (hash != rl::hash_learner_state(p.learner))

@@ -129,8 +129,15 @@ void load_trial_snapshot(InArchive& ar, TrialSnapshot& s, std::uint32_t version)
     if (s.controllers == 1 && !s.controller_rows.empty())  // (other controllers were refused above)
       io::corrupt(ar, "a snapshot with one controller per body holds controllers.csv rows");
   }
-  if (version >= 5)
-    for (io::ControllerLearner& c : s.learners) io::get_learner_parts(ar, c.learner);
+  if (version >= 5) {
+    bool any = false;
+    for (io::ControllerLearner& c : s.learners) {
+      io::get_learner_parts(ar, c.learner);
+      any = any || !c.learner.parts.empty();
+    }
+    // One state, one file: without parts this state is written as version 3 or 4.
+    if (!any) io::corrupt(ar, "a version 5 snapshot whose learners have no parts (it would be version 3 or 4)");
+  }
   const std::uint64_t evaluations = s.population.size() * static_cast<std::uint64_t>(s.controllers);
   if (listed != 0 && listed != evaluations)
     io::corrupt(ar, fmt::format("the generation in progress lists {} evaluations, but the population has {} x {} "

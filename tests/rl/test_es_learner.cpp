@@ -196,3 +196,33 @@ TEST_CASE("an ES trial: the same files on 1 and 2 threads and across a stop, the
   CHECK_THROWS_WITH(es_config({"es.sigma=0"}), Contains("es.sigma"));
   CHECK_THROWS_WITH(es_config({"es.pairs=0"}), Contains("es.pairs"));
 }
+
+TEST_CASE("a format version that carries learner parts, without any, is refused (one state, one encoding)",
+          "[rl][es][io]") {
+  const exp::Config ppo = exp::load_config(ERL2D_SOURCE_DIR "/configs/smoke.toml");
+  const exp::Config es = es_config();
+  const rl::LearnerState plain = exp::make_learner(ppo, 27, 8, 1, 2, std::nullopt)->state();
+  const rl::LearnerState with_parts = exp::make_learner(es, 27, 8, 1, 2, std::nullopt)->state();
+  // A task: version 3 is written only with parts; its bytes with the parts list emptied are refused.
+  exp::EvaluationTask task;
+  task.morphology = morph::read_morphology(ERL2D_SOURCE_DIR "/morphologies/antwalker.xml", {});
+  task.episodes = 1;
+  task.learner = plain;
+  const std::string v1 = exp::encode_task(task);
+  CHECK(v1.substr(1, 8) == std::string("\x01\0\0\0\0\0\0\0", 8));
+  task.learner = with_parts;
+  std::string v3 = exp::encode_task(task);
+  CHECK(v3.substr(1, 8) == std::string("\x03\0\0\0\0\0\0\0", 8));
+  CHECK(exp::decode_task(v3, "t").learner == with_parts);
+  // The same learner with its parts removed, written in version 3's layout by hand: the parts
+  // count is the u64 after the learner; patch it to 0 and cut the parts' bytes.
+  task.learner->parts.clear();
+  const std::string no_parts = exp::encode_task(task);  // version 1: learner, then episodes, no controller
+  CHECK(no_parts.substr(1, 8) == std::string("\x01\0\0\0\0\0\0\0", 8));
+  std::string forged = no_parts;
+  forged[1] = 3;
+  const std::size_t tail = 4;  // version 1 ends with the episode count (i32); version 3 adds parts count and controller
+  forged.insert(forged.size() - tail, std::string(8, '\0'));
+  forged += std::string(4, '\0');
+  CHECK_THROWS_WITH(exp::decode_task(forged, "rank 2"), Contains("rank 2") && Contains("no parts"));
+}
