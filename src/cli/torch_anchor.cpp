@@ -57,9 +57,11 @@ namespace {
 
 // Runs `script` under /usr/bin/python3 with `args` (and --json); its JSON object, or nullopt with
 // `why` set when the script is missing, python3 lacks torch, or it fails.
-std::optional<Json> run_anchor_script(const std::string& script, const std::string& args, std::string& why) {
+// `how` says how a user names the script when there is none.
+std::optional<Json> run_anchor_script(const std::string& script, const std::string& args, const char* how,
+                                      std::string& why) {
   if (script.empty()) {
-    why = "no PyTorch anchor script (bench --anchor FILE, or ERL2D_TORCH_ANCHOR)";
+    why = fmt::format("no PyTorch anchor script ({})", how);
     return std::nullopt;
   }
   if (!std::filesystem::exists(script)) {
@@ -100,7 +102,7 @@ std::optional<TorchAnchor> run_torch_anchor(const std::string& script, int obs_d
   const auto j = run_anchor_script(script,
                                    fmt::format("--obs {} --act {} --hidden {} --steps {} --epochs {} --minibatch {}",
                                                obs_dim, act_dim, hidden, steps, epochs, minibatch),
-                                   why);
+                                   "bench --anchor FILE, or ERL2D_TORCH_ANCHOR", why);
   if (!j) return std::nullopt;
   const auto upd = number(*j, "update_samples_per_s"), inf = number(*j, "infer_steps_per_s");
   if (!upd || !inf) {
@@ -120,7 +122,8 @@ std::string default_es_anchor_path() {
 std::optional<TorchEsAnchor> run_torch_es_anchor(const std::string& script, int obs_dim, int act_dim, int hidden,
                                                  int pairs, std::string& why) {
   const auto j = run_anchor_script(
-      script, fmt::format("--obs {} --act {} --hidden {} --pairs {}", obs_dim, act_dim, hidden, pairs), why);
+      script, fmt::format("--obs {} --act {} --hidden {} --pairs {}", obs_dim, act_dim, hidden, pairs),
+      "bench --es-anchor FILE, or ERL2D_TORCH_ES_ANCHOR", why);
   if (!j) return std::nullopt;
   const auto upd = number(*j, "updates_per_s"), inf = number(*j, "infer_steps_per_s");
   if (!upd || !inf) {
