@@ -35,7 +35,12 @@ SignalSources signal_sources(const morph::Morphology& parent, const morph::Morph
 rl::LearnerState inherited_learner(const Config& config, const morph::Morphology& parent,
                                    const morph::Morphology& child, const rl::LearnerState& parent_learner,
                                    std::uint64_t seed, std::uint64_t child_id, int controller) {
-  const SignalSources s = signal_sources(parent, child, config);
+  return inherited_learner(config, signal_sources(parent, child, config), parent_learner, seed, child_id, controller);
+}
+
+rl::LearnerState inherited_learner(const Config& config, const SignalSources& s,
+                                   const rl::LearnerState& parent_learner, std::uint64_t seed, std::uint64_t child_id,
+                                   int controller) {
   const int obs_dim = static_cast<int>(s.observation.size()), act_dim = static_cast<int>(s.action.size());
   const rl::LearnerState fresh =
       make_learner(config, obs_dim, act_dim, seed, child_id, std::nullopt, controller)->state();

@@ -28,5 +28,10 @@ SignalSources signal_sources(const morph::Morphology& parent, const morph::Morph
 rl::LearnerState inherited_learner(const Config& config, const morph::Morphology& parent,
                                    const morph::Morphology& child, const rl::LearnerState& parent_learner,
                                    std::uint64_t seed, std::uint64_t child_id, int controller);
+// The same from the signal sources of parent and child (signal_sources), which a child's K
+// controllers share: the bodies are compiled once per child, not once per controller.
+rl::LearnerState inherited_learner(const Config& config, const SignalSources& sources,
+                                   const rl::LearnerState& parent_learner, std::uint64_t seed, std::uint64_t child_id,
+                                   int controller);
 
 }  // namespace erl2d::exp

@@ -334,9 +334,9 @@ class GenerationLoop {
       const evo::Individual& parent = state_.population.at(o.parent_index);
       const auto it = learners_.find({parent.id, 0});
       if (it == learners_.end()) continue;
+      const SignalSources sources = signal_sources(parent.morphology, o.child.morphology, config_);
       for (int k = 0; k < controllers_; ++k)
-        learners_[{o.child.id, k}] =
-            inherited_learner(config_, parent.morphology, o.child.morphology, it->second, state_.seed, o.child.id, k);
+        learners_[{o.child.id, k}] = inherited_learner(config_, sources, it->second, state_.seed, o.child.id, k);
     }
   }
 

@@ -172,7 +172,13 @@ void EsLearner::begin_episode() {
   const auto j = static_cast<std::uint64_t>(returns_.size());  // this rollout's place in the iteration
   current_ = theta_.actor;
   if (j >= 2 * static_cast<std::uint64_t>(params_.pairs)) return;  // the mean's rollout
-  es_noise(noise_key_, adam_.step, j / 2, theta_, noise_);
+  // theta - sigma eps_i follows theta + sigma eps_i: the pair's noise is drawn once (not state:
+  // after a resume between the two it is drawn again, the same numbers).
+  const std::pair<std::uint64_t, std::uint64_t> pair{adam_.step, j / 2};
+  if (noise_of_ != pair) {
+    es_noise(noise_key_, pair.first, pair.second, theta_, noise_);
+    noise_of_ = pair;
+  }
   const float sigma = static_cast<float>(j % 2 == 0 ? params_.sigma : -params_.sigma);
   std::size_t k = 0;
   nn::for_each_tensor(

@@ -27,6 +27,8 @@
 // unused, episodes; parts "running_obs_mean", "running_obs_var", "running_obs_count" and
 // "iteration_returns" (this iteration's returns so far: fewer than its rollouts).
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -98,6 +100,7 @@ class EsLearner final : public Learner {
   nn::MlpParams<float> current_;           // the current rollout's weights
   nn::MlpScratch<float> scratch_;
   std::vector<float> noise_;               // one pair's eps
+  std::optional<std::pair<std::uint64_t, std::uint64_t>> noise_of_;  // the (update, pair) noise_ holds
   std::vector<float> norm_obs_, action_;
 };
 
